@@ -1,0 +1,107 @@
+#pragma once
+// Bilinear cohesive law of an interface link (paper sec. 4, eqs. 11-28; Camanho & Davila 2002):
+// a normal spring K0n and a tangential one K0s between two particles, damaged together by one
+// variable D in [0, 1] (Kn = (1 - D) K0n, Ks = (1 - D) K0s, eqs. 13 and 18), except that
+// compression is never damaged (contact carries it).
+//
+// Onset (eqs. 21-24): effective opening Ue = sqrt(<Un>^2 + Us^2), mode mix eta = Us / Un; the
+// quadratic criterion (Un/Ucn)^2 + (Us/Ucs)^2 = 1 with Ucn = N / K0n, Ucs = S / K0s (eqs. 11, 15)
+// gives Uce = Ucn Ucs sqrt(1 + eta^2) / sqrt(Ucs^2 + (eta Ucn)^2) (eq. 24, the root taken over the
+// whole denominator: the paper's typesetting leaves it ambiguous, only this reading is a length).
+//
+// Failure (eqs. 25-27): along a proportional path the link dissipates per unit area
+//   G_I = K0n Ume Uce / (2 A (1 + eta^2)),  G_II = K0s eta^2 Ume Uce / (2 A (1 + eta^2))   (eq. 25)
+// and the power law (G_I/GIc)^alpha + (G_II/GIIc)^alpha = 1 (eq. 26) gives
+//   Ume = 2 A (1 + eta^2) / Uce [(K0n/GIc)^alpha + (eta^2 K0s/GIIc)^alpha]^(-1/alpha)       (eq. 27)
+// (as printed, with the power -1/alpha: A K0 / G has the dimension of a length, so Ume is one;
+// for eta = 0 it reduces to eq. 12, Ume = 2 A GIc / N, and for un <= 0 to eq. 16).
+// With one D on both springs the work per mode is exactly A G_I and A G_II even when
+// K0n != K0s, because eq. 25 splits the energy with the same stiffnesses (docs/validation.md).
+// The Benzeggagh-Kenane law is an option: Gc = GIc + (GIIc - GIc) B^eta_bk, B = G_II/(G_I + G_II).
+//
+// Damage (eq. 28): D = Ume (Ue - Uce) / (Ue (Ume - Uce)), kept as a history maximum: D never
+// decreases (unloading and reloading follow the secant (1 - D) K0), also when the mode mix
+// changes during softening. A brittle link (Ume <= Uce: Gc too small for the strength) breaks
+// at onset and then dissipates its elastic energy at onset, more than A Gc: the law cannot
+// dissipate less (tests pin this).
+#include <algorithm>
+#include <cmath>
+
+namespace sfrc::dem {
+
+struct CohesiveParameters {
+  double Kn = 0, Ks = 0;      // initial stiffnesses K0n, K0s, N/m
+  double N = 0, S = 0;        // critical normal and tangential forces (sigma_max A, tau_max A), N
+  double GIc = 0, GIIc = 0;   // critical energy release rates, J/m^2
+  double area = 0;            // A, m^2 (the link's share of the interface, eqs. 12 and 16)
+  double alpha = 1.0;         // power-law exponent (eq. 26): 1 or 2
+  bool benzeggagh_kenane = false;
+  double eta_bk = 1.45;       // Benzeggagh-Kenane exponent (when selected)
+};
+
+struct CohesiveResponse {
+  double fn = 0;       // normal force (positive: tension opposes opening), N
+  double ks = 0;       // current tangential stiffness: shear force = ks * us (vector)
+  double kn = 0;       // current normal stiffness (secant)
+  double damage = 0;   // updated D
+  double dissipated = 0;  // energy dissipated by this update, J
+};
+
+// Onset and failure openings for the current mix (eqs. 24 and 27, or B-K).
+struct CohesiveOpenings {
+  double onset = 0, failure = 0;
+};
+
+inline CohesiveOpenings cohesive_openings(const CohesiveParameters& p, double un, double us) {
+  const double ucn = p.N / p.Kn, ucs = p.S / p.Ks;
+  const double ums = 2 * p.area * p.GIIc / p.S;  // eq. 16
+  CohesiveOpenings o;
+  if (un <= 0) {  // closed or compressed: pure shear (eqs. 24 and 27, second branches)
+    o.onset = ucs;
+    o.failure = ums;
+    return o;
+  }
+  const double eta = us / un, eta2 = eta * eta;
+  o.onset = ucn * ucs * std::sqrt((1 + eta2) / (ucs * ucs + eta2 * ucn * ucn));
+  if (!p.benzeggagh_kenane) {
+    const double a = p.alpha;
+    const double sum = std::pow(p.Kn / p.GIc, a) + std::pow(eta2 * p.Ks / p.GIIc, a);
+    o.failure = 2 * p.area * (1 + eta2) / o.onset * std::pow(sum, -1.0 / a);
+  } else {
+    // Energy split of eq. 25: G_II / G = eta^2 Ks / (Kn + eta^2 Ks).
+    const double B = eta2 * p.Ks / (p.Kn + eta2 * p.Ks);
+    const double Gc = p.GIc + (p.GIIc - p.GIc) * std::pow(B, p.eta_bk);
+    const double k_eff = (p.Kn + eta2 * p.Ks) / (1 + eta2);  // G = k_eff Uce Ume / (2A)
+    o.failure = 2 * p.area * Gc / (k_eff * o.onset);
+  }
+  o.failure = std::max(o.failure, o.onset);  // brittle: breaks at onset
+  return o;
+}
+
+// One update of a link at normal opening un (m, positive = opening) and tangential opening
+// magnitude us (m, >= 0), from damage `d_old`. The energy dissipated is the decrease of the
+// free energy psi = 1/2 (1 - D)(K0n <un>+^2 + K0s us^2) at fixed openings (exact for the step
+// from d_old to d_new at these openings).
+inline CohesiveResponse cohesive_update(const CohesiveParameters& p, double un, double us, double d_old) {
+  CohesiveResponse r;
+  const double unp = std::max(un, 0.0);
+  const double ue = std::sqrt(unp * unp + us * us);
+  double d = d_old;
+  if (ue > 0) {
+    const CohesiveOpenings o = cohesive_openings(p, un, us);
+    double trial = 0;
+    if (ue >= o.failure)
+      trial = 1;
+    else if (ue > o.onset)
+      trial = o.failure * (ue - o.onset) / (ue * (o.failure - o.onset));  // eq. 28
+    d = std::max(d_old, std::min(1.0, trial));
+  }
+  r.damage = d;
+  r.dissipated = 0.5 * (d - d_old) * (p.Kn * unp * unp + p.Ks * us * us);
+  r.kn = un > 0 ? (1 - d) * p.Kn : p.Kn;  // compression is not damaged
+  r.ks = (1 - d) * p.Ks;
+  r.fn = r.kn * un;
+  return r;
+}
+
+}  // namespace sfrc::dem
