@@ -9,57 +9,15 @@
 #include <string>
 
 #include "sfrc/core/error.hpp"
+#include "paper_delamination.hpp"
 #include "sfrc/post/delamination.hpp"
 #include "sfrc/post/reference.hpp"
 
 using namespace sfrc;
 using namespace sfrc::post;
+using namespace sfrc::post::paper;
 
 namespace {
-
-// The paper's three specimens, read from data/reference/paper-delamination.yaml.
-const ReferenceTable& paper() {
-  static const ReferenceTable t = load_reference_table("paper-delamination");
-  return t;
-}
-double ref(const std::string& row, const std::string& q) {
-  const ReferenceValue* v = paper().find(row, q);
-  if (!v) throw std::runtime_error("paper-delamination.yaml lacks " + row + "." + q);
-  return v->value;
-}
-DcbSpec paper_dcb() {
-  DcbSpec s;
-  s.length = ref("dcb", "length");
-  s.width = ref("dcb", "width");
-  s.thickness = ref("dcb", "thickness");
-  s.crack_length = ref("dcb", "crack_length");
-  s.E = ref("dcb", "E");
-  s.G_Ic = ref("dcb", "G_Ic");
-  return s;
-}
-ElsSpec paper_els() {
-  ElsSpec s;
-  s.free_length = ref("els", "free_length");
-  s.width = ref("els", "width");
-  s.thickness = ref("els", "thickness");
-  s.crack_length = ref("els", "crack_length");
-  s.E = ref("els", "E");
-  s.G_IIc = ref("els", "G_IIc");
-  return s;
-}
-MmbSpec paper_mmb() {
-  MmbSpec s;
-  s.half_span = ref("mmb", "half_span");
-  s.lever_arm = ref("mmb", "lever_arm");
-  s.width = ref("mmb", "width");
-  s.thickness = ref("mmb", "thickness");
-  s.crack_length = ref("mmb", "crack_length");
-  s.E = ref("mmb", "E");
-  s.G_Ic = ref("mmb", "G_Ic");
-  s.G_IIc = ref("mmb", "G_IIc");
-  s.power = ref("mmb", "power");
-  return s;
-}
 
 // Simpson's rule (exact for the quadratic bending-moment squares integrated here).
 double simpson(const std::function<double(double)>& f, double a, double b, int n = 200) {

@@ -14,6 +14,7 @@
 #include "sfrc/io/effective.hpp"
 #include "sfrc/io/h5.hpp"
 #include "sfrc/io/schema.hpp"
+#include "sfrc/post/delamination_report.hpp"
 #include "sfrc/post/effective_table.hpp"
 #include "sfrc/post/plot.hpp"
 
@@ -25,11 +26,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const std::vector<std::string> kConstants{"E11", "E22", "E33", "nu12", "nu13", "nu23", "G12", "G13", "G23"};
-
-void write_file(const std::string& folder, const std::string& name, const std::string& text, ReportResult& r) {
-  std::ofstream(fs::path(folder) / name) << text;
-  r.files.push_back(name);
-}
 
 // Constants of every model in an effective file, from the attributes (partial results too).
 std::vector<NamedProperties> read_properties(const std::string& path) {
@@ -78,14 +74,6 @@ std::string unit_label(const std::string& q) {
   return q.rfind("nu", 0) == 0 ? q : q + " (GPa)";
 }
 
-std::string number(double x) {
-  if (!std::isfinite(x)) return "";
-  std::ostringstream s;
-  s.precision(10);
-  s << x;
-  return s.str();
-}
-
 std::string python_list(const std::vector<std::string>& v) {
   std::string out = "[";
   for (const auto& s : v) out += (out.size() > 1 ? ", " : "") + std::string("'") + s + "'";
@@ -117,10 +105,10 @@ ReportResult effective_report(const ReportSpec& spec, const std::vector<std::str
     rows.push_back(p);
   }
   const Table t = effective_table(rows, reference ? &*reference : nullptr);
-  write_file(folder, "table.csv", t.csv(), r);
+  write_report_file(folder, "table.csv", t.csv(), r);
   std::string md = t.markdown();
   if (reference) md += "\nPaper values: " + reference->source + "\n";
-  write_file(folder, "table.md", md, r);
+  write_report_file(folder, "table.md", md, r);
   r.text = t.text();
   for (const auto& p : rows) {
     Json j = Json::object();
@@ -194,13 +182,13 @@ ReportResult convergence_report(const ReportSpec& spec, const std::vector<std::s
   for (const auto& [group, by_x] : data)
     for (const auto& [x, qs] : by_x) {
       int n = 0;
-      std::string row = group + "," + number(x);
-      std::vector<std::string> cells{group, number(x), ""};
+      std::string row = group + "," + csv_number(x);
+      std::vector<std::string> cells{group, csv_number(x), ""};
       std::string rest;
       for (const auto& q : spec.quantities) {
         const Stats s = stats(qs.at(q));
         n = std::max(n, s.n);
-        rest += "," + number(s.mean) + "," + number(s.sd);
+        rest += "," + csv_number(s.mean) + "," + csv_number(s.sd);
         std::string cell = fixed(s.mean * unit_scale(q), 4);
         if (std::isfinite(s.sd)) cell += " ± " + fixed(s.sd * unit_scale(q), 4);
         cells.push_back(cell);
@@ -214,17 +202,17 @@ ReportResult convergence_report(const ReportSpec& spec, const std::vector<std::s
     for (const auto& name : spec.quantities) cells.push_back(fixed(q.at(name) * unit_scale(name), 4));
     t.add_row(cells);
   }
-  write_file(folder, "convergence.csv", csv, r);
+  write_report_file(folder, "convergence.csv", csv, r);
   std::string lines_csv = "label";
   for (const auto& q : spec.quantities) lines_csv += "," + q;
   lines_csv += "\n";
   for (const auto& [label, q] : lines) {
     lines_csv += label;
-    for (const auto& name : spec.quantities) lines_csv += "," + number(q.at(name));
+    for (const auto& name : spec.quantities) lines_csv += "," + csv_number(q.at(name));
     lines_csv += "\n";
   }
-  write_file(folder, "reference_lines.csv", lines_csv, r);
-  write_file(folder, "convergence.md", t.markdown(), r);
+  write_report_file(folder, "reference_lines.csv", lines_csv, r);
+  write_report_file(folder, "convergence.md", t.markdown(), r);
   r.text = t.text();
   // The plot: one panel per quantity, error bars over seeds, reference lines dashed.
   std::ostringstream py;
@@ -252,12 +240,7 @@ ReportResult convergence_report(const ReportSpec& spec, const std::vector<std::s
      << "    ax.legend(fontsize=8)\n"
      << "fig.suptitle('" << (spec.title.empty() ? std::string("convergence") : spec.title) << "')\n"
      << "fig.tight_layout()\nfig.savefig('convergence.png', dpi=120)\n";
-  std::string why;
-  if (run_plot_script(folder, py.str(), why))
-    r.files.push_back("convergence.png");
-  else
-    r.warnings.push_back("no plot: " + why);
-  r.files.push_back("plot.py");
+  add_plot(folder, py.str(), "convergence.png", r);
   return r;
 }
 
@@ -300,12 +283,12 @@ ReportResult series_report(const ReportSpec& spec, const std::vector<std::string
     }
     csv += "\n";
     for (std::size_t t = 0; t < x.size(); ++t) {
-      csv += number(x[t]);
-      for (const auto& y : ys) csv += "," + number(y[t]);
+      csv += csv_number(x[t]);
+      for (const auto& y : ys) csv += "," + csv_number(y[t]);
       csv += "\n";
     }
     const std::string name = "series_" + std::to_string(i) + ".csv";
-    write_file(folder, name, csv, r);
+    write_report_file(folder, name, csv, r);
     py += "rows = list(csv.reader(open('" + name + "')))\nhead, rows = rows[0], rows[1:]\n"
           "for k in range(1, len(head)):\n"
           "    ax.plot([float(r[0]) for r in rows], [float(r[k]) if r[k] else float('nan') for r in rows], label='" +
@@ -313,19 +296,29 @@ ReportResult series_report(const ReportSpec& spec, const std::vector<std::string
   }
   py += "ax.set_xlabel('" + spec.series_x + "')\nax.grid(True, alpha=0.3)\nax.legend(fontsize=8)\nfig.tight_layout()\n"
         "fig.savefig('series.png', dpi=120)\n";
-  std::string why;
-  if (run_plot_script(folder, py, why))
-    r.files.push_back("series.png");
-  else
-    r.warnings.push_back("no plot: " + why);
+  add_plot(folder, py, "series.png", r);
   return r;
 }
 
 }  // namespace
 
+void write_report_file(const std::string& folder, const std::string& name, const std::string& text, ReportResult& r) {
+  std::ofstream(fs::path(folder) / name) << text;
+  r.files.push_back(name);
+}
+
+void add_plot(const std::string& folder, const std::string& script, const std::string& png, ReportResult& r) {
+  std::string why;
+  if (run_plot_script(folder, script, why))
+    r.files.push_back(png);
+  else
+    r.warnings.push_back("no plot: " + why);
+  r.files.push_back("plot.py");
+}
+
 ReportSpec read_report(const Config& c) {
   ReportSpec s;
-  s.kind = c.choice("report", {"effective-table", "convergence", "series"});
+  s.kind = c.choice("report", {"effective-table", "convergence", "series", "delamination"});
   s.base_dir = parent_directory(c.source());
   s.reference = c.string("reference", "");
   for (const auto& m : c.sections("members")) {
@@ -348,6 +341,8 @@ ReportSpec read_report(const Config& c) {
     s.reference_rows = c.strings("reference_rows", std::vector<std::string>{});
     s.reference_steps = c.strings("reference_steps", std::vector<std::string>{});
     s.reference_models = c.strings("reference_models", std::vector<std::string>{});
+  } else if (s.kind == "delamination") {
+    read_delamination_keys(c, s);
   } else {
     s.series_x = c.string("series_x");
     s.series_y = c.strings("series_y");
@@ -359,6 +354,7 @@ ReportResult make_report(const ReportSpec& spec, const std::vector<std::string>&
   if (inputs.empty()) throw Error(ErrorContext{"", "inputs", "", "one or more files"}, "nothing to report on");
   if (spec.kind == "effective-table") return effective_report(spec, inputs, folder);
   if (spec.kind == "convergence") return convergence_report(spec, inputs, folder);
+  if (spec.kind == "delamination") return delamination_report(spec, inputs, folder);
   return series_report(spec, inputs, folder);
 }
 

@@ -90,4 +90,11 @@ std::string percent_difference(double value, double reference, int decimals) {
   return buf;
 }
 
+std::string csv_number(double x) {
+  if (!std::isfinite(x)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
 }  // namespace sfrc::post

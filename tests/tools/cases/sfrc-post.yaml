@@ -22,3 +22,15 @@
   exit: 1
   stderr: [f.h5, wrong kind, effective]
   absent: ["{tmp}/report"]
+
+- name: post_delamination_wrong_kind
+  run: sfrc-meanfield {data}/examples/pa6-gf30-meanfield.yaml -o mf.h5 -q && {bin}/sfrc-post mf.h5 -o report --set report=delamination
+  exit: 1
+  stderr: [mf.h5, wrong kind, run]
+  absent: ["{tmp}/report"]
+
+- name: post_delamination_unknown_correction
+  run: sfrc-meanfield {data}/examples/pa6-gf30-meanfield.yaml -o mf.h5 -q && {bin}/sfrc-post mf.h5 -o report --set report=delamination --set correction=williams
+  exit: 1
+  stderr: [correction, williams, isotropic]
+  absent: ["{tmp}/report"]

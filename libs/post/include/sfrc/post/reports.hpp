@@ -7,7 +7,9 @@
 //  - convergence: quantities (E11, nu12, ...) of `effective` files against a swept parameter,
 //    mean and standard deviation over the other parameters (seeds), grouped by another one,
 //    with reference lines from other files and from a reference table (paper Figure 8);
-//  - series: datasets of HDF5 files (e.g. /series/force:2 of `run` files) against each other.
+//  - series: datasets of HDF5 files (e.g. /series/force:2 of `run` files) against each other;
+//  - delamination: DEM runs of the DCB, ELS and MMB scenes against the LEFM beam-theory reference,
+//    curves side by side and error figures (sfrc/post/delamination_report.hpp).
 #include <map>
 #include <string>
 #include <vector>
@@ -18,7 +20,7 @@
 namespace sfrc::post {
 
 struct ReportSpec {
-  std::string kind;                 // effective-table, convergence, series
+  std::string kind;                 // effective-table, convergence, series, delamination
   std::string reference;            // reference table (data/reference/) or ""
   std::vector<std::string> models;  // effective-table: which models (all when empty)
   // convergence
@@ -30,13 +32,19 @@ struct ReportSpec {
   // series
   std::string series_x;
   std::vector<std::string> series_y;
+  // delamination (read by read_delamination_keys)
+  std::string correction = "isotropic";  // crack-length correction of DCB and MMB: none, isotropic
+  bool displacement_controlled = true;   // reference under displacement control (jumps, no snap-back)
+  double onset_growth = 0;               // crack growth that marks onset, m; 0: from the run (see there)
+  int reference_points = 400;            // points on the reference's propagation branch
   // one per input, from sfrc-run gathers: step and parameter values
   std::vector<std::map<std::string, std::string>> members;
   std::string base_dir;  // for relative reference paths
 };
 
 // Keys: report, reference, models, x, group_by, model, quantities, reference_rows,
-// reference_steps, title, series_x, series_y, members.
+// reference_steps, title, series_x, series_y, members; delamination: correction,
+// displacement_controlled, onset_growth, reference_points, title.
 ReportSpec read_report(const Config& config);
 
 struct ReportResult {
@@ -45,6 +53,11 @@ struct ReportResult {
   std::vector<std::string> warnings;
   Json summary = Json::object();
 };
+
+// Helpers of the reports' implementations: a file written into the folder and listed in r.files;
+// plot.py run into `png` (listed), or a warning saying why there is no plot.
+void write_report_file(const std::string& folder, const std::string& name, const std::string& text, ReportResult& r);
+void add_plot(const std::string& folder, const std::string& script, const std::string& png, ReportResult& r);
 
 // Writes the report into `folder` (which must exist).
 ReportResult make_report(const ReportSpec& spec, const std::vector<std::string>& inputs, const std::string& folder);

@@ -22,5 +22,7 @@ class Table {
 // "%.*g"-style formatting that leaves blanks for NaN.
 std::string fixed(double x, int decimals);
 std::string percent_difference(double value, double reference, int decimals = 1);
+// A number for CSV cells and scripts: 10 significant digits, blank for NaN and infinities.
+std::string csv_number(double x);
 
 }  // namespace sfrc::post

@@ -1,0 +1,274 @@
+// sfrc-post `report: delamination` on synthetic run files whose series are sampled from the LEFM
+// reference itself (on another grid than the report's): the error figures vanish, a scaled force
+// shows as the scale, a snap-back's jump shows as the released excess energy, ELS and MMB get
+// their own references, and a file that lacks a series or the specimen says so.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <utility>
+#include <vector>
+
+#include "paper_delamination.hpp"
+#include "sfrc/core/config.hpp"
+#include "sfrc/core/error.hpp"
+#include "sfrc/io/h5.hpp"
+#include "sfrc/io/schema.hpp"
+#include "sfrc/post/delamination_report.hpp"
+#include "sfrc/post/reports.hpp"
+
+using namespace sfrc;
+using namespace sfrc::post;
+using namespace sfrc::post::paper;
+namespace fs = std::filesystem;
+
+namespace {
+
+using Attributes = std::vector<std::pair<std::string, double>>;
+
+fs::path fresh(const std::string& name) {
+  const auto d = fs::path(testing::TempDir()) / ("sfrc_delamination_report_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// /delamination attributes of the paper's specimens (sfrc-dem's contract, SI units).
+Attributes dcb_attributes() {
+  return {{"width", ref("dcb", "width")}, {"thickness", ref("dcb", "thickness")},
+          {"crack_length", ref("dcb", "crack_length")}, {"E", ref("dcb", "E")}, {"nu", ref("dcb", "nu")},
+          {"G_Ic", ref("dcb", "G_Ic")}, {"G_IIc", ref("dcb", "G_Ic")}, {"power", 1.0}, {"length", ref("dcb", "length")}};
+}
+Attributes els_attributes() {
+  return {{"width", ref("els", "width")}, {"thickness", ref("els", "thickness")},
+          {"crack_length", ref("els", "crack_length")}, {"E", ref("els", "E")}, {"nu", 0.3},
+          {"G_Ic", ref("els", "G_IIc")}, {"G_IIc", ref("els", "G_IIc")}, {"power", 1.0},
+          {"free_length", ref("els", "free_length")}, {"shear_modulus", ref("els", "G12")}};
+}
+Attributes mmb_attributes() {
+  return {{"width", ref("mmb", "width")}, {"thickness", ref("mmb", "thickness")},
+          {"crack_length", ref("mmb", "crack_length")}, {"E", ref("mmb", "E")}, {"nu", ref("mmb", "nu")},
+          {"G_Ic", ref("mmb", "G_Ic")}, {"G_IIc", ref("mmb", "G_IIc")}, {"power", ref("mmb", "power")},
+          {"half_span", ref("mmb", "half_span")}, {"lever_arm", ref("mmb", "lever_arm")}};
+}
+
+struct FileOptions {
+  double force_scale = 1;
+  std::string omit_series;       // a series left out
+  std::string omit_attribute;    // an attribute left out
+  bool specimen = true;          // write /delamination
+};
+
+// A run file whose records are the points of `curve` (what an ideal DEM would record).
+std::string run_file(const fs::path& dir, const std::string& name, const std::string& test, const Attributes& attributes,
+                     const DelaminationCurve& curve, const FileOptions& o = {}) {
+  const std::string path = (dir / name).string();
+  io::OutputFile out(path);
+  io::write_header(out.file(), "run", {"test", "", "", ""});
+  if (o.specimen) {
+    io::Group g = out.file().create_group("delamination");
+    g.set_attribute("test", test);
+    for (const auto& [k, v] : attributes)
+      if (k != o.omit_attribute) g.set_attribute(k, v);
+  }
+  std::vector<double> t, d, F, a, D, W, other;
+  for (const auto& p : curve.points) {
+    t.push_back(static_cast<double>(t.size()));
+    d.push_back(p.displacement);
+    F.push_back(o.force_scale * p.force);
+    a.push_back(p.crack_length);
+    D.push_back(p.dissipated_energy);
+    W.push_back(p.stored_energy + p.dissipated_energy + p.excess_energy);  // external work
+    other.push_back(-1);
+  }
+  const std::vector<std::pair<std::string, std::pair<std::vector<double>*, std::string>>> series{
+      {"time", {&t, "s"}},         {"displacement", {&d, "m"}}, {"force", {&F, "N"}},
+      {"crack_length", {&a, "m"}}, {"dissipated", {&D, "J"}},   {"external_work", {&W, "J"}},
+      {"step", {&other, "1"}}};  // another series, ignored
+  for (const auto& [key, data] : series)
+    if (key != o.omit_series) out.file().write<double>("series/" + key, *data.first, {data.first->size()}, data.second);
+  out.commit();
+  return path;
+}
+
+ReportResult report(const std::string& yaml, const std::vector<std::string>& inputs, const fs::path& out) {
+  const Config c = Config::from_text(yaml, "report.yaml");
+  const ReportSpec spec = read_report(c);
+  c.check_unknown_keys();
+  return make_report(spec, inputs, out.string());
+}
+
+double figure(const ReportResult& r, const std::string& run, const std::string& key) {
+  const Json* runs = r.summary.find("runs");
+  if (!runs || !runs->find(run) || !runs->find(run)->find(key)) throw std::runtime_error("no " + run + "." + key);
+  const Json* v = runs->find(run)->find(key);
+  return v->is_number() ? v->number() : std::nan("");
+}
+
+DcbSpec corrected_dcb() {
+  DcbSpec s = paper_dcb();
+  s.crack_length_correction = isotropic_crack_length_correction(ref("dcb", "nu"));
+  return s;
+}
+
+// Sampled on another grid than the report's reference (20 + 400 points).
+CurveOptions dem_grid() {
+  CurveOptions o;
+  o.elastic_points = 33;
+  o.propagation_points = 997;
+  return o;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+}  // namespace
+
+TEST(DelaminationReport, RunSampledFromTheReferenceHasNoError) {
+  const auto dir = fresh("exact");
+  const DcbSpec s = corrected_dcb();
+  const std::string file = run_file(dir, "dcb.h5", "DCB", dcb_attributes(), displacement_controlled(dcb_model(s), dem_grid()));
+  const auto out = fresh("exact_out");
+  const ReportResult r = report("report: delamination\n", {file}, out);
+  EXPECT_NEAR(figure(r, "dcb", "reference_peak_force_N"), dcb_curve(s).peak.force, 1e-9 * dcb_curve(s).peak.force);
+  EXPECT_LT(std::abs(figure(r, "dcb", "peak_force_error")), 1e-3);
+  EXPECT_LT(std::abs(figure(r, "dcb", "onset_displacement_error")), 1e-3);
+  EXPECT_LT(std::abs(figure(r, "dcb", "growth_onset_error")), 1e-3);
+  EXPECT_NEAR(figure(r, "dcb", "onset_growth_m"), ref("dcb", "crack_length") / 100, 1e-15);  // no particles: a0/100
+  EXPECT_GT(figure(r, "dcb", "propagation_points"), 300);
+  EXPECT_LT(figure(r, "dcb", "force_rms"), 1e-3);
+  EXPECT_LT(figure(r, "dcb", "crack_length_rms"), 1e-3);
+  // Energies: W = U + D, and D = G_Ic w (l - a0) (the record ends with the arms split).
+  EXPECT_LT(std::abs(figure(r, "dcb", "energy_balance_error")), 1e-6);
+  EXPECT_LT(std::abs(figure(r, "dcb", "work_error")), 1e-3);
+  EXPECT_LT(std::abs(figure(r, "dcb", "fracture_energy_error")), 1e-6);
+  EXPECT_NEAR(figure(r, "dcb", "fracture_energy_J"),
+              ref("dcb", "G_Ic") * ref("dcb", "width") * (ref("dcb", "length") - ref("dcb", "crack_length")), 1e-9);
+  for (const char* f : {"dcb-curve.csv", "dcb-reference.csv", "dcb-errors.csv", "errors.csv", "errors.md", "plot.py"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_EQ(slurp(out / "dcb-reference.csv"), delamination_table(displacement_controlled(dcb_model(s))).csv());
+  EXPECT_EQ(slurp(out / "dcb-curve.csv").rfind("time_s,displacement_m,force_N,crack_length_m,dissipated_J,external_work_J\n0,", 0), 0u);
+  EXPECT_NE(r.text.find("peak F LEFM"), std::string::npos);
+  EXPECT_NE(slurp(out / "errors.md").find("| dcb | DCB |"), std::string::npos);
+}
+
+TEST(DelaminationReport, ScaledForceShowsAsTheScale) {
+  const auto dir = fresh("scaled");
+  const DcbSpec s = corrected_dcb();
+  FileOptions o;
+  o.force_scale = 1.1;
+  const std::string file =
+      run_file(dir, "dcb.h5", "DCB", dcb_attributes(), displacement_controlled(dcb_model(s), dem_grid()), o);
+  const ReportResult r = report("report: delamination\n", {file}, fresh("scaled_out"));
+  EXPECT_NEAR(figure(r, "dcb", "peak_force_error"), 0.10, 1e-3);
+  EXPECT_LT(std::abs(figure(r, "dcb", "onset_displacement_error")), 1e-3);
+  // 0.1 F_ref(d) / F_peak in RMS over the reference's propagation points.
+  const DelaminationCurve c = displacement_controlled(dcb_model(s));
+  double sum = 0;
+  int n = 0;
+  for (const auto& p : c.points)
+    if (p.branch == Branch::propagation) {
+      sum += (0.1 * p.force / c.peak.force) * (0.1 * p.force / c.peak.force);
+      ++n;
+    }
+  const double rms = figure(r, "dcb", "force_rms");
+  EXPECT_GT(rms, 0.05);
+  EXPECT_LT(rms, 0.11);
+  EXPECT_NEAR(rms, std::sqrt(sum / n), 1e-4);
+  EXPECT_LT(figure(r, "dcb", "crack_length_rms"), 1e-3);  // the crack is where it was
+}
+
+TEST(DelaminationReport, MissingSeriesOrSpecimenIsNamed) {
+  const auto dir = fresh("bad");
+  const DelaminationCurve c = displacement_controlled(dcb_model(corrected_dcb()));
+  const auto out = fresh("bad_out");
+  auto message = [&](const std::string& file) {
+    try {
+      report("report: delamination\n", {file}, out);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  FileOptions no_crack;
+  no_crack.omit_series = "crack_length";
+  const std::string a = run_file(dir, "no_crack.h5", "DCB", dcb_attributes(), c, no_crack);
+  const std::string m = message(a);
+  EXPECT_NE(m.find("/series/crack_length"), std::string::npos) << m;
+  EXPECT_NE(m.find(a), std::string::npos) << m;
+  FileOptions no_specimen;
+  no_specimen.specimen = false;
+  const std::string b = run_file(dir, "no_specimen.h5", "DCB", dcb_attributes(), c, no_specimen);
+  EXPECT_NE(message(b).find(b + ": field '/delamination'"), std::string::npos) << message(b);
+  FileOptions no_length;
+  no_length.omit_attribute = "length";
+  const std::string d = run_file(dir, "no_length.h5", "DCB", dcb_attributes(), c, no_length);
+  EXPECT_NE(message(d).find(d + ": field '/delamination/@length'"), std::string::npos) << message(d);
+  FileOptions no_nu;
+  no_nu.omit_attribute = "nu";  // needed by the default isotropic correction only
+  const std::string e = run_file(dir, "no_nu.h5", "DCB", dcb_attributes(), c, no_nu);
+  EXPECT_NE(message(e).find(e + ": field '/delamination/@nu'"), std::string::npos) << message(e);
+  EXPECT_NO_THROW(report("report: delamination\ncorrection: none\n", {e}, out));
+  Attributes negative = dcb_attributes();
+  negative[3].second = -1;  // E
+  const std::string f = run_file(dir, "negative_E.h5", "DCB", negative, c);
+  EXPECT_NE(message(f).find(f + ": field 'dcb.E'"), std::string::npos) << message(f);
+  EXPECT_THROW(report("report: delamination\ncorrection: corrected\n", {a}, out), Error);
+}
+
+TEST(DelaminationReport, ElsAndMmbGetTheirReferences) {
+  const auto dir = fresh("els_mmb");
+  ElsSpec els = paper_els();
+  els.shear_modulus = ref("els", "G12");
+  MmbSpec mmb = paper_mmb();
+  mmb.crack_length_correction = isotropic_crack_length_correction(ref("mmb", "nu"));
+  const std::vector<std::string> files{
+      run_file(dir, "els.h5", "ELS", els_attributes(), displacement_controlled(els_model(els), dem_grid())),
+      run_file(dir, "mmb.h5", "MMB", mmb_attributes(), displacement_controlled(mmb_model(mmb), dem_grid()))};
+  const std::string members = "members:\n  - {step: els, particles: 1000}\n  - {step: mmb, particles: 2000}\n";
+  const auto out = fresh("els_mmb_out");
+  const ReportResult r = report("report: delamination\n" + members, files, out);
+  const double els_peak = els_curve(els).peak.force, mmb_peak = mmb_curve(mmb).peak.force;
+  EXPECT_NEAR(figure(r, "els-particles-1000", "reference_peak_force_N"), els_peak, 1e-9 * els_peak);
+  EXPECT_NEAR(figure(r, "mmb-particles-2000", "reference_peak_force_N"), mmb_peak, 1e-9 * mmb_peak);
+  for (const char* run : {"els-particles-1000", "mmb-particles-2000"}) {
+    EXPECT_LT(std::abs(figure(r, run, "peak_force_error")), 1e-3) << run;
+    EXPECT_LT(std::abs(figure(r, run, "onset_displacement_error")), 1e-3) << run;
+    EXPECT_LT(figure(r, run, "force_rms"), 1e-3) << run;
+    EXPECT_LT(figure(r, run, "crack_length_rms"), 1e-3) << run;
+    EXPECT_LT(std::abs(figure(r, run, "energy_balance_error")), 1e-6) << run;
+    EXPECT_LT(std::abs(figure(r, run, "fracture_energy_error")), 1e-6) << run;
+    EXPECT_TRUE(fs::exists(out / (std::string(run) + "-curve.csv"))) << run;
+  }
+  // Simple beam theory for the MMB: the corrected run is now softer than its reference.
+  const ReportResult simple = report("report: delamination\ncorrection: none\n", {files[1]}, fresh("mmb_simple"));
+  const double simple_peak = mmb_curve(paper_mmb()).peak.force;
+  EXPECT_NEAR(figure(simple, "mmb", "reference_peak_force_N"), simple_peak, 1e-9 * simple_peak);
+  EXPECT_NEAR(figure(simple, "mmb", "peak_force_error"), mmb_peak / simple_peak - 1, 1e-9);
+}
+
+TEST(DelaminationReport, JumpOfASnapBackShowsAsExcessEnergy) {
+  // ELS with a0 = 0.3 L snaps back: under displacement control the crack jumps, and the energy
+  // released beyond G_IIc (kinetic, then damped in a DEM run) is missing from U + D.
+  const auto dir = fresh("jump");
+  ElsSpec els = paper_els();
+  els.shear_modulus = ref("els", "G12");
+  els.crack_length = 0.3 * els.free_length;
+  Attributes attributes = els_attributes();
+  for (auto& [k, v] : attributes)
+    if (k == "crack_length") v = els.crack_length;
+  const DelaminationCurve c = displacement_controlled(els_model(els), dem_grid());
+  ASSERT_TRUE(c.snap_back);
+  const std::string file = run_file(dir, "short.h5", "ELS", attributes, c);
+  const ReportResult r = report("report: delamination\n", {file}, fresh("jump_out"));
+  EXPECT_GT(figure(r, "short", "reference_excess_energy_J"), 0);
+  EXPECT_NEAR(figure(r, "short", "energy_balance_error"),
+              figure(r, "short", "reference_excess_energy_J") / figure(r, "short", "external_work_J"), 1e-6);
+  EXPECT_LT(std::abs(figure(r, "short", "fracture_energy_error")), 1e-6);
+  EXPECT_LT(std::abs(figure(r, "short", "peak_force_error")), 1e-3);
+  EXPECT_LT(figure(r, "short", "force_rms"), 1e-3);
+  EXPECT_LT(figure(r, "short", "crack_length_rms"), 1e-3);
+}
