@@ -30,7 +30,7 @@ CohesiveParameters dcb_link() {
 struct PathResult {
   double dissipated = 0;        // sum of the law's increments
   double work = 0;              // work of the link forces (trapezoid), must equal dissipated at the end
-  double mode_I = 0, mode_II = 0;  // dissipation split: 1/2 dD Kn un^2 and 1/2 dD Ks us^2
+  double mode_I = 0, mode_II = 0;  // dissipation split in the ratio Kn un^2 : Ks us^2 (the springs' shares)
   double damage = 0;
 };
 
@@ -43,8 +43,11 @@ PathResult proportional(const CohesiveParameters& p, double cn, double cs, doubl
     const double un = s * cn, us = s * cs;
     const CohesiveResponse c = cohesive_update(p, un, us, d);
     const double unp = std::max(un, 0.0);
-    r.mode_I += 0.5 * (c.damage - d) * p.Kn * unp * unp;
-    r.mode_II += 0.5 * (c.damage - d) * p.Ks * us * us;
+    const double eI = p.Kn * unp * unp, eII = p.Ks * us * us;
+    if (c.dissipated > 0) {
+      r.mode_I += c.dissipated * eI / (eI + eII);
+      r.mode_II += c.dissipated * eII / (eI + eII);
+    }
     r.dissipated += c.dissipated;
     const double fs = c.ks * us;
     r.work += 0.5 * (c.fn + fn_prev) * (un - un_prev) + 0.5 * (fs + fs_prev) * (us - us_prev);
@@ -197,4 +200,21 @@ TEST(CohesiveLaw, StiffNormalSpringStillDissipatesTheRightEnergyPerMode) {
     const double crit = r.mode_I / (p.area * p.GIc) + r.mode_II / (p.area * p.GIIc);
     EXPECT_NEAR(crit, 1.0, 2e-3) << "eta " << eta;
   }
+}
+
+TEST(CohesiveLaw, LargeStepsDissipateTheSameEnergyAsSmallOnes) {
+  // The dissipation is the integral along the softening path: one step past failure, or a few
+  // uneven ones, give A Gc exactly (an implicit increment may jump over the whole softening).
+  const CohesiveParameters p = dcb_link();
+  const CohesiveOpenings o = cohesive_openings(p, 1, 0);
+  const CohesiveResponse one = cohesive_update(p, 3 * o.failure, 0, 0);
+  EXPECT_EQ(one.damage, 1.0);
+  EXPECT_NEAR(one.dissipated, p.area * p.GIc, 1e-9 * p.area * p.GIc);
+  double d = 0, e = 0;
+  for (double u : {1.5 * o.onset, 0.4 * o.failure, 0.9 * o.failure, 2 * o.failure}) {
+    const CohesiveResponse r = cohesive_update(p, u, 0, d);
+    e += r.dissipated;
+    d = r.damage;
+  }
+  EXPECT_NEAR(e, p.area * p.GIc, 1e-9 * p.area * p.GIc);
 }

@@ -135,15 +135,24 @@ Model build_model(const Specimen& sp, const std::vector<BeamLaw>& laws, const st
     bonds.push_back({i, j, sp.kind.empty() ? std::uint8_t{0} : sp.kind[b]});
   }
   std::sort(bonds.begin(), bonds.end(), [](const B& x, const B& y) { return x.i != y.i ? x.i < y.i : x.j < y.j; });
-  std::vector<std::uint32_t> pairs(2 * bonds.size());
-  std::vector<std::uint8_t> kind(bonds.size());
-  for (std::size_t b = 0; b < bonds.size(); ++b) {
-    pairs[2 * b] = bonds[b].i;
-    pairs[2 * b + 1] = bonds[b].j;
-    kind[b] = bonds[b].kind;
-    if (kind[b] < 3) ++r.bonds_by_kind[kind[b]];
+  std::vector<std::uint32_t> pairs;
+  std::vector<std::uint8_t> kind;
+  pairs.reserve(2 * bonds.size());
+  kind.reserve(bonds.size());
+  for (const B& b : bonds) {
+    if (o.split_axis >= 0) {
+      const double si = p.x[3 * b.i + o.split_axis] - o.split_at, sj = p.x[3 * b.j + o.split_axis] - o.split_at;
+      if ((si < 0) != (sj < 0)) {
+        r.split_pairs.insert(r.split_pairs.end(), {si < 0 ? b.i : b.j, si < 0 ? b.j : b.i});
+        r.split_kind.push_back(b.kind);
+        continue;
+      }
+    }
+    pairs.insert(pairs.end(), {b.i, b.j});
+    kind.push_back(b.kind);
+    if (b.kind < 3) ++r.bonds_by_kind[b.kind];
   }
-  r.bonds = bonds.size();
+  r.bonds = kind.size();
   m.bonds.push_back(std::make_unique<BeamBonds>(p, std::move(pairs), std::move(kind), laws));
   r.bytes = n * Particles::bytes_per_particle() + m.bonds.back()->bytes();
   if (report) *report = r;

@@ -356,6 +356,7 @@ void ExplicitSolver::step() {
 
   const bool check = settings_.check_interval > 0 && step_ % static_cast<std::uint64_t>(settings_.check_interval) == 0;
   compute_forces(settings_.track_energy || check);
+  model_.commit();
   if (damping_) {
     // Damping force at the half-step velocity (lagged, as in Belytschko's analysis).
     const double alpha = settings_.alpha;
@@ -412,6 +413,7 @@ Energies ExplicitSolver::energies() {
   e.bonds = bond_energy_;
   e.kinetic = kinetic_energy(model_.particles);
   e.damped = damped_;
+  e.dissipated = model_.dissipated();
   e.initial = initial_;
   return e;
 }

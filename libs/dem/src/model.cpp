@@ -51,6 +51,16 @@ std::size_t Model::bond_count() const {
   for (const auto& s : bonds) c += s->size();
   return c;
 }
+void Model::commit() {
+  for (auto& s : bonds) s->commit(particles);
+}
+
+double Model::dissipated() const {
+  double e = 0;
+  for (const auto& s : bonds) e += s->dissipated();
+  return e;
+}
+
 std::size_t Model::intact_bond_count() const {
   std::size_t c = 0;
   for (const auto& s : bonds) c += s->intact();

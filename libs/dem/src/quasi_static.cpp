@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "sfrc/core/error.hpp"
+#include "sfrc/core/log.hpp"
 
 namespace sfrc::dem {
 
@@ -68,6 +69,8 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
       rep.residual = reaction_scale > 0 ? std::sqrt(rr) / reaction_scale : std::sqrt(rr);
       rep.balance = reaction_balance(model_.particles, boundary_, reaction_, loads);
       rep.iterations = it - 1;
+      spdlog::debug("t = {:.6g}, Newton iteration {}: out-of-balance {:.3e}, reaction balance {:.3e}", t, it - 1,
+                    rep.residual, rep.balance);
       if (rep.residual <= settings_.tolerance && rep.balance <= std::max(settings_.tolerance, 1e3 * 2.2e-16)) break;
       if (it > settings_.max_iterations)
         throw Error(ErrorContext{"", "quasi_static.max_iterations", std::to_string(settings_.max_iterations),
@@ -95,7 +98,7 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
   for (std::size_t k = 0; k < reaction_.size(); ++k) external_ += 0.5 * (previous_reaction[k] + reaction_[k]) * moved[k];
   for (std::size_t k = 0; k < boundary_.loads.size(); ++k)
     external_ += 0.5 * (boundary_.loads[k].at(t_) + boundary_.loads[k].at(t)) * load_motion[k];
-  for (auto& set : model_.bonds) set->commit(model_.particles);
+  model_.commit();
   t_ = t;
   return rep;
 }
@@ -105,6 +108,7 @@ Energies QuasiStaticSolver::energies() {
   e.external = external_;
   e.elastic = bond_energy_.total();
   e.bonds = bond_energy_;
+  e.dissipated = model_.dissipated();
   return e;
 }
 

@@ -19,6 +19,7 @@
 #include "sfrc/core/hash.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/core/progress.hpp"
+#include "sfrc/dem/interface_links.hpp"
 #include "sfrc/dem/quasi_static.hpp"
 #include "sfrc/dem/sensors.hpp"
 #include "sfrc/dem/state.hpp"
@@ -138,12 +139,16 @@ void write_frame(io::Group& g, const Model& model, double t, std::uint64_t step,
     for (std::size_t k = 0; k < 3 * n; ++k) v[k] = static_cast<float>(p.v[k]);
     g.write("velocity", v, {n, 3}, "m/s");
   }
+  // Per-bond arrays over all bonds (the order of /model/bonds/pairs), zero for the other sets.
+  const std::size_t m = model.bond_count();
+  std::size_t offset = 0;
   for (const auto& set : model.bonds) {
-    if (set->size() == 0) continue;
     for (const auto& a : set->outputs(p)) {
-      std::vector<float> v(a.values.begin(), a.values.end());
-      g.write("bond_" + a.name, v, {set->size()}, a.units);
+      std::vector<float> v(m, 0.0f);
+      std::copy(a.values.begin(), a.values.end(), v.begin() + static_cast<std::ptrdiff_t>(offset));
+      g.write("bond_" + a.name, v, {m}, a.units);
     }
+    offset += set->size();
   }
 }
 
@@ -228,9 +233,12 @@ void write_model_info(io::File& f, const Model& model, const Specimen& sp) {
   io::Group b = f.create_group("model/bonds");
   std::vector<std::uint32_t> pairs;
   std::vector<std::uint8_t> kind;
-  for (const auto& set : model.bonds) pairs.insert(pairs.end(), set->pairs().begin(), set->pairs().end());
-  if (const BeamBonds* beams = model.beams())
-    for (std::size_t k = 0; k < beams->size(); ++k) kind.push_back(beams->kind(k));
+  // Kinds: 0 matrix, 1 fibre, 2 interface beams (BeamBonds), 3 interface links.
+  for (const auto& set : model.bonds) {
+    pairs.insert(pairs.end(), set->pairs().begin(), set->pairs().end());
+    const auto* beams = dynamic_cast<const BeamBonds*>(set.get());
+    for (std::size_t k = 0; k < set->size(); ++k) kind.push_back(beams ? beams->kind(k) : std::uint8_t{3});
+  }
   if (!pairs.empty()) {
     b.write("pairs", pairs, {pairs.size() / 2, 2}, "1");
     if (kind.size() == pairs.size() / 2) b.write("kind", kind, {kind.size()}, "1");
@@ -252,6 +260,120 @@ Json tensile_json(const TensileResult& r) {
   j["length"] = r.length;
   j["area"] = r.area;
   return j;
+}
+
+// The interface links of a scene (physics interface_links) from the bonds the build split off:
+// link area, stiffnesses, the pre-crack, and a report of how the law behaves at this size.
+Json add_interface_links(const Scene& scene, const std::vector<BeamLaw>& laws, const BuildReport& br,
+                         Model& model) {
+  const InterfaceSpec& f = scene.interface_links;
+  const Particles& p = model.particles;
+  const Extent ext = extent(p);
+  const std::size_t m = br.split_kind.size();
+  if (m == 0)
+    throw Error(ErrorContext{scene.source, "interface_links.at", std::to_string(f.at), "a plane that bonds cross"},
+                "no bond crosses the interface plane");
+  // Link area A (eqs. 12, 16): the interface's share per link, or the mean beam cross-section.
+  double interface_area = 1;
+  for (int a = 0; a < 3; ++a)
+    if (a != f.axis) interface_area *= ext.hi[a] - ext.lo[a];
+  double beam_area = 0;
+  for (std::size_t b = 0; b < m; ++b) {
+    const std::uint32_t i = br.split_pairs[2 * b], j = br.split_pairs[2 * b + 1];
+    const double a = beam_radius(laws[br.split_kind[b]], p.radius[i], p.radius[j]);
+    beam_area += std::numbers::pi * a * a / static_cast<double>(m);
+  }
+  const double area = f.tributary_area ? interface_area / static_cast<double>(m) : beam_area;
+  InterfaceLaw law;
+  CohesiveParameters& c = law.cohesive;
+  c.area = area;
+  c.N = f.normal_strength * area;
+  c.S = f.shear_strength * area;
+  c.GIc = f.G_Ic;
+  c.GIIc = f.G_IIc;
+  c.alpha = f.alpha;
+  c.benzeggagh_kenane = f.benzeggagh_kenane;
+  c.eta_bk = f.eta_bk;
+  law.contact = f.contact;
+  std::vector<std::uint32_t> pairs;
+  std::vector<double> kn, ks;
+  std::vector<std::uint8_t> broken;
+  std::size_t precrack = 0, brittle_I = 0, brittle_II = 0;
+  double excess_I = 0;  // largest onset energy / (A G_Ic) among brittle links
+  for (std::size_t b = 0; b < m; ++b) {
+    const std::uint32_t i = br.split_pairs[2 * b], j = br.split_pairs[2 * b + 1];
+    const double x = 0.5 * (p.x0[3 * i + f.precrack_axis] + p.x0[3 * j + f.precrack_axis]) - ext.lo[f.precrack_axis];
+    const bool cracked = x < f.precrack_length;
+    precrack += cracked;
+    if (cracked && !f.contact) continue;
+    double k_n = 0, k_s = 0;
+    if (f.stiffness == InterfaceSpec::Stiffness::automatic) {
+      k_n = 4 * f.normal_strength * f.normal_strength / (2 * f.G_Ic) * area;
+      k_s = 4 * f.shear_strength * f.shear_strength / (2 * f.G_IIc) * area;
+    } else if (f.stiffness == InterfaceSpec::Stiffness::per_area) {
+      k_n = f.stiffness_per_area * area;
+      k_s = f.shear_ratio * k_n;
+    } else {  // the beam this link replaces: E A / L and 12 E I / L^3
+      const double L0 = norm(load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]));
+      const BeamStiffness k = beam_stiffness(laws[br.split_kind[b]], p.radius[i], p.radius[j], L0);
+      k_n = k.kn;
+      k_s = 12.0 * k.kb / (L0 * L0);
+    }
+    // Brittle: the failure opening of eq. 12 (16) below the onset opening of eq. 11 (15).
+    if (2 * area * c.GIc / c.N < c.N / k_n) {
+      ++brittle_I;
+      excess_I = std::max(excess_I, c.N * c.N / (2 * k_n) / (area * c.GIc));
+    }
+    if (2 * area * c.GIIc / c.S < c.S / k_s) ++brittle_II;
+    pairs.insert(pairs.end(), {i, j});
+    kn.push_back(k_n);
+    ks.push_back(k_s);
+    broken.push_back(cracked ? 1 : 0);
+  }
+  V3 normal{0, 0, 0};
+  (&normal.x)[f.axis] = 1;
+  const std::size_t made = kn.size();
+  double kn_mean = 0;
+  for (double k : kn) kn_mean += k / static_cast<double>(std::max<std::size_t>(made, 1));
+  model.bonds.push_back(std::make_unique<InterfaceLinks>(std::move(pairs), std::move(kn), std::move(ks), normal, law, broken));
+  spdlog::info("interface links: {} across the plane ({} in the pre-crack, {}), area A = {:.4g} mm^2 ({}; mean beam "
+               "section {:.4g} mm^2), mean K_n = {:.4g} N/m",
+               m, precrack, f.contact ? "kept as contact" : "deleted", area * 1e6, f.tributary_area ? "tributary" : "beam",
+               beam_area * 1e6, kn_mean);
+  if (brittle_I || brittle_II)
+    spdlog::warn("{} links brittle in mode I and {} in mode II (failure opening below onset: they dissipate their onset "
+                 "energy, up to {:.3g} x A G_Ic): raise interface_links.stiffness above sigma^2 / (2 G_c) per unit area",
+                 brittle_I, brittle_II, excess_I);
+  Json j = Json::object();
+  j["links"] = static_cast<std::uint64_t>(m);
+  j["precrack_links"] = static_cast<std::uint64_t>(precrack);
+  j["area"] = area;
+  j["beam_area"] = beam_area;
+  j["mean_normal_stiffness"] = kn_mean;
+  j["brittle_mode_I"] = static_cast<std::uint64_t>(brittle_I);
+  j["brittle_mode_II"] = static_cast<std::uint64_t>(brittle_II);
+  return j;
+}
+
+void write_delamination_info(io::File& f, const Scene& scene, const DelaminationSetup& d) {
+  io::Group g = f.create_group("delamination");
+  const DelaminationSpec& s = scene.delamination;
+  const InterfaceSpec& i = scene.interface_links;
+  g.set_attribute("test", s.test);
+  g.set_attribute("length", d.length);
+  g.set_attribute("width", d.width);
+  g.set_attribute("thickness", d.thickness);
+  g.set_attribute("crack_length", d.crack_length);
+  g.set_attribute("E", s.E);
+  g.set_attribute("nu", s.nu);
+  g.set_attribute("G_Ic", i.G_Ic);
+  g.set_attribute("G_IIc", i.G_IIc);
+  g.set_attribute("power", i.alpha);
+  g.set_attribute("free_length", s.free_length > 0 ? s.free_length : d.length - s.load_depth * d.bin);
+  g.set_attribute("shear_modulus", s.shear_modulus);
+  g.set_attribute("half_span", s.half_span);
+  g.set_attribute("lever_arm", s.lever_arm);
+  g.set_attribute("velocity_ratio", s.velocity_ratio);
 }
 
 std::string state_hash(const RunOptions& o, const std::vector<std::string>& files) {
@@ -277,7 +399,21 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
   const Inputs in = read_inputs(scene, o);
   const Materials mat = resolve_materials(scene, in);
   BuildReport br;
-  Model model = build_model(in.specimen, mat.laws, mat.densities, scene.build, &br);
+  BuildOptions bo = scene.build;
+  if (scene.interface_links.enabled) {
+    // The interface plane at a fraction of the specimen's extent (particle surfaces).
+    const int a = scene.interface_links.axis;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t i = 0; i < in.specimen.radius.size(); ++i) {
+      lo = std::min(lo, in.specimen.position[3 * i + a] - in.specimen.radius[i]);
+      hi = std::max(hi, in.specimen.position[3 * i + a] + in.specimen.radius[i]);
+    }
+    bo.split_axis = a;
+    bo.split_at = lo + scene.interface_links.at * (hi - lo);
+  }
+  Model model = build_model(in.specimen, mat.laws, mat.densities, bo, &br);
+  Json links_json;
+  if (scene.interface_links.enabled) links_json = add_interface_links(scene, mat.laws, br, model);
   if (br.dropped_particles)
     spdlog::warn("{} particles in {} clusters not bonded to the specimen dropped", br.dropped_particles, br.dropped_clusters);
   if (br.dropped_periodic)
@@ -314,6 +450,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
     phases.push_back(j);
   }
   summary["phases"] = phases;
+  if (scene.interface_links.enabled) summary["interface_links"] = links_json;
 
   // Loading time: static solvers use a pseudo-time of 1; explicit from the scene, the tensile
   // velocity, or a number of fundamental periods.
@@ -555,6 +692,9 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
           const V3 F = rec.last(tensile_force);
           status += fmt::format(", F = {:.4g} N", (&F.x)[rs.tensile->axis]);
         }
+        if (rs.delamination && rec.points())
+          status += fmt::format(", F = {:.4g} N, a = {:.4g} mm", rec.get("force").values.back(),
+                                1e3 * rec.get("crack_length").values.back());
         progress.update(static_cast<double>(s), status);
       }
     }
@@ -643,6 +783,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
   f.set_attribute("particle_count", static_cast<std::int64_t>(model.size()));
   f.set_attribute("bond_count", static_cast<std::int64_t>(model.bond_count()));
   write_model_info(f, model, in.specimen);
+  if (rs.delamination) write_delamination_info(f, scene, *rs.delamination);
   io::Group sg = f.create_group("series");
   rec.save(sg);
   io::Group fr = f.create_group("frames");

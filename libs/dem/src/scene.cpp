@@ -154,16 +154,15 @@ const char* solver_name(SolverKind s) {
 Scene read_scene(const Config& c) {
   Scene s;
   s.source = c.source();
-  s.name = c.choice("scene", "custom", {"tensile", "custom"});
+  s.name = c.choice("scene", "custom", {"tensile", "delamination", "custom"});
   const std::string solver = c.choice("solver", "linear-static", {"explicit", "linear-static", "quasi-static"});
   s.solver = solver == "explicit" ? SolverKind::explicit_dynamics
              : solver == "quasi-static" ? SolverKind::quasi_static
                                         : SolverKind::linear_static;
   s.physics = c.strings("physics", {"beams"});
   for (const auto& p : s.physics)
-    if (p != "beams")
-      c.fail("physics", "unknown or unavailable physics '" + p + "'",
-             "beams (cohesive beams; interface damage and contact arrive with issue 8)");
+    if (p != "beams" && p != "interface_links")
+      c.fail("physics", "unknown physics '" + p + "'", "beams, interface_links");
   if (std::find(s.physics.begin(), s.physics.end(), "beams") == s.physics.end())
     c.fail("physics", "a bonded model needs its beams", "[beams]");
 
@@ -191,6 +190,63 @@ Scene read_scene(const Config& c) {
   s.build.sort = c.boolean("sort", true);
   s.build.mass_from_compacity = c.choice("density_scaling", "compacity", {"compacity", "none"}) == "compacity";
 
+  s.interface_links.enabled =
+      std::find(s.physics.begin(), s.physics.end(), "interface_links") != s.physics.end();
+  if (s.interface_links.enabled) {
+    const Config i = c.section("interface_links");
+    InterfaceSpec& f = s.interface_links;
+    f.axis = axis_index(i.choice("axis", "z", kAxes));
+    f.at = i.number("at", 0.5, Range::open(0.0, 1.0));
+    f.normal_strength = i.quantity("normal_strength", dim::pressure, Range::positive());
+    f.shear_strength = i.quantity("shear_strength", dim::pressure, Range::positive());
+    f.G_Ic = i.quantity("G_Ic", dim::energy_per_area, Range::positive());
+    f.G_IIc = i.quantity("G_IIc", dim::energy_per_area, Range::positive());
+    const std::string law = i.choice("law", "power", {"power", "benzeggagh-kenane"});
+    f.benzeggagh_kenane = law == "benzeggagh-kenane";
+    f.alpha = i.number("alpha", 1.0, Range::closed(0.5, 10.0));
+    f.eta_bk = i.number("eta_bk", 1.45, Range::closed(0.1, 10.0));
+    const std::string stiffness = i.has("stiffness") ? i.string("stiffness") : "auto";
+    if (stiffness == "auto") {
+      f.stiffness = InterfaceSpec::Stiffness::automatic;
+    } else if (stiffness == "beam") {
+      f.stiffness = InterfaceSpec::Stiffness::beam;
+    } else {
+      f.stiffness = InterfaceSpec::Stiffness::per_area;
+      f.stiffness_per_area = i.quantity("stiffness", Dimension{1, -2, -2}, Range::positive());
+    }
+    f.shear_ratio = i.number("shear_ratio", 1.0, Range::open(0.0, 1e6));
+    f.tributary_area = i.choice("area", "tributary", {"tributary", "beam"}) == "tributary";
+    if (const auto pc = i.optional_section("precrack")) {
+      f.precrack_axis = axis_index(pc->choice("axis", "x", kAxes));
+      f.precrack_length = pc->quantity("length", dim::length, Range::non_negative());
+    }
+    f.contact = i.boolean("contact", true);
+  } else if (c.has("interface_links")) {
+    c.fail("interface_links", "interface link settings without the physics", "physics: [beams, interface_links]");
+  }
+  if (s.name == "delamination") {
+    if (!s.interface_links.enabled)
+      c.fail("physics", "the delamination scene needs interface links", "physics: [beams, interface_links]");
+    const Config d = c.section("delamination");
+    DelaminationSpec& t = s.delamination;
+    t.enabled = true;
+    t.test = d.choice("test", "DCB", {"DCB", "ELS", "MMB"});
+    t.displacement = d.quantity("displacement", dim::length, Range::positive());
+    t.load_depth = d.number("load_depth", 1.0, Range::open_closed(0.0, 20.0));
+    t.E = d.quantity("E", dim::pressure, Range::positive());
+    t.nu = d.number("nu", 0.3, Range::open(-1.0, 0.5));
+    if (t.test == "ELS") {
+      t.free_length = d.quantity("free_length", "0 m", dim::length, Range::non_negative());
+      t.shear_modulus = d.quantity("shear_modulus", "0 Pa", dim::pressure, Range::non_negative());
+    }
+    if (t.test == "MMB") {
+      t.half_span = d.quantity("half_span", dim::length, Range::positive());
+      t.lever_arm = d.quantity("lever_arm", dim::length, Range::positive());
+      t.velocity_ratio = d.number("velocity_ratio", Range::open(0.0, 100.0));
+    }
+  } else if (c.has("delamination")) {
+    c.fail("delamination", "delamination settings without the delamination scene", "scene: delamination");
+  }
   if (s.name == "tensile") {
     s.tensile.enabled = true;
     if (const auto t = c.optional_section("tensile")) {
@@ -367,6 +423,134 @@ std::vector<std::uint32_t> select(const Selector& s, const Particles& p, const E
   return out;
 }
 
+// The supports and imposed displacements of DCB, ELS and MMB (scene.hpp, DelaminationSpec).
+// Load lines act on whole layers in the imposed direction only; one particle per loaded arm is
+// pinned in the two other directions, so that the arms' ends rotate freely as beam theory has it.
+template <typename Constrain>
+DelaminationSetup resolve_delamination(const Scene& scene, const Particles& p, const Extent& ext, Boundary& b,
+                                       Motion::Profile profile, double duration,
+                                       std::map<std::string, std::vector<std::uint32_t>>& groups, Constrain&& constrain) {
+  const DelaminationSpec& d = scene.delamination;
+  DelaminationSetup s;
+  s.spec = d;
+  const int ax = 0, na = scene.interface_links.axis, wa = 3 - ax - na;
+  if (na == ax)
+    throw Error(ErrorContext{scene.source, "interface_links.axis", "x", "y or z"},
+                "the delamination scene runs along x: the interface normal must be another axis");
+  s.length_axis = ax;
+  s.normal_axis = na;
+  s.x_min = ext.lo[ax];
+  s.length = ext.hi[ax] - ext.lo[ax];
+  s.width = ext.hi[wa] - ext.lo[wa];
+  s.thickness = ext.hi[na] - ext.lo[na];
+  s.crack_length = scene.interface_links.precrack_length;
+  s.bin = 2 * ext.mean_radius;
+  const double mid = ext.lo[na] + scene.interface_links.at * s.thickness;
+  const double depth = d.load_depth * 2 * ext.mean_radius;
+  auto pick = [&](auto&& in) {
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (in(&p.x0[3 * i], p.radius[i])) out.push_back(static_cast<std::uint32_t>(i));
+    return out;
+  };
+  auto at_start = [&](const double* x, double r) { return x[ax] - r <= s.x_min + depth; };
+  auto at_end = [&](const double* x, double r) { return x[ax] + r >= ext.hi[ax] - depth; };
+  auto upper = [&](const double* x, double) { return x[na] > mid; };
+  auto require = [&](const std::vector<std::uint32_t>& g, const std::string& name) {
+    if (g.empty())
+      throw Error(ErrorContext{scene.source, "delamination.load_depth", std::to_string(d.load_depth),
+                               "a layer that holds particles"},
+                  "the " + d.test + " group '" + name + "' selects no particle");
+    groups[name] = g;
+  };
+  // The member nearest to the middle of the group's cross-section, pinned in the other directions
+  // (or in `only` when given).
+  auto pin = [&](const std::vector<std::uint32_t>& g, int motion_dof, std::uint16_t fixed, int only = -1) {
+    double c[3] = {0, 0, 0};
+    for (auto i : g)
+      for (int a = 0; a < 3; ++a) c[a] += p.x0[3 * i + a] / static_cast<double>(g.size());
+    std::uint32_t best = g[0];
+    double dbest = std::numeric_limits<double>::infinity();
+    for (auto i : g) {
+      double dd = 0;
+      for (int a = 0; a < 3; ++a) dd += (p.x0[3 * i + a] - c[a]) * (p.x0[3 * i + a] - c[a]);
+      if (dd < dbest) {
+        dbest = dd;
+        best = i;
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+      if (a != motion_dof && (only < 0 || a == only)) constrain(best, a, fixed, -3, "delamination");
+  };
+  const std::uint16_t fixed = b.add_motion({});
+  auto motion = [&](double value) {
+    Motion m;
+    m.kind = Motion::Kind::displacement;
+    m.value = value;
+    m.duration = duration;
+    m.profile = profile;
+    return b.add_motion(m);
+  };
+  auto impose = [&](const std::vector<std::uint32_t>& g, std::uint16_t m) {
+    for (auto i : g) constrain(i, na, m, -3, "delamination");
+  };
+  if (d.test == "DCB") {
+    const auto top = pick([&](const double* x, double r) { return at_start(x, r) && upper(x, r); });
+    const auto bottom = pick([&](const double* x, double r) { return at_start(x, r) && !upper(x, r); });
+    require(top, "load");
+    require(bottom, "lower_arm_load");
+    impose(top, motion(d.displacement));
+    impose(bottom, motion(-d.displacement));
+    pin(top, na, fixed);
+    pin(bottom, na, fixed);
+    // The two pins lie on one line along the normal: the far end holds the rotation about it.
+    const auto far = pick(at_end);
+    require(far, "far_end");
+    pin(far, na, fixed, wa);
+    s.load = top;
+  } else if (d.test == "ELS") {
+    const double free = d.free_length > 0 ? d.free_length : s.length - depth;
+    if (free >= s.length)
+      throw Error(ErrorContext{scene.source, "delamination.free_length", std::to_string(free) + " m",
+                               "(0, " + std::to_string(s.length) + ") m"},
+                  "the free length leaves no clamped part");
+    const auto clamp = pick([&](const double* x, double) { return x[ax] >= s.x_min + free; });
+    const auto load = pick(at_start);
+    require(clamp, "clamp");
+    require(load, "load");
+    for (auto i : clamp)
+      for (int a = 0; a < 6; ++a) constrain(i, a, fixed, -3, "delamination");
+    impose(load, motion(-d.displacement));
+    s.load = load;
+  } else {  // MMB
+    const double L = d.half_span;
+    if (L + depth >= s.length)
+      throw Error(ErrorContext{scene.source, "delamination.half_span", std::to_string(L) + " m",
+                               "(0, " + std::to_string(s.length - depth) + ") m"},
+                  "the mid-span roller lies outside the specimen");
+    const auto hinge = pick([&](const double* x, double r) { return at_start(x, r) && upper(x, r); });
+    const auto lower = pick([&](const double* x, double r) { return at_start(x, r) && !upper(x, r); });
+    const auto far = pick([&](const double* x, double r) { return at_end(x, r) && !upper(x, r); });
+    const auto roller = pick([&](const double* x, double r) {
+      return x[na] + r >= ext.hi[na] - depth && std::fabs(x[ax] - (s.x_min + L)) <= 0.5 * depth;
+    });
+    require(hinge, "load");
+    require(lower, "lower_hinge");
+    require(far, "far_support");
+    require(roller, "roller");
+    impose(hinge, motion(d.displacement));
+    impose(lower, fixed);
+    impose(far, fixed);
+    impose(roller, motion(-d.velocity_ratio * d.displacement));
+    pin(hinge, na, fixed);
+    pin(lower, na, fixed);
+    pin(far, na, fixed, wa);  // the rotation about the hinges' line
+    s.load = hinge;
+    s.roller = roller;
+  }
+  return s;
+}
+
 }  // namespace
 
 ResolvedScene resolve_scene(const Scene& scene, const Model& model, double duration) {
@@ -485,6 +669,8 @@ ResolvedScene resolve_scene(const Scene& scene, const Model& model, double durat
     r.tensile = ts;
   }
 
+  if (scene.delamination.enabled) r.delamination = resolve_delamination(scene, p, ext, b, profile, duration, r.groups, constrain);
+
   for (std::size_t k = 0; k < scene.boundary.size(); ++k) {
     const BoundarySpec& bs = scene.boundary[k];
     const auto it = r.groups.find(bs.group);
@@ -519,6 +705,13 @@ ResolvedScene resolve_scene(const Scene& scene, const Model& model, double durat
            "a force or moment on a prescribed degree of freedom");
 
   std::vector<SensorSpec> sensors = scene.sensors;
+  if (r.delamination) {
+    sensors.insert(sensors.begin(), SensorSpec{SensorSpec::Kind::force, "force_load", "load"});
+    if (!r.delamination->roller.empty()) sensors.insert(sensors.begin() + 1, SensorSpec{SensorSpec::Kind::force, "force_roller", "roller"});
+    bool energies = false;
+    for (const auto& s : scene.sensors) energies = energies || s.kind == SensorSpec::Kind::energies;
+    if (!energies) sensors.push_back(SensorSpec{SensorSpec::Kind::energies, "energy", ""});
+  }
   if (scene.tensile.enabled) {
     sensors.insert(sensors.begin(), {SensorSpec{SensorSpec::Kind::force, "force_top", "top"},
                                      SensorSpec{SensorSpec::Kind::force, "force_bottom", "bottom"},

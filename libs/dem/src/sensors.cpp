@@ -4,9 +4,23 @@
 #include <cmath>
 
 #include "sfrc/core/error.hpp"
+#include "sfrc/dem/interface_links.hpp"
 #include "sfrc/io/h5.hpp"
 
 namespace sfrc::dem {
+
+namespace {
+const char* const kDelaminationSeries[][2] = {{"displacement", "m"}, {"force", "N"},      {"crack_length", "m"},
+                                              {"dissipated", "J"},   {"external_work", "J"}, {"force_1", "N"},
+                                              {"force_2", "N"},      {"opening", "m"},       {"midspan_deflection", "m"}};
+
+double mean_displacement(const Particles& p, const std::vector<std::uint32_t>& g, int axis) {
+  double s = 0;
+  for (auto i : g) s += p.x[3 * i + axis] - p.x0[3 * i + axis];
+  return g.empty() ? 0.0 : s / static_cast<double>(g.size());
+}
+double component(V3 v, int a) { return a == 0 ? v.x : a == 1 ? v.y : v.z; }
+}  // namespace
 
 Recorder::Recorder(const ResolvedScene& scene) : scene_(scene) {
   series_.push_back({"time", "s", 1, {}});
@@ -18,11 +32,38 @@ Recorder::Recorder(const ResolvedScene& scene) : scene_(scene) {
       case SensorSpec::Kind::displacement: series_.push_back({s.spec.name, "m", 3, {}}); break;
       case SensorSpec::Kind::rotation: series_.push_back({s.spec.name, "rad", 3, {}}); break;
       case SensorSpec::Kind::energies:
-        for (const char* e : {"external", "elastic", "kinetic", "damped", "axial", "bending", "torsion", "balance_error"})
+        for (const char* e : {"external", "elastic", "kinetic", "damped", "dissipated", "axial", "bending", "torsion", "shear",
+                              "balance_error"})
           series_.push_back({s.spec.name + "_" + e, "J", 1, {}});
         break;
     }
   }
+  if (scene.delamination)
+    for (const auto& [name, units] : kDelaminationSeries) series_.push_back({name, units, 1, {}});
+}
+
+
+double crack_length(const DelaminationSetup& s, const Model& model) {
+  const InterfaceLinks* links = nullptr;
+  for (const auto& set : model.bonds)
+    if (const auto* l = dynamic_cast<const InterfaceLinks*>(set.get())) links = l;
+  if (!links || links->size() == 0 || !(s.bin > 0)) return s.crack_length;
+  // Broken and total links per bin of one mean diameter along the specimen, by the reference
+  // midpoint of each link; the front is the first bin (from the loaded end) less than half broken.
+  const Particles& p = model.particles;
+  const auto bins = static_cast<std::size_t>(std::ceil(s.length / s.bin)) + 1;
+  std::vector<double> total(bins, 0.0), broken(bins, 0.0);
+  const auto& ij = links->pairs();
+  for (std::size_t b = 0; b < links->size(); ++b) {
+    const double x = 0.5 * (p.x0[3 * ij[2 * b] + s.length_axis] + p.x0[3 * ij[2 * b + 1] + s.length_axis]) - s.x_min;
+    const auto k = std::min(bins - 1, static_cast<std::size_t>(std::max(0.0, x / s.bin)));
+    total[k] += 1;
+    broken[k] += links->damage(b) >= 1.0 ? 1.0 : 0.0;
+  }
+  for (std::size_t k = 0; k < bins; ++k)
+    if (total[k] > 0 && broken[k] < 0.5 * total[k])
+      return (static_cast<double>(k) + broken[k] / total[k]) * s.bin;
+  return s.length;
 }
 
 const Series& Recorder::get(const std::string& name) const {
@@ -65,8 +106,8 @@ void Recorder::record(double t, std::uint64_t step, const Model& model, const st
   for (const auto& s : scene_.sensors) {
     if (s.spec.kind == SensorSpec::Kind::energies) {
       Energies e = energies ? *energies : Energies{};
-      const double values[8] = {e.external, e.elastic, e.kinetic, e.damped, e.bonds.axial, e.bonds.bending,
-                                e.bonds.torsion, e.balance_error()};
+      const double values[10] = {e.external,     e.elastic,       e.kinetic,     e.damped,     e.dissipated,
+                                 e.bonds.axial,  e.bonds.bending, e.bonds.torsion, e.bonds.shear, e.balance_error()};
       for (double v : values) series_[k++].values.push_back(v);
       continue;
     }
@@ -83,6 +124,31 @@ void Recorder::record(double t, std::uint64_t step, const Model& model, const st
     }
     auto& vals = series_[k++].values;
     vals.insert(vals.end(), {v.x, v.y, v.z});
+  }
+  if (const auto& d = scene_.delamination) {
+    // The conventions of libs/post/delamination.hpp (docs/validation.md, "Which length is which").
+    const int a = d->normal_axis;
+    const double f_load = component(last("force_load"), a);
+    const double u_load = mean_displacement(p, d->load, a);
+    double F = 0, delta = 0, F1 = 0, F2 = 0, d1 = 0, d2 = 0;
+    if (d->spec.test == "DCB") {
+      F = f_load;  // pull on the upper arm
+      delta = u_load;
+    } else if (d->spec.test == "ELS") {
+      F = -f_load;
+      delta = -u_load;
+    } else {
+      const double L = d->spec.half_span, c = d->spec.lever_arm;
+      F1 = f_load;                               // pull on the upper arm at the hinge (eq. 19)
+      F2 = -component(last("force_roller"), a);        // push of the mid-span roller (eq. 20)
+      F = F2 - F1;                               // the lever's balance: F1 + F = F2
+      d1 = u_load;                               // the lower hinge is held
+      d2 = -mean_displacement(p, d->roller, a);
+      delta = (c / L) * d1 + ((c + L) / L) * d2;  // work-conjugate of F
+    }
+    const double values[9] = {delta, F, crack_length(*d, model), model.dissipated(), energies ? energies->external : 0.0,
+                              F1, F2, d1, d2};
+    for (double v : values) series_[k++].values.push_back(v);
   }
 }
 

@@ -67,6 +67,8 @@ class BondSet {
   virtual void for_each_element(const Particles& p, const ElementSink& sink) const = 0;
   // Called after an accepted step or increment (damage laws update their history here).
   virtual void commit(const Particles&) {}
+  // Energy dissipated by damage so far (J; committed steps only).
+  virtual double dissipated() const { return 0.0; }
 
   // Per-bond state for frames (force, state) and the full state for checkpoints.
   virtual std::vector<BondArray> outputs(const Particles& p) const = 0;

@@ -37,6 +37,10 @@ Specimen read_specimen(const std::string& path);
 struct BuildOptions {
   bool sort = true;                   // Hilbert order
   bool mass_from_compacity = true;    // particle density = material density / compacity
+  // Bonds whose two particles lie on either side of the plane x[split_axis] = split_at are not
+  // made beams: they go to BuildReport::split_pairs (interface links, issue 8).
+  int split_axis = -1;
+  double split_at = 0;  // m
 };
 
 struct BuildReport {
@@ -46,6 +50,8 @@ struct BuildReport {
   std::size_t dropped_particles = 0, dropped_clusters = 0;  // not connected to the largest cluster
   double compacity = 0, density_scale = 1;
   std::size_t bytes = 0;  // particles and bonds
+  std::vector<std::uint32_t> split_pairs;  // [k][2] solver indices, the first below the plane
+  std::vector<std::uint8_t> split_kind;    // [k] bond kind
 };
 
 // laws[kind], densities[phase] (kg/m^3; 0 allowed for static solvers: unit density is used).

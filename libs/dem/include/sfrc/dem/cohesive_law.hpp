@@ -79,9 +79,12 @@ inline CohesiveOpenings cohesive_openings(const CohesiveParameters& p, double un
 }
 
 // One update of a link at normal opening un (m, positive = opening) and tangential opening
-// magnitude us (m, >= 0), from damage `d_old`. The energy dissipated is the decrease of the
-// free energy psi = 1/2 (1 - D)(K0n <un>+^2 + K0s us^2) at fixed openings (exact for the step
-// from d_old to d_new at these openings).
+// magnitude us (m, >= 0), from damage `d_old`. The energy dissipated is that of the softening
+// path from d_old to d_new at the current mode mix: the integral of 1/2 k_eff Ue(D)^2 dD with
+// Ue(D) = Ume Uce / (Ume - D (Ume - Uce)) the inverse of eq. 28 and k_eff Ue^2 = K0n un^2 + K0s us^2,
+//   = 1/2 k_eff (Ume Uce)^2 / (Ume - Uce) [1 / (Ume - d_new b) - 1 / (Ume - d_old b)],  b = Ume - Uce,
+// so that a link dissipates exactly 1/2 k_eff Uce Ume (A G_c) however large the steps are (a
+// step that jumps past Ume would count 1/2 dD K0 u^2 at an opening the link never carried).
 inline CohesiveResponse cohesive_update(const CohesiveParameters& p, double un, double us, double d_old) {
   CohesiveResponse r;
   const double unp = std::max(un, 0.0);
@@ -97,7 +100,18 @@ inline CohesiveResponse cohesive_update(const CohesiveParameters& p, double un, 
     d = std::max(d_old, std::min(1.0, trial));
   }
   r.damage = d;
-  r.dissipated = 0.5 * (d - d_old) * (p.Kn * unp * unp + p.Ks * us * us);
+  if (d > d_old) {
+    const CohesiveOpenings o = cohesive_openings(p, un, us);
+    const double ue2 = unp * unp + us * us;
+    const double k_eff = (p.Kn * unp * unp + p.Ks * us * us) / ue2;
+    const double b = o.failure - o.onset;
+    if (b <= 1e-12 * o.failure) {
+      r.dissipated = 0.5 * k_eff * o.onset * o.onset * (d - d_old);  // brittle: the onset energy
+    } else {
+      const double a = o.failure * o.onset;
+      r.dissipated = 0.5 * k_eff * a * a / b * (1 / (o.failure - d * b) - 1 / (o.failure - d_old * b));
+    }
+  }
   r.kn = un > 0 ? (1 - d) * p.Kn : p.Kn;  // compression is not damaged
   r.ks = (1 - d) * p.Ks;
   r.fn = r.kn * un;

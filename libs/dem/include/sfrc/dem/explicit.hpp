@@ -67,9 +67,10 @@ struct Energies {
   double elastic = 0;
   double kinetic = 0;
   double damped = 0;
+  double dissipated = 0;  // by damage of the bonds (interface links)
   BondEnergy bonds;
   double initial = 0;  // elastic + kinetic at t = 0
-  double balance_error() const { return external + initial - (elastic + kinetic + damped); }
+  double balance_error() const { return external + initial - (elastic + kinetic + damped + dissipated); }
 };
 
 // Thrown when the energy grows without a cause (an unstable time step, a bad configuration).

@@ -34,6 +34,10 @@ struct Model {
   BeamBonds* beams();
   const BeamBonds* beams() const;
   std::size_t bond_count() const;
+  // Every bond set's commit() (damage history) after an accepted step or increment.
+  void commit();
+  // Energy dissipated by all bond sets, J.
+  double dissipated() const;
   std::size_t intact_bond_count() const;
 };
 

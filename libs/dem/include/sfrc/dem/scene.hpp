@@ -63,6 +63,51 @@ struct TensileSpec {
   double gauge = 0.5;                // central region (fraction of each edge) for the strains
 };
 
+// Interface links (physics `interface_links`, issue 8): the bonds that cross a plane become
+// cohesive links (interface_links.hpp) instead of beams; a pre-crack region has none (or broken
+// ones that act as contact).
+struct InterfaceSpec {
+  bool enabled = false;
+  int axis = 2;                      // normal of the plane
+  double at = 0.5;                   // plane position: fraction of the specimen's extent along axis
+  double normal_strength = 0;        // sigma_max, Pa (N = sigma_max A, eq. 11)
+  double shear_strength = 0;         // tau_max, Pa (S = tau_max A, eq. 15)
+  double G_Ic = 0, G_IIc = 0;        // J/m^2
+  double alpha = 1;                  // power law (eq. 26)
+  bool benzeggagh_kenane = false;
+  double eta_bk = 1.45;
+  // Stiffness: "auto" (per unit area, K_n/A = 4 sigma_max^2 / (2 G_Ic) and K_s/A = 4 tau_max^2 /
+  // (2 G_IIc): the onset opening a quarter of the failure opening, so that the law is not brittle),
+  // "beam" (the axial and lateral stiffness of the beam each link replaces: E A / L, 12 E I / L^3)
+  // or a penalty per unit area (N/m^3) for K_n, with K_s = shear_ratio K_n.
+  enum class Stiffness { automatic, beam, per_area } stiffness = Stiffness::automatic;
+  double stiffness_per_area = 0;
+  double shear_ratio = 1;
+  // Link area A (eqs. 12, 16): "tributary" (interface area / number of links, so that the energy
+  // per unit crack area is G_c) or "beam" (the mean beam cross-section, as the paper writes).
+  bool tributary_area = true;
+  int precrack_axis = 0;             // pre-crack along this axis, from the specimen's min face
+  double precrack_length = 0;        // a0, m
+  bool contact = true;               // broken and pre-crack links resist closing
+};
+
+// A delamination test (scene `delamination`): groups, supports and the imposed displacements of
+// DCB, ELS or MMB on a beam specimen (length along x, interface normal z, cracked end at x min),
+// and the measurements (force, reported displacement, crack length, dissipated energy) in the
+// conventions of libs/post/delamination.hpp (docs/validation.md, "Which length is which").
+struct DelaminationSpec {
+  bool enabled = false;
+  std::string test = "DCB";          // DCB, ELS, MMB
+  double displacement = 0;           // final imposed displacement: DCB each arm, ELS load point, MMB delta_1
+  double load_depth = 1;             // load and support layers, in mean particle diameters
+  double free_length = 0;            // ELS: load line to clamp (0: specimen length minus one layer), m
+  double half_span = 0;              // MMB: hinge to mid-span roller L, m
+  double lever_arm = 0;              // MMB: c, m
+  double velocity_ratio = 0;         // MMB: delta_2 / delta_1 imposed
+  double E = 0, nu = 0.3;            // for the reference (E11 of the arms)
+  double shear_modulus = 0;          // ELS reference, Pa (0: none)
+};
+
 struct LoadingSpec {
   double duration = 0;     // s: time to reach the imposed displacements (0: from periods)
   double periods = 20;     // loading time over the fundamental period T1 (explicit)
@@ -93,6 +138,8 @@ struct Scene {
   std::vector<BoundarySpec> boundary;
   std::vector<SensorSpec> sensors;
   TensileSpec tensile;
+  InterfaceSpec interface_links;
+  DelaminationSpec delamination;
   LoadingSpec loading;
   ExplicitSettings explicit_settings;
   LinearSettings linear;
@@ -125,11 +172,22 @@ struct TensileSetup {
   double displacement = 0;  // imposed on the top face
 };
 
+struct DelaminationSetup {
+  DelaminationSpec spec;
+  int length_axis = 0, normal_axis = 2;
+  double x_min = 0, length = 0, width = 0, thickness = 0;  // specimen extent, m
+  double crack_length = 0;                                  // a0, m
+  double bin = 0;                                           // crack-front bin width, m
+  // Groups whose reactions give the force: DCB top arm; ELS load; MMB upper hinge and roller.
+  std::vector<std::uint32_t> load, roller;
+};
+
 struct ResolvedScene {
   std::map<std::string, std::vector<std::uint32_t>> groups;
   Boundary boundary;
   std::vector<ResolvedSensor> sensors;
   std::optional<TensileSetup> tensile;
+  std::optional<DelaminationSetup> delamination;
   double loading_duration = 0;  // s (motions reach their value then)
   bool needs_energy = false;
 };

@@ -54,6 +54,9 @@ struct TensileResult {
   double force_top = 0, force_bottom = 0;
   double length = 0, area = 0, displacement = 0;
 };
+// The crack length of a delamination test from the broken interface links (from the loaded end).
+double crack_length(const DelaminationSetup& setup, const Model& model);
+
 // From the current state and the axial reactions of the two faces.
 TensileResult analyse_tensile(const TensileSetup& t, const Model& model, double force_top, double force_bottom);
 

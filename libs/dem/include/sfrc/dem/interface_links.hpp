@@ -1,0 +1,78 @@
+#pragma once
+// Interface links (paper sec. 4): a normal spring K_n and a tangential spring K_s between two
+// particles on either side of an interface plane, softened by the bilinear mixed-mode cohesive
+// law of cohesive_law.hpp (eqs. 11-28). The openings are the relative displacement of the two
+// particles at the link's midpoint (particle rotations theta included, small rotations as in the
+// beam-theory references), split along the plane's normal n (fixed in space) and in the plane:
+//   u = (xj - xj0) - (xi - xi0) - (theta_i + theta_j)/2 x d0,  d0 = xj0 - xi0,
+//   Un = u . n,  Us = |u - Un n|,   i on the negative side of n.
+// The force acts at the midpoint: f_j = -(fn n + ks u_s), f_i = -f_j, and the moments
+// m_i = m_j = -(d/2) x f_j (d = xj - xi) balance the couple of the two forces exactly.
+//
+// Damage is a history variable: forces use the trial damage max(D_committed, D(u)), and
+// commit() (after each explicit step or converged increment) makes it permanent and adds the
+// energy dissipated. A broken link (D = 1) acts as a contact when the scene asks for contact
+// (it still resists closing with K_n, nothing else), and as no link otherwise.
+#include <cstdint>
+#include <vector>
+
+#include "sfrc/dem/bond_set.hpp"
+#include "sfrc/dem/cohesive_law.hpp"
+#include "sfrc/dem/vec.hpp"
+
+namespace sfrc::dem {
+
+struct InterfaceLaw {
+  CohesiveParameters cohesive;  // Kn, Ks ignored: per link below
+  bool contact = true;          // broken links keep their compression (crack faces do not interpenetrate)
+};
+
+class InterfaceLinks final : public BondSet {
+ public:
+  // Links between pairs (i on the negative side of `normal`), each with its own stiffnesses
+  // (N/m). `broken` marks links created broken (a pre-crack kept as contact).
+  InterfaceLinks(std::vector<std::uint32_t> pairs, std::vector<double> kn, std::vector<double> ks, V3 normal,
+                 const InterfaceLaw& law, const std::vector<std::uint8_t>& broken = {});
+
+  std::string law() const override { return "interface"; }
+  std::size_t size() const override { return kn_.size(); }
+  std::size_t intact() const override;
+  const std::vector<std::uint32_t>& pairs() const override { return ij_; }
+
+  void add_forces(const Particles& p, double* f, double* m, BondEnergy* energy) override;
+  void add_stiffness_product(const Particles& p, const double* u, const double* theta, double scale, double* f,
+                             double* m) const override;
+  void add_frequency_bounds(const Particles& p, double* lt, double* lr) const override;
+  void for_each_element(const Particles& p, const ElementSink& sink) const override;
+  void commit(const Particles& p) override;
+  double dissipated() const override { return dissipated_total_; }
+  std::vector<BondArray> outputs(const Particles& p) const override;
+  void save(io::Group& g) const override;
+  void load(const io::Group& g) override;
+  std::size_t bytes() const override;
+
+  double damage(std::size_t b) const { return damage_[b]; }
+  const InterfaceLaw& parameters() const { return law_; }
+  V3 normal() const { return n_; }
+
+ private:
+  struct Openings {
+    V3 u, us;       // relative displacement, its in-plane part
+    double un, s;   // normal opening, |us|
+  };
+  Openings openings(const Particles& p, std::size_t b) const;
+  CohesiveParameters link(std::size_t b) const;
+  // Secant normal and tangential stiffness of link b at normal opening un, trial damage.
+  void secant(std::size_t b, double un, double& kn, double& ks) const;
+
+  std::vector<std::uint32_t> ij_;  // [m][2]
+  std::vector<double> kn_, ks_;    // [m] initial stiffnesses, N/m
+  std::vector<double> damage_;     // [m] committed D
+  std::vector<double> trial_;      // [m] D at the last force evaluation
+  std::vector<double> trial_dissipation_;  // [m] energy the trial step would dissipate, J
+  V3 n_{0, 0, 1};
+  InterfaceLaw law_;
+  double dissipated_total_ = 0;
+};
+
+}  // namespace sfrc::dem

@@ -1,0 +1,183 @@
+// Interface links as a bond set (interface_links.hpp): the linearised stiffness against finite
+// differences of the forces, balance of forces and moments, rigid translation, the energy each
+// link dissipates in pure modes through the set (trial damage and commit), contact after break,
+// and checkpoints.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dem_test_util.hpp"
+#include "sfrc/dem/interface_links.hpp"
+#include "sfrc/io/h5.hpp"
+
+using namespace sfrc;
+using namespace sfrc::dem;
+using namespace sfrc::dem::test;
+
+namespace {
+
+constexpr double kR = 50e-6;
+
+InterfaceLaw test_law(bool contact = true) {
+  InterfaceLaw law;
+  CohesiveParameters& c = law.cohesive;
+  c.area = 4 * kR * kR;
+  c.N = 3e8 * c.area;
+  c.S = 2e8 * c.area;
+  c.GIc = 300;
+  c.GIIc = 600;
+  law.contact = contact;
+  return law;
+}
+
+// Two particles one above the other (j above i along z, slightly offset) and one link.
+Model pair_model(bool contact = true) {
+  Model m;
+  const double mass = sphere_mass(kR, 2000);
+  m.particles.add(0, 0, 0, kR, mass, 0.4 * mass * kR * kR);
+  m.particles.add(0.3 * kR, -0.2 * kR, 1.9 * kR, kR, mass, 0.4 * mass * kR * kR);
+  const double kn = 1e15 * test_law().cohesive.area;
+  m.bonds.push_back(std::make_unique<InterfaceLinks>(std::vector<std::uint32_t>{0, 1}, std::vector<double>{kn},
+                                                     std::vector<double>{0.4 * kn}, V3{0, 0, 1}, test_law(contact)));
+  return m;
+}
+
+void displace(Model& m, std::size_t i, V3 du, V3 dtheta) {
+  add3(&m.particles.x[3 * i], du);
+  store4(&m.particles.q[4 * i], normalised(rotation_quaternion(dtheta) * load4(&m.particles.q[4 * i])));
+}
+
+std::vector<double> forces(Model& m) {
+  std::vector<double> f(3 * m.size()), t(3 * m.size()), r(6 * m.size());
+  m.forces(f.data(), t.data(), nullptr);
+  for (std::size_t i = 0; i < m.size(); ++i)
+    for (int d = 0; d < 3; ++d) {
+      r[6 * i + d] = f[3 * i + d];
+      r[6 * i + 3 + d] = t[3 * i + d];
+    }
+  return r;
+}
+
+}  // namespace
+
+TEST(InterfaceLinks, StiffnessIsTheDerivativeOfTheForces) {
+  Model m = pair_model();
+  displace(m, 1, {1e-9, -2e-9, 3e-9}, {1e-5, 2e-5, -1e-5});  // elastic, slightly opened
+  const std::vector<double> f0 = forces(m);
+  // Finite differences of the forces against the stiffness product, column by column.
+  const double h_u = 1e-12, h_t = 1e-8;
+  std::vector<double> k144;
+  m.bonds[0]->for_each_element(m.particles, [&](std::uint32_t, std::uint32_t, const double* k) { k144.assign(k, k + 144); });
+  ASSERT_EQ(k144.size(), 144u);
+  for (int col = 0; col < 12; ++col) {
+    Model mm = pair_model();
+    displace(mm, 1, {1e-9, -2e-9, 3e-9}, {1e-5, 2e-5, -1e-5});
+    const std::size_t i = col < 6 ? 0 : 1;
+    const int d = col % 6;
+    const double h = d < 3 ? h_u : h_t;
+    V3 du{0, 0, 0}, dt{0, 0, 0};
+    (d < 3 ? (&du.x)[d] : (&dt.x)[d - 3]) = h;
+    displace(mm, i, du, dt);
+    const std::vector<double> f1 = forces(mm);
+    std::vector<double> u(6, 0.0), th(6, 0.0), fp(6, 0.0), mp(6, 0.0);
+    (d < 3 ? u : th)[3 * i + d % 3] = 1.0;
+    mm.bonds[0]->add_stiffness_product(m.particles, u.data(), th.data(), 1.0, fp.data(), mp.data());
+    double scale = 0;
+    for (int row = 0; row < 12; ++row) scale = std::max(scale, std::fabs(k144[12 * row + col]));
+    for (int row = 0; row < 12; ++row) {
+      const std::size_t a = (row < 6 ? 0 : 6) + row % 6;
+      const double fd = -(f1[a] - f0[a]) / h;  // K = -df/du
+      const double prod = -((row % 6) < 3 ? fp[3 * (row / 6) + row % 3] : mp[3 * (row / 6) + row % 3]);
+      EXPECT_NEAR(fd, k144[12 * row + col], 2e-3 * scale) << "row " << row << " col " << col;
+      EXPECT_NEAR(prod, k144[12 * row + col], 1e-9 * scale) << "row " << row << " col " << col;
+    }
+  }
+  // Symmetric element matrix.
+  for (int r = 0; r < 12; ++r)
+    for (int c = 0; c < 12; ++c) EXPECT_NEAR(k144[12 * r + c], k144[12 * c + r], 1e-9 * std::fabs(k144[0]) + 1e-30);
+}
+
+TEST(InterfaceLinks, ForcesAndMomentsBalanceAndATranslationIsFree) {
+  Model m = pair_model();
+  for (std::size_t i = 0; i < 2; ++i) displace(m, i, {2e-6, -1e-6, 4e-6}, {0, 0, 0});
+  EXPECT_LT(max_abs(forces(m)), 1e-20);
+  displace(m, 1, {3e-9, 1e-9, 2e-9}, {2e-4, -1e-4, 3e-4});
+  const std::vector<double> r = forces(m);
+  ASSERT_GT(max_abs(r), 0);
+  V3 F{0, 0, 0}, M{0, 0, 0};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const V3 f{r[6 * i], r[6 * i + 1], r[6 * i + 2]};
+    F += f;
+    M += cross(load3(&m.particles.x[3 * i]), f) + V3{r[6 * i + 3], r[6 * i + 4], r[6 * i + 5]};
+  }
+  EXPECT_LT(norm(F), 1e-12 * max_abs(r));
+  EXPECT_LT(norm(M), 1e-12 * max_abs(r) * kR);
+}
+
+// Drives particle 1 along `dir` from the reference in many steps, committing each, and returns
+// the dissipated energy.
+double drive(Model& m, V3 dir, double distance, int steps) {
+  for (int k = 0; k < steps; ++k) {
+    displace(m, 1, (distance / steps) * dir, {0, 0, 0});
+    forces(m);
+    m.commit();
+  }
+  return m.dissipated();
+}
+
+TEST(InterfaceLinks, PureModesDissipateAGcThroughTheSet) {
+  const CohesiveParameters c = test_law().cohesive;
+  {
+    Model m = pair_model();
+    const double e = drive(m, {0, 0, 1}, 1.2 * 2 * c.area * c.GIc / c.N, 20000);
+    EXPECT_NEAR(e, c.area * c.GIc, 1e-3 * c.area * c.GIc);
+    EXPECT_EQ(m.bonds[0]->intact(), 0u);
+  }
+  {
+    Model m = pair_model();
+    const double e = drive(m, {1, 0, 0}, 1.2 * 2 * c.area * c.GIIc / c.S, 20000);
+    EXPECT_NEAR(e, c.area * c.GIIc, 1e-3 * c.area * c.GIIc);
+  }
+}
+
+TEST(InterfaceLinks, BrokenLinkIsAContactOnlyWhereAsked) {
+  for (bool contact : {true, false}) {
+    Model m = pair_model(contact);
+    const CohesiveParameters c = test_law().cohesive;
+    drive(m, {0, 0, 1}, 1.5 * 2 * c.area * c.GIc / c.N, 100);
+    ASSERT_EQ(static_cast<const InterfaceLinks&>(*m.bonds[0]).damage(0), 1.0);
+    // Opened: nothing. Pushed below the reference: a repulsion along +z on the upper particle
+    // with contact, nothing without.
+    EXPECT_EQ(max_abs(forces(m)), 0.0);
+    displace(m, 1, {0, 0, -1.5 * 2 * c.area * c.GIc / c.N - 1e-8}, {0, 0, 0});
+    const std::vector<double> r = forces(m);
+    if (contact) {
+      EXPECT_GT(r[6 + 2], 0.0);
+      EXPECT_NEAR(r[6 + 0], 0.0, 1e-12 * r[8]);  // no friction
+    } else {
+      EXPECT_EQ(max_abs(r), 0.0);
+    }
+  }
+}
+
+TEST(InterfaceLinks, CheckpointRestoresDamageAndDissipation) {
+  Model m = pair_model();
+  const CohesiveParameters c = test_law().cohesive;
+  drive(m, {0, 0, 1}, 0.5 * 2 * c.area * c.GIc / c.N, 200);
+  const auto& links = static_cast<const InterfaceLinks&>(*m.bonds[0]);
+  ASSERT_GT(links.damage(0), 0.0);
+  ASSERT_LT(links.damage(0), 1.0);
+  const std::string path = ::testing::TempDir() + "links.h5";
+  {
+    io::File f = io::File::create(path);
+    io::Group g = f.create_group("links");
+    m.bonds[0]->save(g);
+  }
+  Model fresh = pair_model();
+  {
+    const io::File f = io::File::open_read(path);
+    fresh.bonds[0]->load(f.group("links"));
+  }
+  EXPECT_EQ(static_cast<const InterfaceLinks&>(*fresh.bonds[0]).damage(0), links.damage(0));
+  EXPECT_EQ(fresh.dissipated(), m.dissipated());
+}
