@@ -7,12 +7,14 @@
 # fibres, Mori-Tanaka, Tandon-Weng and the paper.
 #   sfrc-run pipelines/elastic-rev.yaml                        (reduced: up to 180,000 particles, 96^3 voxels)
 #   sfrc-run pipelines/elastic-rev.yaml --set particles=[8000000] --set table_particles=8000000 --set voxels=500 --dry-run
-# The paper's 8 million particles: about 7 GB for the explicit solver (~12 h at the figures of
-# docs/benchmarks.md, 20,000 steps) but about 150 GB for the linear-static multigrid (18 kB per
-# particle): it does not fit in the 23 GB here.
+# Measured (docs/validation.md): the reduced default takes 1-2 min on 2 cores, sfrc-dem peaks at
+# 2.4 GiB (180,000 particles); 540,000 particles take 81 s and 7.3 GiB in sfrc-dem (14.5 kB per
+# particle). The paper's 8 million particles: about 115 GB for the linear-static multigrid, which
+# does not fit in the 23 GB here; the explicit solver's state is about 7 GB, at 2.0-2.5 million
+# particle-steps per second (docs/benchmarks.md) 0.9-1.1 h per 1000 steps.
 name: elastic-rev
 description: E11 and nu12 of the PA6/GF30 REV by DEM (calibrated beams) against N, FFT and mean-field, with Table 2
-cost: "reduced default: about 4 min on 2 cores (peak 3.5 GB); paper size (8e6 particles): ~150 GB for the linear-static solve, does not fit here"
+cost: "reduced default: 1-2 min on 2 cores (sfrc-dem peak 2.4 GiB); paper size (8e6 particles): ~115 GB for the linear-static solve, does not fit here"
 parameters:
   seed: 1
   particles: [20000, 60000, 180000]
