@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sfrc/core/error.hpp"
+#include "sfrc/core/log.hpp"
 
 namespace sfrc::dem {
 
@@ -76,6 +77,7 @@ SparseCholesky::SparseCholesky(const BlockMatrix& a) : impl_(std::make_unique<Im
   const auto t2 = std::chrono::steady_clock::now();
   m.t_analyse = std::chrono::duration<double>(t1 - t0).count();
   m.t_factor = std::chrono::duration<double>(t2 - t1).count();
+  spdlog::debug("CHOLMOD: {} rows, analyse {:.3f} s, factorise {:.3f} s", n, m.t_analyse, m.t_factor);
   cholmod_l_free_sparse(&s, &m.common);
   if (!m.factor || !ok || m.common.status == CHOLMOD_NOT_POSDEF || m.common.status < 0)
     throw Error(ErrorContext{"", "boundary", "",

@@ -52,7 +52,8 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
   std::vector<double> previous_reaction = reaction_;
   std::vector<double> delta(boundary_.constraints.size(), 0.0), moved(boundary_.constraints.size(), 0.0);
   for (std::size_t k = 0; k < delta.size(); ++k) delta[k] = boundary_.motions[boundary_.constraints[k].motion].u(t) - applied_[k];
-  double reaction_scale = 0;
+  double reaction_scale = 0, previous_residual = 0;
+  bool refactor = true;
   for (int it = 1;; ++it) {
     std::vector<double> r = residual(t, &bond_energy_);
     for (std::size_t k = 0; k < boundary_.constraints.size(); ++k) {
@@ -72,6 +73,10 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
       spdlog::debug("t = {:.6g}, Newton iteration {}: out-of-balance {:.3e}, reaction balance {:.3e}", t, it - 1,
                     rep.residual, rep.balance);
       if (rep.residual <= settings_.tolerance && rep.balance <= std::max(settings_.tolerance, 1e3 * 2.2e-16)) break;
+      refactor = settings_.stiffness == QuasiStaticSettings::Stiffness::every_iteration ||
+                 (settings_.stiffness == QuasiStaticSettings::Stiffness::adaptive && it > 2 &&
+                  rep.residual > 0.5 * previous_residual);
+      previous_residual = rep.residual;
       if (it > settings_.max_iterations)
         throw Error(ErrorContext{"", "quasi_static.max_iterations", std::to_string(settings_.max_iterations),
                                  "more iterations, smaller increments (quasi_static.increments) or a looser tolerance"},
@@ -81,7 +86,8 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
     }
     // Solve K du = r with the prescribed increments (first iteration only).
     const std::vector<double> prescribed = it == 1 ? delta : std::vector<double>(delta.size(), 0.0);
-    if (!system || settings_.update_stiffness) system = std::make_unique<LinearSystem>(model_, boundary_, linear_);
+    if (!system || refactor) system = std::make_unique<LinearSystem>(model_, boundary_, linear_);
+    refactor = false;
     const LinearSolution s = system->solve(prescribed, r);
     rep.linear_iterations += s.report.iterations;
     last_linear_ = s.report;

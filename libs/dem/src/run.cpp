@@ -593,6 +593,14 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
   } else {
     ExplicitSettings es = scene.explicit_settings;
     es.track_energy = rs.needs_energy;
+    if (scene.loading.damping_ratio > 0) {
+      if (!(T1 > 0))
+        throw Error(ErrorContext{scene.source, "loading.damping_ratio", std::to_string(scene.loading.damping_ratio),
+                                 "explicit.alpha instead"},
+                    "no fundamental period to scale the damping by");
+      es.alpha = 2 * scene.loading.damping_ratio * 2 * std::numbers::pi / T1;
+      spdlog::info("damping: alpha = {:.4g} 1/s ({} of critical at T1)", es.alpha, scene.loading.damping_ratio);
+    }
     ExplicitSolver solver(model, rs.boundary, es);
     const auto steps_total = static_cast<std::uint64_t>(std::ceil(total / solver.stability().dt - 1e-9));
     solver.set_time_step(total / static_cast<double>(steps_total));  // the last step lands on the end

@@ -307,6 +307,7 @@ Scene read_scene(const Config& c) {
     s.loading.duration = l->quantity("duration", "0 s", dim::time, Range::non_negative());
     s.loading.periods = l->number("periods", 20, Range::open(0.0, 1e9));
     s.loading.hold = l->number("hold", 0.0, Range::closed(0.0, 100.0));
+    s.loading.damping_ratio = l->number("damping_ratio", 0.0, Range::closed(0.0, 100.0));
     s.loading.profile = l->choice("profile", "smooth", {"smooth", "linear"}) == "smooth" ? Motion::Profile::smooth
                                                                                         : Motion::Profile::linear;
   }
@@ -345,8 +346,10 @@ Scene read_scene(const Config& c) {
     s.quasi_static.increments = static_cast<int>(q->integer("increments", 5, Range::closed(1, 1e7)));
     s.quasi_static.tolerance = q->number("tolerance", 1e-8, Range::open(0.0, 1.0));
     s.quasi_static.max_iterations = static_cast<int>(q->integer("max_iterations", 20, Range::closed(1, 10000)));
-    s.quasi_static.update_stiffness = q->choice("stiffness", "every-iteration", {"every-iteration", "every-increment"}) ==
-                                      "every-iteration";
+    const std::string k = q->choice("stiffness", "every-iteration", {"every-iteration", "every-increment", "adaptive"});
+    s.quasi_static.stiffness = k == "every-iteration"   ? QuasiStaticSettings::Stiffness::every_iteration
+                               : k == "every-increment" ? QuasiStaticSettings::Stiffness::every_increment
+                                                        : QuasiStaticSettings::Stiffness::adaptive;
   }
   if (s.solver != SolverKind::quasi_static && c.has("quasi_static"))
     c.fail("quasi_static", "quasi-static settings with another solver", "solver: quasi-static");

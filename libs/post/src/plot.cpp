@@ -20,7 +20,7 @@ bool run_plot_script(const std::string& folder, const std::string& script, std::
     why = python + " not found (install python3-matplotlib)";
     return false;
   }
-  const std::string log = (fs::path(folder) / "plot.log").string();
+  const std::string log = fs::absolute(fs::path(folder) / "plot.log").string();  // the command runs in `folder`
   const std::string cmd = "cd '" + folder + "' && MPLBACKEND=Agg '" + python + "' plot.py >'" + log + "' 2>&1";
   const int rc = std::system(cmd.c_str());
   if (rc != 0) {

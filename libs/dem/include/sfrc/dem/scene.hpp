@@ -109,6 +109,9 @@ struct DelaminationSpec {
 };
 
 struct LoadingSpec {
+  // Mass-proportional damping as a fraction of critical for the fundamental mode (explicit):
+  // alpha = 2 xi (2 pi / T1), set once T1 is known (0: use explicit.alpha).
+  double damping_ratio = 0;
   double duration = 0;     // s: time to reach the imposed displacements (0: from periods)
   double periods = 20;     // loading time over the fundamental period T1 (explicit)
   double hold = 0.0;       // extra time after loading, as a fraction of the loading time
@@ -119,7 +122,10 @@ struct QuasiStaticSettings {
   int increments = 5;
   double tolerance = 1e-8;          // out-of-balance force / reaction scale
   int max_iterations = 20;          // Newton iterations per increment
-  bool update_stiffness = true;     // rebuild the secant stiffness at every Newton iteration
+  // When to rebuild (and factorise) the secant stiffness: every Newton iteration, once per
+  // increment, or adaptively (once per increment, again whenever an iteration reduces the
+  // out-of-balance force by less than half: damage has softened the model since).
+  enum class Stiffness { every_iteration, every_increment, adaptive } stiffness = Stiffness::every_iteration;
 };
 
 struct OutputSpec {
