@@ -43,9 +43,9 @@ interface_links:
   G_IIc: 300 J/m^2
   precrack: {length: 5 mm}
   contact: false
-delamination: {test: DCB, displacement: 0.6 mm, E: 20 GPa}
+delamination: {test: DCB, displacement: 1.0 mm, E: 20 GPa}
 explicit: {Ct: 0.9}
-loading: {periods: 4, damping_ratio: 1, profile: linear}
+loading: {periods: 2.5, damping_ratio: 1, profile: linear}
 output: {frames: 0, series: 200}
 )";
 

@@ -14,7 +14,9 @@ using namespace sfrc;
 int main(int argc, char** argv) {
   app::ToolInfo info;
   info.name = "sfrc-dem";
-  info.summary = "Cohesive-beam DEM: scenes (tensile, custom) with explicit, linear-static or quasi-static solvers";
+  info.summary =
+      "Cohesive-beam DEM: scenes (tensile, delamination: DCB, ELS, MMB; custom) with interface links and explicit, "
+      "linear-static or quasi-static solvers";
   info.inputs_help = "PACKING.h5 or MODEL.h5 (kind packing or model), optionally CALIBRATION.h5 (kind calibration)";
   info.min_inputs = 1;
   info.max_inputs = 2;

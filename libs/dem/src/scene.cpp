@@ -212,6 +212,8 @@ Scene read_scene(const Config& c) {
       f.stiffness = InterfaceSpec::Stiffness::beam;
     } else {
       f.stiffness = InterfaceSpec::Stiffness::per_area;
+      if (stiffness.find_first_of("0123456789") == std::string::npos)
+        i.fail("stiffness", "unknown interface stiffness '" + stiffness + "'", "auto, beam, or a stiffness per area (N/m^3)");
       f.stiffness_per_area = i.quantity("stiffness", Dimension{1, -2, -2}, Range::positive());
     }
     f.shear_ratio = i.number("shear_ratio", 1.0, Range::open(0.0, 1e6));
@@ -449,15 +451,26 @@ DelaminationSetup resolve_delamination(const Scene& scene, const Particles& p, c
   s.crack_length = scene.interface_links.precrack_length;
   s.bin = 2 * ext.mean_radius;
   const double mid = ext.lo[na] + scene.interface_links.at * s.thickness;
+  // Supports (ELS clamp) are layers of load_depth diameters; load lines and hinges are lines: the
+  // particles whose centres lie within load_depth mean radii / 2 of the outermost centres, so
+  // that a loaded arm end rotates (a layer one diameter deep held at one displacement acts as a
+  // guide and stiffens the arm: 40 % too stiff in the 5,000-particle DCB).
   const double depth = d.load_depth * 2 * ext.mean_radius;
+  const double line = d.load_depth * 0.5 * ext.mean_radius;
+  double c_lo = std::numeric_limits<double>::infinity(), c_hi = -c_lo, z_hi = -c_lo;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    c_lo = std::min(c_lo, p.x0[3 * i + ax]);
+    c_hi = std::max(c_hi, p.x0[3 * i + ax]);
+    z_hi = std::max(z_hi, p.x0[3 * i + na]);
+  }
   auto pick = [&](auto&& in) {
     std::vector<std::uint32_t> out;
     for (std::size_t i = 0; i < p.size(); ++i)
       if (in(&p.x0[3 * i], p.radius[i])) out.push_back(static_cast<std::uint32_t>(i));
     return out;
   };
-  auto at_start = [&](const double* x, double r) { return x[ax] - r <= s.x_min + depth; };
-  auto at_end = [&](const double* x, double r) { return x[ax] + r >= ext.hi[ax] - depth; };
+  auto at_start = [&](const double* x, double) { return x[ax] <= c_lo + line; };
+  auto at_end = [&](const double* x, double) { return x[ax] >= c_hi - line; };
   auto upper = [&](const double* x, double) { return x[na] > mid; };
   auto require = [&](const std::vector<std::uint32_t>& g, const std::string& name) {
     if (g.empty())
@@ -535,7 +548,7 @@ DelaminationSetup resolve_delamination(const Scene& scene, const Particles& p, c
     const auto lower = pick([&](const double* x, double r) { return at_start(x, r) && !upper(x, r); });
     const auto far = pick([&](const double* x, double r) { return at_end(x, r) && !upper(x, r); });
     const auto roller = pick([&](const double* x, double r) {
-      return x[na] + r >= ext.hi[na] - depth && std::fabs(x[ax] - (s.x_min + L)) <= 0.5 * depth;
+      return x[na] + r >= z_hi + r - depth && std::fabs(x[ax] - (s.x_min + L)) <= line;
     });
     require(hinge, "load");
     require(lower, "lower_hinge");

@@ -99,7 +99,7 @@ struct DelaminationSpec {
   bool enabled = false;
   std::string test = "DCB";          // DCB, ELS, MMB
   double displacement = 0;           // final imposed displacement: DCB each arm, ELS load point, MMB delta_1
-  double load_depth = 1;             // load and support layers, in mean particle diameters
+  double load_depth = 1;             // clamp layer: load_depth diameters; load lines: load_depth / 2 radii
   double free_length = 0;            // ELS: load line to clamp (0: specimen length minus one layer), m
   double half_span = 0;              // MMB: hinge to mid-span roller L, m
   double lever_arm = 0;              // MMB: c, m
