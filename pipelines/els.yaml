@@ -26,7 +26,7 @@ sweep:
 steps:
   calibration_packing:
     tool: sfrc-pack
-    with: {particles: 20000, compacity: 0.59, polydispersity: 0.3, coordination: 8.2, seed: "${seed}",
+    with: {particles: 20000, compacity: 0.57, polydispersity: 0.3, coordination: 8.2, seed: "${seed}",
            box_size: [1 mm, 1 mm, 1 mm], periodic: false}
   calibration:
     tool: sfrc-calibrate
@@ -34,7 +34,7 @@ steps:
     with: {r_mu: [0.2, 0.3, 0.4, 0.5, 0.6, 0.8], nu_mu: 0.3, axes: [x, y, z], degree: {P: 3, S: 3}, check: false}
   specimen:
     tool: sfrc-pack
-    with: {particles: "${particles}", compacity: 0.59, polydispersity: 0.3, coordination: 8.2, seed: "${seed}",
+    with: {particles: "${particles}", compacity: 0.57, polydispersity: 0.3, coordination: 8.2, seed: "${seed}",
            box_size: [110 mm, "${width}", 3.6 mm], periodic: false}
   dem:
     tool: sfrc-dem
@@ -53,8 +53,8 @@ steps:
         precrack: {axis: x, length: 60 mm}
         contact: true
       delamination: {test: ELS, displacement: "${deflection}", free_length: 105 mm, E: 150 GPa, nu: 0.24, shear_modulus: 6 GPa}
-      explicit: {Ct: 0.9}
-      loading: {periods: "${periods}", damping_ratio: 1, profile: linear}
+      explicit: {Ct: 0.9, local_damping: 0.3}   # mass damping would drag the deflecting beam (alpha M v)
+      loading: {periods: "${periods}", profile: linear}
       output: {frames: 3, series: 300}
   compare:
     tool: sfrc-post

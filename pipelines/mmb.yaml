@@ -21,14 +21,14 @@ parameters:
   width: 5 mm
   normal_strength: 306 MPa
   shear_strength: 430 MPa
-  periods: [5]        # loading time over the fundamental period (the speed/accuracy trade: docs/validation.md)
-  opening: 12 mm
+  periods: [15]       # loading time over the period of the lowest mode the loading excites (T1 is that of a local mode here: 0.28 ms against 0.8 ms for the beam)
+  opening: 9 mm
 sweep:
   matrix: [periods]
 steps:
   calibration_packing:
     tool: sfrc-pack
-    with: {particles: 20000, compacity: 0.59, polydispersity: 0.3, coordination: 8.2, seed: "${seed}",
+    with: {particles: 20000, compacity: 0.57, polydispersity: 0.3, coordination: 8.2, seed: "${seed}",
            box_size: [1 mm, 1 mm, 1 mm], periodic: false}
   calibration:
     tool: sfrc-calibrate
@@ -36,7 +36,7 @@ steps:
     with: {r_mu: [0.2, 0.3, 0.4, 0.5, 0.6, 0.8], nu_mu: 0.3, axes: [x, y, z], degree: {P: 3, S: 3}, check: false}
   specimen:
     tool: sfrc-pack
-    with: {particles: "${particles}", compacity: 0.59, polydispersity: 0.3, coordination: 8.2, seed: "${seed}",
+    with: {particles: "${particles}", compacity: 0.57, polydispersity: 0.3, coordination: 8.2, seed: "${seed}",
            box_size: [101 mm, "${width}", 3 mm], periodic: false}
   dem:
     tool: sfrc-dem

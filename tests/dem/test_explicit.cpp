@@ -103,12 +103,13 @@ TEST(Explicit, EnergyIsConservedWithoutDampingToSecondOrder) {
 }
 
 TEST(Explicit, EnergyBalanceClosesWithBoundaryWorkAndDamping) {
-  for (int variant = 0; variant < 3; ++variant) {
+  for (int variant = 0; variant < 4; ++variant) {
     Model m = lattice(3, 3, 6, kR, kLaw, 0.2, 3, true, 1000, 0.2);
     ExplicitSettings s;
     s.Ct = 0.3;
     s.beta = variant == 1 ? 4.0 : 0.0;  // stiffness-proportional (eq. 10)
     s.alpha = variant == 2 ? 2e4 : 0.0;  // mass-proportional
+    s.local_damping = variant == 3 ? 0.3 : 0.0;  // Cundall's local damping
     Boundary b = pull(m, 1e-3 * 10 * kR, 2e-5);
     ExplicitSolver solver(m, b, s);
     const std::uint64_t steps = static_cast<std::uint64_t>(4e-5 / solver.dt());
@@ -309,4 +310,28 @@ TEST(Explicit, SlowlyLoadedCantileverReachesTheStaticDeflection) {
   ExplicitSolver solver(m, b, s);
   solver.run(static_cast<std::uint64_t>(15 * T1 / solver.dt()));
   EXPECT_NEAR(m.particles.x[3 * (n - 1) + 1], want, 0.01 * want);
+}
+
+TEST(Explicit, LocalDampingDoesNotDragASteadyMotionButDampsVibration) {
+  // A free block translating at a steady speed: no force, so local damping does nothing (mass
+  // damping would slow it down); a vibrating block loses energy.
+  for (double lambda : {0.0, 0.5}) {
+    Model m = lattice(3, 3, 3, kR, kLaw, 0.0, 3, true, 1000, 0.0);
+    for (std::size_t i = 0; i < m.size(); ++i) m.particles.v[3 * i] = 0.7;
+    ExplicitSettings s;
+    s.local_damping = lambda;
+    ExplicitSolver solver(m, Boundary{}, s);
+    solver.run(500);
+    for (std::size_t i = 0; i < m.size(); ++i) EXPECT_NEAR(m.particles.v[3 * i], 0.7, 1e-9) << lambda;
+  }
+  Model m = lattice(3, 3, 3, kR, kLaw, 0.2, 3, true, 1000, 0.2);
+  random_velocities(m.particles, 1e-3, 0.0, 5);
+  ExplicitSettings s;
+  s.local_damping = 0.5;
+  ExplicitSolver solver(m, Boundary{}, s);
+  const double e0 = mechanical_energy(solver);
+  solver.run(2000);
+  const Energies e = solver.energies();
+  EXPECT_LT(mechanical_energy(solver), 0.2 * e0);
+  EXPECT_NEAR(e.damped, e0 - mechanical_energy(solver), 1e-3 * e0);
 }

@@ -135,18 +135,32 @@ Model build_model(const Specimen& sp, const std::vector<BeamLaw>& laws, const st
     bonds.push_back({i, j, sp.kind.empty() ? std::uint8_t{0} : sp.kind[b]});
   }
   std::sort(bonds.begin(), bonds.end(), [](const B& x, const B& y) { return x.i != y.i ? x.i < y.i : x.j < y.j; });
+  // Side of the split plane per particle; a particle all of whose bonds would cross the plane
+  // (it sits on it) joins the other side, or it would hang on interface links only.
+  std::vector<std::uint8_t> below(n, 0);
+  if (o.split_axis >= 0) {
+    for (std::size_t k = 0; k < n; ++k) below[k] = p.x[3 * k + o.split_axis] < o.split_at;
+    std::vector<std::uint32_t> same(n, 0), all(n, 0);
+    for (const B& b : bonds) {
+      ++all[b.i];
+      ++all[b.j];
+      if (below[b.i] == below[b.j]) {
+        ++same[b.i];
+        ++same[b.j];
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k)
+      if (all[k] > 0 && same[k] == 0) below[k] = !below[k];
+  }
   std::vector<std::uint32_t> pairs;
   std::vector<std::uint8_t> kind;
   pairs.reserve(2 * bonds.size());
   kind.reserve(bonds.size());
   for (const B& b : bonds) {
-    if (o.split_axis >= 0) {
-      const double si = p.x[3 * b.i + o.split_axis] - o.split_at, sj = p.x[3 * b.j + o.split_axis] - o.split_at;
-      if ((si < 0) != (sj < 0)) {
-        r.split_pairs.insert(r.split_pairs.end(), {si < 0 ? b.i : b.j, si < 0 ? b.j : b.i});
-        r.split_kind.push_back(b.kind);
-        continue;
-      }
+    if (o.split_axis >= 0 && below[b.i] != below[b.j]) {
+      r.split_pairs.insert(r.split_pairs.end(), {below[b.i] ? b.i : b.j, below[b.i] ? b.j : b.i});
+      r.split_kind.push_back(b.kind);
+      continue;
     }
     pairs.insert(pairs.end(), {b.i, b.j});
     kind.push_back(b.kind);

@@ -223,7 +223,7 @@ ExplicitSolver::ExplicitSolver(Model& model, Boundary boundary, const ExplicitSe
                     " (highest frequency " + std::to_string(st.omega_max) + " rad/s, damping ratio there " +
                     std::to_string(st.xi_max) + ")");
   }
-  damping_ = s.alpha > 0 || st.beta_K > 0;
+  damping_ = s.alpha > 0 || st.beta_K > 0 || s.local_damping > 0;
 
   f_.assign(3 * n, 0.0);
   m_.assign(3 * n, 0.0);
@@ -231,20 +231,27 @@ ExplicitSolver::ExplicitSolver(Model& model, Boundary boundary, const ExplicitSe
   md_.assign(3 * n, 0.0);
   reaction_.assign(boundary_.constraints.size(), 0.0);
   compute_forces(true);
-  if (damping_) {
-    for (std::size_t i = 0; i < n; ++i)
-      for (int d = 0; d < 3; ++d) {
-        fd_[3 * i + d] = -s.alpha * p.mass[i] * p.v[3 * i + d];
-        md_[3 * i + d] = -s.alpha * p.inertia[i] * p.w[3 * i + d];
-      }
-    if (st.beta_K > 0) model_.stiffness_product(p.v.data(), p.w.data(), st.beta_K, fd_.data(), md_.data());
-  }
+  if (damping_) damping_forces(p.v.data(), p.w.data());
   for (std::size_t k = 0; k < boundary_.constraints.size(); ++k) {
     const auto& c = boundary_.constraints[k];
     const std::size_t a = 3 * c.particle + (c.dof % 3);
     reaction_[k] = c.dof < 3 ? -(f_[a] + fd_[a]) : -(m_[a] + md_[a]);
   }
   initial_ = bond_energy_.total() + kinetic_energy(p);
+}
+
+void ExplicitSolver::damping_forces(const double* v, const double* w) {
+  const Particles& p = model_.particles;
+  const std::size_t n = p.size();
+  const double alpha = settings_.alpha, lambda = settings_.local_damping;
+  auto local = [lambda](double f, double u) { return u > 0 ? -lambda * std::fabs(f) : u < 0 ? lambda * std::fabs(f) : 0.0; };
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) {
+      const std::size_t k = 3 * i + d;
+      fd_[k] = -alpha * p.mass[i] * v[k] + (lambda > 0 ? local(f_[k], v[k]) : 0.0);
+      md_[k] = -alpha * p.inertia[i] * w[k] + (lambda > 0 ? local(m_[k], w[k]) : 0.0);
+    }
+  if (stability_.beta_K > 0) model_.stiffness_product(v, w, stability_.beta_K, fd_.data(), md_.data());
 }
 
 void ExplicitSolver::compute_forces(bool energy) {
@@ -357,16 +364,7 @@ void ExplicitSolver::step() {
   const bool check = settings_.check_interval > 0 && step_ % static_cast<std::uint64_t>(settings_.check_interval) == 0;
   compute_forces(settings_.track_energy || check);
   model_.commit();
-  if (damping_) {
-    // Damping force at the half-step velocity (lagged, as in Belytschko's analysis).
-    const double alpha = settings_.alpha;
-    for (std::size_t i = 0; i < n; ++i)
-      for (int d = 0; d < 3; ++d) {
-        fd_[3 * i + d] = -alpha * p.mass[i] * v[3 * i + d];
-        md_[3 * i + d] = -alpha * p.inertia[i] * w[3 * i + d];
-      }
-    if (stability_.beta_K > 0) model_.stiffness_product(v, w, stability_.beta_K, fd_.data(), md_.data());
-  }
+  if (damping_) damping_forces(v, w);  // at the half-step velocity (lagged, as in Belytschko's analysis)
   kick(t1, damping_work);
   prescribe(t0, t1, true);
   if (check) check_growth();

@@ -321,6 +321,7 @@ Scene read_scene(const Config& c) {
     e.time_step = x->quantity("time_step", "0 s", dim::time, Range::non_negative());
     e.beta = x->number("beta", 0.0, Range::closed(0.0, 1e6));
     e.alpha = x->quantity("alpha", "0 1/s", kPerTime, Range::non_negative());
+    e.local_damping = x->number("local_damping", 0.0, Range::closed_open(0.0, 1.0));
     e.check_interval = static_cast<int>(x->integer("check_interval", 100, Range::closed(1, 1e9)));
     e.energy_growth_limit = x->number("energy_growth_limit", 1e3, Range::open(1.0, 1e300));
   }

@@ -32,6 +32,10 @@ struct ExplicitSettings {
   double time_step = 0;     // s; 0: Ct min dt_crit, then eq. 10
   double beta = 0;          // the paper's damping coefficient (eq. 10), dimensionless
   double alpha = 0;         // mass-proportional damping, 1/s
+  // Local (non-viscous) damping, Cundall 1987: a force -lambda |f| sign(v) per component, which
+  // opposes acceleration, not motion: it does not drag a body moved at a steady speed (mass-
+  // proportional damping adds alpha M v to the reaction of a large-deflection test). 0 to 1.
+  double local_damping = 0;
   // Selective mass scaling: the mass and inertia of every particle whose critical time step is
   // below this quantile of all particles' are raised until it reaches it (0: off). Small
   // particles of a polydisperse packing limit the step; a few per cent of them carry a tiny
@@ -113,6 +117,8 @@ class ExplicitSolver {
 
  private:
   void compute_forces(bool energy);
+  // fd_, md_ = the damping forces and moments at velocities v, w (Rayleigh and local damping).
+  void damping_forces(const double* v, const double* w);
   void prescribe(double t_from, double t_to, bool full_step);
   void check_growth();
 
