@@ -53,8 +53,8 @@ steps:
         precrack: {axis: x, length: 60 mm}
         contact: true
       delamination: {test: ELS, displacement: "${deflection}", free_length: 105 mm, E: 150 GPa, nu: 0.24, shear_modulus: 6 GPa}
-      explicit: {Ct: 0.9, local_damping: 0.3}   # mass damping would drag the deflecting beam (alpha M v)
-      loading: {periods: "${periods}", profile: linear}
+      explicit: {Ct: 0.9}
+      loading: {periods: "${periods}", damping_ratio: 1, profile: smooth}
       output: {frames: 3, series: 300}
   compare:
     tool: sfrc-post

@@ -58,7 +58,7 @@ steps:
       delamination: {test: MMB, displacement: "${opening}", half_span: 50 mm, lever_arm: 50 mm, velocity_ratio: 0.516,
                      E: 135 GPa, nu: 0.24}
       explicit: {Ct: 0.9}
-      loading: {periods: "${periods}", damping_ratio: 1, profile: linear}
+      loading: {periods: "${periods}", damping_ratio: 1, profile: smooth}
       output: {frames: 3, series: 300}
   compare:
     tool: sfrc-post

@@ -231,7 +231,7 @@ ExplicitSolver::ExplicitSolver(Model& model, Boundary boundary, const ExplicitSe
   md_.assign(3 * n, 0.0);
   reaction_.assign(boundary_.constraints.size(), 0.0);
   compute_forces(true);
-  if (damping_) damping_forces(p.v.data(), p.w.data());
+  if (damping_) damping_forces(p.v.data(), p.w.data(), t_);
   for (std::size_t k = 0; k < boundary_.constraints.size(); ++k) {
     const auto& c = boundary_.constraints[k];
     const std::size_t a = 3 * c.particle + (c.dof % 3);
@@ -240,16 +240,21 @@ ExplicitSolver::ExplicitSolver(Model& model, Boundary boundary, const ExplicitSe
   initial_ = bond_energy_.total() + kinetic_energy(p);
 }
 
-void ExplicitSolver::damping_forces(const double* v, const double* w) {
+void ExplicitSolver::damping_forces(const double* v, const double* w, double t) {
   const Particles& p = model_.particles;
   const std::size_t n = p.size();
   const double alpha = settings_.alpha, lambda = settings_.local_damping;
+  const std::vector<double>& shape = settings_.reference_shape;
+  const double rate = shape.size() == 6 * n && settings_.reference_rate.value != 0
+                          ? settings_.reference_rate.du(t) / settings_.reference_rate.value
+                          : 0.0;
   auto local = [lambda](double f, double u) { return u > 0 ? -lambda * std::fabs(f) : u < 0 ? lambda * std::fabs(f) : 0.0; };
   for (std::size_t i = 0; i < n; ++i)
     for (int d = 0; d < 3; ++d) {
       const std::size_t k = 3 * i + d;
-      fd_[k] = -alpha * p.mass[i] * v[k] + (lambda > 0 ? local(f_[k], v[k]) : 0.0);
-      md_[k] = -alpha * p.inertia[i] * w[k] + (lambda > 0 ? local(m_[k], w[k]) : 0.0);
+      const double vr = rate != 0 ? rate * shape[6 * i + d] : 0.0, wr = rate != 0 ? rate * shape[6 * i + 3 + d] : 0.0;
+      fd_[k] = -alpha * p.mass[i] * (v[k] - vr) + (lambda > 0 ? local(f_[k], v[k]) : 0.0);
+      md_[k] = -alpha * p.inertia[i] * (w[k] - wr) + (lambda > 0 ? local(m_[k], w[k]) : 0.0);
     }
   if (stability_.beta_K > 0) model_.stiffness_product(v, w, stability_.beta_K, fd_.data(), md_.data());
 }
@@ -364,7 +369,7 @@ void ExplicitSolver::step() {
   const bool check = settings_.check_interval > 0 && step_ % static_cast<std::uint64_t>(settings_.check_interval) == 0;
   compute_forces(settings_.track_energy || check);
   model_.commit();
-  if (damping_) damping_forces(v, w);  // at the half-step velocity (lagged, as in Belytschko's analysis)
+  if (damping_) damping_forces(v, w, t0 + 0.5 * dt);  // at the half-step velocity (lagged, Belytschko)
   kick(t1, damping_work);
   prescribe(t0, t1, true);
   if (check) check_growth();

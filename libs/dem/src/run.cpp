@@ -455,6 +455,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
   // Loading time: static solvers use a pseudo-time of 1; explicit from the scene, the tensile
   // velocity, or a number of fundamental periods.
   double duration = 1.0, T1 = 0;
+  std::vector<double> static_shape;  // [n][6] static response to the prescribed motions (damping reference)
   if (dynamic) {
     const ResolvedScene probe = resolve_scene(scene, model, 1.0);
     if (scene.loading.duration > 0) {
@@ -473,6 +474,12 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
     }
     try {
       const LinearSolution st = solve_linear(model, b, prescribed, b.load_vector(1.0, model.size()), scene.linear);
+      static_shape.assign(6 * model.size(), 0.0);
+      for (std::size_t i = 0; i < model.size(); ++i)
+        for (int d = 0; d < 3; ++d) {
+          static_shape[6 * i + d] = st.u[3 * i + d];
+          static_shape[6 * i + 3 + d] = st.theta[3 * i + d];
+        }
       if (probe.tensile) {
         double force = 0, bottom = 0, mass = 0;
         tensile_forces(probe, st.reactions, force, bottom);
@@ -599,7 +606,23 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
                                  "explicit.alpha instead"},
                     "no fundamental period to scale the damping by");
       es.alpha = 2 * scene.loading.damping_ratio * 2 * std::numbers::pi / T1;
-      spdlog::info("damping: alpha = {:.4g} 1/s ({} of critical at T1)", es.alpha, scene.loading.damping_ratio);
+      // Damp the velocity relative to the quasi-static one (the static shape moved at the rate of
+      // the prescribed motions), when every prescribed motion is a displacement on one profile.
+      const Motion* rate = nullptr;
+      bool one_profile = true;
+      for (const auto& mo : rs.boundary.motions)
+        if (mo.kind == Motion::Kind::displacement && mo.value != 0) {
+          if (!rate) rate = &mo;
+          one_profile = one_profile && mo.duration == rate->duration && mo.profile == rate->profile;
+        } else if (mo.kind == Motion::Kind::velocity) {
+          one_profile = false;
+        }
+      if (rate && one_profile && static_shape.size() == 6 * model.size()) {
+        es.reference_rate = *rate;
+        es.reference_shape = static_shape;
+      }
+      spdlog::info("damping: alpha = {:.4g} 1/s ({} of critical at T1){}", es.alpha, scene.loading.damping_ratio,
+                   es.reference_shape.empty() ? "" : ", on the velocity relative to the quasi-static one");
     }
     ExplicitSolver solver(model, rs.boundary, es);
     const auto steps_total = static_cast<std::uint64_t>(std::ceil(total / solver.stability().dt - 1e-9));

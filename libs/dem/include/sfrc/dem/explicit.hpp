@@ -36,6 +36,13 @@ struct ExplicitSettings {
   // opposes acceleration, not motion: it does not drag a body moved at a steady speed (mass-
   // proportional damping adds alpha M v to the reaction of a large-deflection test). 0 to 1.
   double local_damping = 0;
+  // Mass-proportional damping acts on v - rate(t) shape instead of v when `reference_shape`
+  // ([n][6]: translations then rotations per particle) is given: shape is the static response to
+  // the prescribed motions, rate(t) = reference_rate.du(t) / reference_rate.value, so that the
+  // quasi-static deformation of a large-deflection test is not dragged (alpha M v would add to its
+  // reaction) while the vibrations about it are damped.
+  std::vector<double> reference_shape;
+  Motion reference_rate;
   // Selective mass scaling: the mass and inertia of every particle whose critical time step is
   // below this quantile of all particles' are raised until it reaches it (0: off). Small
   // particles of a polydisperse packing limit the step; a few per cent of them carry a tiny
@@ -118,7 +125,7 @@ class ExplicitSolver {
  private:
   void compute_forces(bool energy);
   // fd_, md_ = the damping forces and moments at velocities v, w (Rayleigh and local damping).
-  void damping_forces(const double* v, const double* w);
+  void damping_forces(const double* v, const double* w, double t);
   void prescribe(double t_from, double t_to, bool full_step);
   void check_growth();
 
