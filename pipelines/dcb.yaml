@@ -10,16 +10,16 @@
 # (E h^3 G_Ic / sigma^2)^(1/4) (h = 1.5 mm): 3 mean diameters at the paper's 22 particles across
 # the thickness (d = 0.14 mm) for the paper's 3e3 MPa, but less than one at the reduced size here,
 # where a strength scaled by (d_paper / d)^2 keeps the same number of diameters.
-#   sfrc-run pipelines/dcb.yaml                                        (reduced: 5,000 particles)
+#   sfrc-run pipelines/dcb.yaml                                        (reduced: 5,000 particles, about 10 min)
 #   sfrc-run pipelines/dcb.yaml --set particles=400000 --set strength="3e3 MPa" --dry-run   (paper)
 name: dcb
 description: DCB mode I delamination by DEM (interface links) against beam theory
-cost: "reduced default (5,000 particles, 40 increments): about 3 min on 2 cores; paper size (400,000 particles) does not fit the direct solver here"
+cost: "reduced default (5,000 particles, explicit over 5 periods, 470,000 steps): about 10 min on 2 cores (8.5 min the DEM run); paper size (400,000 particles, 22 across the thickness): about 80x the particle-steps, days here"
 parameters:
   particles: 5000
   seed: 1
   strength: 170 MPa
-  periods: [5]        # loading time over the fundamental period (the speed/accuracy trade: docs/validation.md)
+  periods: [2]        # loading time over the fundamental period: 1.5-6 give the same curve (docs/validation.md, dcb-trade.yaml)
   opening: 2 mm
 sweep:
   matrix: [periods]

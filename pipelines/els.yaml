@@ -13,7 +13,7 @@
 #   sfrc-run pipelines/els.yaml --set width="20 mm" --set particles=198000 --set strength="2.5e3 MPa" --dry-run
 name: els
 description: ELS mode II delamination by DEM (interface links, contact) against beam theory
-cost: "reduced default (10,000 particles, width 5 mm): about 5 min on 2 cores; paper size (198,000 particles) does not fit the direct solver in memory here"
+cost: "reduced default (4,000 particles, width 5 mm, 243,000 steps): about 5 min on 2 cores; paper size (198,000 particles, w = 20 mm): about 50x the particle-steps"
 parameters:
   particles: 4000
   seed: 1

@@ -14,7 +14,7 @@
 #   sfrc-run pipelines/mmb.yaml --set width="10 mm" --set particles=237000 --set normal_strength="1.4e4 MPa" --set shear_strength="3.5e3 MPa" --dry-run
 name: mmb
 description: MMB mixed-mode delamination by DEM (interface links) against beam theory
-cost: "reduced default (8,000 particles, width 5 mm): about 5 min on 2 cores"
+cost: "reduced default (5,000 particles, width 5 mm, explicit over 15 periods): about 6 min on 2 cores; paper size (237,000 particles): about 50x"
 parameters:
   particles: 5000
   seed: 1
