@@ -106,6 +106,21 @@ std::string job_output(const RunOptions& o, const Job& job) {
   return (fs::path(job_folder(o, job)) / (writes_folder(job.tool) ? "report" : short_name(job.tool) + ".h5")).string();
 }
 
+// Particles of a job's specimen: the `particles` of the packing step among its inputs (through a
+// phases step), or 10,000.
+double input_particles(const Plan& plan, const Job& job) {
+  for (std::size_t j : job.inputs) {
+    const Job& in = plan.jobs[j];
+    try {
+      const Config c = Config::from_text(in.config_yaml, in.step);
+      if (in.tool == "sfrc-pack" && c.has("particles")) return parse_quantity(c.string("particles")).value;
+      if (in.tool == "sfrc-phases") return input_particles(plan, in);
+    } catch (const Error&) {
+    }
+  }
+  return 10000;
+}
+
 Estimate estimate(const Plan& plan, const Job& job) {
   Estimate e;
   Config c = Config::empty("");
@@ -146,13 +161,35 @@ Estimate estimate(const Plan& plan, const Job& job) {
     e.seconds = 2e-4 * n;
     e.bytes = 290.0 * n;
   } else if (job.tool == "sfrc-phases") {
-    double n = 10000;
-    for (std::size_t j : job.inputs) {
-      const Config in = Config::from_text(plan.jobs[j].config_yaml, plan.jobs[j].step);
-      if (in.has("particles")) n = parse_quantity(in.string("particles")).value;
-    }
+    const double n = input_particles(plan, job);
     e.seconds = 0.2 + 2e-6 * n;
     e.bytes = 120.0 * n;
+  } else if (job.tool == "sfrc-calibrate") {
+    // docs/benchmarks.md: ~1.3 s per linear-static solve at 20,000 particles, 14.5 kB per particle.
+    const double n = input_particles(plan, job);
+    const double solves = static_cast<double>(std::max<std::size_t>(1, c.has("r_mu") ? c.strings("r_mu").size() : 10)) *
+                          static_cast<double>(std::max<std::size_t>(1, c.has("axes") ? c.strings("axes").size() : 3));
+    e.seconds = solves * 6.5e-5 * n;
+    e.bytes = 14.5e3 * n;
+  } else if (job.tool == "sfrc-dem") {
+    // linear-static: one solve (6.5e-5 s and 14.5 kB per particle); quasi-static: ~3 per
+    // increment; explicit: ~4e6 particle-steps/s, 852 B per particle, and a rough 8e4 steps per
+    // loading period (the delamination runs of docs/validation.md: the true count depends on T1/dt).
+    const double n = input_particles(plan, job);
+    const std::string solver = c.has("solver") ? c.string("solver") : "linear-static";
+    if (solver == "explicit") {
+      const double periods = c.has("loading") && c.section("loading").has("periods")
+                                 ? parse_quantity(c.section("loading").string("periods")).value
+                                 : 20.0;
+      e.seconds = n * periods * 8e4 / 4e6;
+      e.bytes = 852.0 * n;
+    } else {
+      const double increments = solver == "quasi-static" && c.has("quasi_static") && c.section("quasi_static").has("increments")
+                                    ? parse_quantity(c.section("quasi_static").string("increments")).value
+                                    : 5.0;
+      e.seconds = 6.5e-5 * n * (solver == "quasi-static" ? 3 * increments : 1.0);
+      e.bytes = 14.5e3 * n;
+    }
   } else if (job.tool == "sfrc-fibres") {
     e.seconds = 0.1;
     e.bytes = 1e7;
