@@ -205,10 +205,11 @@ std::string describe_plan(const Plan& plan, const RunOptions& o) {
   double total = 0, peak = 0;
   int cached = 0;
   s << "plan " << plan.name << " (" << plan.source << "): " << plan.jobs.size() << " jobs in " << o.workdir << "\n";
+  std::set<std::string> counted;  // jobs with the same key share one folder and run once
   for (const auto& job : plan.jobs) {
     const bool done = fs::exists(fs::path(job_folder(o, job)) / "done.json");
     const Estimate e = estimate(plan, job);
-    if (!done) total += e.seconds;
+    if (!done && counted.insert(job.key).second) total += e.seconds;
     peak = std::max(peak, e.bytes);
     cached += done;
     char line[512];
