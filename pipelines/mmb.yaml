@@ -1,28 +1,28 @@
 # MMB (mixed mode I+II, paper sec. 4.3, Fig. 17): half-span L = 50 mm (hinge at the cracked end
 # x = 0 to the mid-span roller; the paper's l in eqs. 19-20), lever arm c = 50 mm, 2e = 3 mm,
 # a0 = 30 mm from the hinge, E = 135 GPa, G_Ic = G_IIc = 4 N/mm, power law alpha = 1 (eq. 26).
-# Supports: the lower arm held at the hinge and at the far end (x = 2L); the upper arm's hinge
-# pulled up by delta_1 and the mid-span roller pushed down by delta_2 = velocity_ratio delta_1.
-# The lever fixes the ratio of the forces, not of the displacements: velocity_ratio = 0.516 is the
-# lever's delta_2 / delta_1 at a0 (libs/post mmb_lever_state; the paper's 0.027 matches no crack
-# length, docs/validation.md), so F2/F1 = (c + L)/c holds at onset and drifts as the crack grows
-# (the run records force_1 and force_2). Reported: the lever's load F = F2 - F1 against its
-# load-point displacement (c/L) delta_1 + ((c+L)/L) delta_2.
+# Supports: the lower arm held at the hinge and at the far end (x = 2L). A rigid weightless lever
+# (`lever: true`) pulls the upper arm's hinge with F1 = F c/L (eq. 19) and pushes the mid-span
+# roller with F2 = F (c+L)/L (eq. 20); its load point moves by `displacement` (through a penalty
+# spring 20 times stiffer than the specimen), so the force ratio is the lever's at every crack
+# length. (The paper's V2/V1 = 0.027 matches no crack length: docs/validation.md; `lever: false`
+# with `velocity_ratio` imposes the two displacements instead.) Reported: the lever's load F
+# against its load-point displacement (c/L) delta_1 + ((c+L)/L) delta_2.
 # Reduced default: width 5 mm (10 mm in the paper) and strengths scaled for cohesive zones of
 # about 3 mean diameters (sigma ~ 306 MPa, tau ~ 430 MPa at d = 0.7 mm; the paper: 1.4e4 / 3.5e3 MPa).
 #   sfrc-run pipelines/mmb.yaml                                        (reduced: 5,000 particles)
 #   sfrc-run pipelines/mmb.yaml --set width="10 mm" --set particles=237000 --set normal_strength="1.4e4 MPa" --set shear_strength="3.5e3 MPa" --dry-run
 name: mmb
 description: MMB mixed-mode delamination by DEM (interface links) against beam theory
-cost: "reduced default (5,000 particles, width 5 mm, explicit over 15 periods): about 6 min on 2 cores; paper size (237,000 particles): about 50x"
+cost: "reduced default (5,000 particles, width 5 mm, explicit over 4 periods): about 5 min on 2 cores; paper size (237,000 particles): about 50x"
 parameters:
   particles: 5000
   seed: 1
   width: 5 mm
   normal_strength: 306 MPa
   shear_strength: 430 MPa
-  periods: [15]       # loading time over the period of the lowest mode the loading excites (T1 is that of a local mode here: 0.28 ms against 0.8 ms for the beam)
-  opening: 9 mm
+  periods: [4]        # loading time over the fundamental period of the supported beam
+  opening: 15 mm      # the lever's load-point displacement at the end (beam theory: a = L at 14.55 mm)
 sweep:
   matrix: [periods]
 steps:
@@ -55,7 +55,7 @@ steps:
         alpha: 1
         precrack: {axis: x, length: 30 mm}
         contact: true
-      delamination: {test: MMB, displacement: "${opening}", half_span: 50 mm, lever_arm: 50 mm, velocity_ratio: 0.516,
+      delamination: {test: MMB, displacement: "${opening}", half_span: 50 mm, lever_arm: 50 mm, lever: true,
                      E: 135 GPa, nu: 0.24}
       explicit: {Ct: 0.9}
       loading: {periods: "${periods}", damping_ratio: 1, profile: smooth}

@@ -305,15 +305,21 @@ void ExplicitSolver::kick(double t_force, bool damping_work) {
     }
     damped_ -= 0.5 * h * work;
   }
-  for (const auto& l : boundary_.loads) {
-    const double P = l.at(t_force);
-    const std::size_t a = 3 * l.particle + (l.dof % 3);
-    double* vel = l.dof < 3 ? v : w;
-    const double inv = l.dof < 3 ? inv_m_[l.particle] : inv_i_[l.particle];
-    const double other = l.dof < 3 ? f_[a] + fd_[a] : m_[a] + md_[a];
+  // A load P on translation DOF a of particle i (or rotation), its work in the kick form.
+  auto apply = [&](std::uint32_t i, int dof, double P) {
+    const std::size_t a = 3 * i + (dof % 3);
+    double* vel = dof < 3 ? v : w;
+    const double inv = dof < 3 ? inv_m_[i] : inv_i_[i];
+    const double other = dof < 3 ? f_[a] + fd_[a] : m_[a] + md_[a];
     const double before = vel[a] - h * inv * other;
     vel[a] += h * inv * P;
     external_ += 0.5 * h * P * (before + vel[a]);
+  };
+  for (const auto& l : boundary_.loads) apply(l.particle, l.dof, l.at(t_force));
+  for (const auto& l : boundary_.levers) {
+    const double F = l.force(t_force, boundary_.motions, p.x, p.x0);
+    for (auto i : l.a) apply(i, l.axis, F * l.wa / static_cast<double>(l.a.size()));
+    for (auto i : l.b) apply(i, l.axis, -F * l.wb / static_cast<double>(l.b.size()));
   }
 }
 

@@ -70,6 +70,8 @@ LinearSystem::LinearSystem(const Model& model, const Boundary& boundary_in, cons
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   const auto t0 = std::chrono::steady_clock::now();
+  if (!boundary_in.levers.empty())
+    throw Error(ErrorContext{"", "solver", "", "explicit"}, "a lever (the MMB's) needs the explicit solver");
   m.boundary = boundary_in;
   m.boundary.finalise();
   const Boundary& boundary = m.boundary;

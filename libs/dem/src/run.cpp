@@ -456,6 +456,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
   // velocity, or a number of fundamental periods.
   double duration = 1.0, T1 = 0;
   std::vector<double> static_shape;  // [n][6] static response to the prescribed motions (damping reference)
+  double lever_stiffness = 0;        // N/m, the MMB lever's penalty (from the static probe)
   if (dynamic) {
     const ResolvedScene probe = resolve_scene(scene, model, 1.0);
     if (scene.loading.duration > 0) {
@@ -472,13 +473,36 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
       const Motion& mo = b.motions[b.constraints[k].motion];
       if (mo.kind == Motion::Kind::velocity) prescribed[k] = probe.tensile ? probe.tensile->displacement : mo.value;
     }
+    // A lever enters the static probe as its loads for F = 1 N: the response per newton gives its
+    // compliance C (load-point displacement per newton), the penalty stiffness 20 / C and the
+    // static shape per unit of its motion.
+    std::vector<double> loads = b.load_vector(1.0, model.size());
+    const std::vector<Lever> levers = b.levers;
+    b.levers.clear();
+    for (const Lever& l : levers) {
+      for (auto i : l.a) loads[6 * i + l.axis] += l.wa / static_cast<double>(l.a.size());
+      for (auto i : l.b) loads[6 * i + l.axis] -= l.wb / static_cast<double>(l.b.size());
+    }
     try {
-      const LinearSolution st = solve_linear(model, b, prescribed, b.load_vector(1.0, model.size()), scene.linear);
+      const LinearSolution st = solve_linear(model, b, prescribed, loads, scene.linear);
+      double shape_scale = 1.0;
+      if (!levers.empty()) {
+        std::vector<double> x = model.particles.x0;
+        for (std::size_t k = 0; k < x.size(); ++k) x[k] += st.u[k];
+        const double C = levers[0].displacement(x, model.particles.x0);
+        if (!(C > 0))
+          throw Error(ErrorContext{scene.source, "delamination", "", "a lever with a positive compliance"},
+                      "the lever's groups do not move under its load");
+        lever_stiffness = 20.0 / C;
+        shape_scale = b.motions[levers[0].motion].value / C;
+        spdlog::info("lever: compliance {:.4g} m/N at a0, penalty stiffness {:.4g} N/m (20x the specimen's)", C,
+                     lever_stiffness);
+      }
       static_shape.assign(6 * model.size(), 0.0);
       for (std::size_t i = 0; i < model.size(); ++i)
         for (int d = 0; d < 3; ++d) {
-          static_shape[6 * i + d] = st.u[3 * i + d];
-          static_shape[6 * i + 3 + d] = st.theta[3 * i + d];
+          static_shape[6 * i + d] = shape_scale * st.u[3 * i + d];
+          static_shape[6 * i + 3 + d] = shape_scale * st.theta[3 * i + d];
         }
       if (probe.tensile) {
         double force = 0, bottom = 0, mass = 0;
@@ -511,7 +535,13 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
     spdlog::info("fundamental period T1 = {:.4g} s; loading over {:.4g} s = {:.3g} T1", T1, duration,
                  T1 > 0 ? duration / T1 : 0.0);
   }
-  const ResolvedScene rs = resolve_scene(scene, model, duration);
+  ResolvedScene rs = resolve_scene(scene, model, duration);
+  for (auto& l : rs.boundary.levers) {
+    if (!(lever_stiffness > 0))
+      throw Error(ErrorContext{scene.source, "delamination.lever", "true", "a lever whose compliance is known"},
+                  "no static response to size the lever's stiffness");
+    l.stiffness = lever_stiffness;
+  }
   const double total = duration * (1.0 + (dynamic ? scene.loading.hold : 0.0));
   Recorder rec(rs);
   std::vector<double> reactions(rs.boundary.constraints.size(), 0.0);

@@ -244,7 +244,10 @@ Scene read_scene(const Config& c) {
     if (t.test == "MMB") {
       t.half_span = d.quantity("half_span", dim::length, Range::positive());
       t.lever_arm = d.quantity("lever_arm", dim::length, Range::positive());
-      t.velocity_ratio = d.number("velocity_ratio", Range::open(0.0, 100.0));
+      t.lever = d.boolean("lever", true);
+      if (!t.lever) t.velocity_ratio = d.number("velocity_ratio", Range::open(0.0, 100.0));
+      if (t.lever && s.solver != SolverKind::explicit_dynamics)
+        d.fail("lever", "the MMB lever needs the explicit solver", "solver: explicit, or lever: false with velocity_ratio");
     }
   } else if (c.has("delamination")) {
     c.fail("delamination", "delamination settings without the delamination scene", "scene: delamination");
@@ -555,10 +558,23 @@ DelaminationSetup resolve_delamination(const Scene& scene, const Particles& p, c
     require(lower, "lower_hinge");
     require(far, "far_support");
     require(roller, "roller");
-    impose(hinge, motion(d.displacement));
     impose(lower, fixed);
     impose(far, fixed);
-    impose(roller, motion(-d.velocity_ratio * d.displacement));
+    if (d.lever) {
+      // The lever's load point moves by `displacement`: F1 = F c / L on the hinge (eq. 19),
+      // F2 = F (c + L) / L on the roller (eq. 20); its stiffness is set by the run (a penalty).
+      Lever l;
+      l.a = hinge;
+      l.b = roller;
+      l.axis = na;
+      l.wa = d.lever_arm / L;
+      l.wb = (d.lever_arm + L) / L;
+      l.motion = motion(d.displacement);
+      b.levers.push_back(l);
+    } else {
+      impose(hinge, motion(d.displacement));
+      impose(roller, motion(-d.velocity_ratio * d.displacement));
+    }
     pin(hinge, na, fixed);
     pin(lower, na, fixed);
     pin(far, na, fixed, wa);  // the rotation about the hinges' line

@@ -139,9 +139,15 @@ void Recorder::record(double t, std::uint64_t step, const Model& model, const st
       delta = -u_load;
     } else {
       const double L = d->spec.half_span, c = d->spec.lever_arm;
-      F1 = f_load;                               // pull on the upper arm at the hinge (eq. 19)
-      F2 = -component(last("force_roller"), a);        // push of the mid-span roller (eq. 20)
-      F = F2 - F1;                               // the lever's balance: F1 + F = F2
+      if (!scene_.boundary.levers.empty()) {  // the lever's load, shared by eqs. 19-20
+        F = scene_.boundary.levers[0].force(t, scene_.boundary.motions, p.x, p.x0);
+        F1 = F * c / L;
+        F2 = F * (c + L) / L;
+      } else {
+        F1 = f_load;                           // pull on the upper arm at the hinge (eq. 19)
+        F2 = -component(last("force_roller"), a);  // push of the mid-span roller (eq. 20)
+        F = F2 - F1;                           // the lever's balance: F1 + F = F2
+      }
       d1 = u_load;                               // the lower hinge is held
       d2 = -mean_displacement(p, d->roller, a);
       delta = (c / L) * d1 + ((c + L) / L) * d2;  // work-conjugate of F

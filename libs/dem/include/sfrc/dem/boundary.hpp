@@ -41,10 +41,28 @@ struct PointLoad {
   double at(double t) const;
 };
 
+// A rigid weightless lever (the MMB's, paper eqs. 19-20) whose load point follows a motion: it
+// pulls group `a` along +axis with F wa and pushes group `b` along -axis with F wb (each shared
+// equally by the members), F = stiffness (u(t) - delta), delta = wa delta_a + wb delta_b the
+// load-point displacement, delta_a the mean displacement of `a` along +axis, delta_b that of `b`
+// along -axis. The stiffness is a penalty (the machine): F is the lever's load, delta its
+// measured displacement. Explicit solver only.
+struct Lever {
+  std::vector<std::uint32_t> a, b;
+  int axis = 2;
+  double wa = 0, wb = 0;
+  std::uint16_t motion = 0;
+  double stiffness = 0;  // N/m
+  double displacement(const std::vector<double>& x, const std::vector<double>& x0) const;  // delta
+  double force(double t, const std::vector<Motion>& motions, const std::vector<double>& x,
+               const std::vector<double>& x0) const;
+};
+
 struct Boundary {
   std::vector<Motion> motions;
   std::vector<Constraint> constraints;  // at most one per (particle, dof)
   std::vector<PointLoad> loads;
+  std::vector<Lever> levers;
 
   // Adds a motion and returns its index.
   std::uint16_t add_motion(const Motion& m);

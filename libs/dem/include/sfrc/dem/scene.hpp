@@ -103,7 +103,8 @@ struct DelaminationSpec {
   double free_length = 0;            // ELS: load line to clamp (0: specimen length minus one layer), m
   double half_span = 0;              // MMB: hinge to mid-span roller L, m
   double lever_arm = 0;              // MMB: c, m
-  double velocity_ratio = 0;         // MMB: delta_2 / delta_1 imposed
+  double velocity_ratio = 0;         // MMB without lever: delta_2 / delta_1 imposed
+  bool lever = true;                 // MMB: a rigid lever (eqs. 19-20) moved at its load point by `displacement`
   double E = 0, nu = 0.3;            // for the reference (E11 of the arms)
   double shear_modulus = 0;          // ELS reference, Pa (0: none)
 };
