@@ -335,3 +335,49 @@ TEST(Explicit, LocalDampingDoesNotDragASteadyMotionButDampsVibration) {
   EXPECT_LT(mechanical_energy(solver), 0.2 * e0);
   EXPECT_NEAR(e.damped, e0 - mechanical_energy(solver), 1e-3 * e0);
 }
+
+TEST(Explicit, LeverLoadsDoTheirWorkAndBalanceTheSpecimen) {
+  // A block clamped at the bottom, its top layer (a) pulled up and a side particle (b) pushed
+  // through a lever (wa = 1, wb = 2): the lever's work enters the energy balance, and once the
+  // motion has settled F = stiffness (u - delta) balances the block's reactions.
+  Model m = lattice(3, 3, 6, kR, kLaw, 0.2, 3, true, 1000, 0.2);
+  Boundary b = pull(m, 0.0, 1e-5);  // bottom clamped, top held only along z at 0 motion
+  Boundary c;
+  c.motions = b.motions;
+  double zmax = 0;
+  for (std::size_t i = 0; i < m.size(); ++i) zmax = std::max(zmax, m.particles.x[3 * i + 2]);
+  Lever l;
+  l.axis = 2;
+  l.wa = 1;
+  l.wb = 2;
+  for (const auto& k : b.constraints)
+    if (m.particles.x[3 * k.particle + 2] < 0.5 * kR) c.constraints.push_back(k);  // the clamp only
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const double z = m.particles.x[3 * i + 2];
+    if (z > zmax - 0.5 * kR) l.a.push_back(static_cast<std::uint32_t>(i));
+    else if (z > 3 * kR && z < 5 * kR && l.b.empty()) l.b.push_back(static_cast<std::uint32_t>(i));
+  }
+  Motion mo;
+  mo.kind = Motion::Kind::displacement;
+  mo.value = 1e-4 * 10 * kR;
+  mo.duration = 4e-5;
+  mo.profile = Motion::Profile::smooth;
+  l.motion = c.add_motion(mo);
+  l.stiffness = 1e6;
+  c.levers.push_back(l);
+  ExplicitSettings s;
+  s.alpha = 2e4;
+  ASSERT_EQ(l.b.size(), 1u);
+  ExplicitSolver solver(m, c, s);
+  solver.run(static_cast<std::uint64_t>(1.2e-4 / solver.dt()));
+  const Energies e = solver.energies();
+  ASSERT_GT(e.external, 0);
+  EXPECT_LT(std::fabs(e.balance_error()), 2e-3 * e.external);
+  const double F = l.force(solver.time(), c.motions, m.particles.x, m.particles.x0);
+  ASSERT_GT(F, 0);
+  // The clamp carries the lever's net load: F wa up on a, F wb down on b.
+  double Rz = 0;
+  for (std::size_t k = 0; k < solver.reactions().size(); ++k)
+    if (c.constraints[k].dof == 2) Rz += solver.reactions()[k];
+  EXPECT_NEAR(Rz, -(F * l.wa - F * l.wb), 0.02 * F);
+}
