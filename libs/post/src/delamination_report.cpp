@@ -214,6 +214,9 @@ DelaminationRun read_delamination_run(const std::string& path) {
     s.G_Ic = required("G_Ic");
     s.G_IIc = required("G_IIc");
     s.power = required("power");
+    if (g.has_attribute("law") && g.attribute_string("law") != "power")
+      throw Error(ErrorContext{path, "/delamination/@law", g.attribute_string("law"), "power"},
+                  "the MMB reference implements the power law (eq. 26) only");
     s.half_span = required("half_span");
     s.lever_arm = required("lever_arm");
   }
