@@ -61,3 +61,8 @@ steps:
     gather: true
     inputs: [dem]
     with: {report: delamination, correction: none, title: "DCB: DEM against simple beam theory"}
+  compare_corrected:
+    tool: sfrc-post
+    gather: true
+    inputs: [dem]
+    with: {report: delamination, correction: isotropic, title: "DCB: DEM against corrected beam theory (chi = 0.653)"}
