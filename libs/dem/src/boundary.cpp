@@ -104,13 +104,15 @@ std::vector<double> Boundary::load_vector(double t, std::size_t n) const {
   return f;
 }
 
+double mean_displacement(const std::vector<double>& x, const std::vector<double>& x0,
+                         const std::vector<std::uint32_t>& group, int axis) {
+  double s = 0;
+  for (auto i : group) s += x[3 * i + axis] - x0[3 * i + axis];
+  return group.empty() ? 0.0 : s / static_cast<double>(group.size());
+}
+
 double Lever::displacement(const std::vector<double>& x, const std::vector<double>& x0) const {
-  auto mean = [&](const std::vector<std::uint32_t>& g) {
-    double s = 0;
-    for (auto i : g) s += x[3 * i + axis] - x0[3 * i + axis];
-    return g.empty() ? 0.0 : s / static_cast<double>(g.size());
-  };
-  return wa * mean(a) - wb * mean(b);
+  return wa * mean_displacement(x, x0, a, axis) - wb * mean_displacement(x, x0, b, axis);
 }
 
 double Lever::force(double t, const std::vector<Motion>& motions, const std::vector<double>& x,

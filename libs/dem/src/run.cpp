@@ -371,7 +371,7 @@ void write_delamination_info(io::File& f, const Scene& scene, const Delamination
   g.set_attribute("power", i.alpha);
   g.set_attribute("law", i.benzeggagh_kenane ? "benzeggagh-kenane" : "power");
   g.set_attribute("eta_bk", i.eta_bk);
-  g.set_attribute("free_length", s.free_length > 0 ? s.free_length : d.length - s.load_depth * d.bin);
+  g.set_attribute("free_length", d.free_length);
   g.set_attribute("shear_modulus", s.shear_modulus);
   g.set_attribute("half_span", s.half_span);
   g.set_attribute("lever_arm", s.lever_arm);

@@ -530,6 +530,7 @@ DelaminationSetup resolve_delamination(const Scene& scene, const Particles& p, c
     s.load = top;
   } else if (d.test == "ELS") {
     const double free = d.free_length > 0 ? d.free_length : s.length - depth;
+    s.free_length = free;
     if (free >= s.length)
       throw Error(ErrorContext{scene.source, "delamination.free_length", std::to_string(free) + " m",
                                "(0, " + std::to_string(s.length) + ") m"},

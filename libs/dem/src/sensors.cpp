@@ -14,11 +14,6 @@ const char* const kDelaminationSeries[][2] = {{"displacement", "m"}, {"force", "
                                               {"dissipated", "J"},   {"external_work", "J"}, {"force_1", "N"},
                                               {"force_2", "N"},      {"opening", "m"},       {"midspan_deflection", "m"}};
 
-double mean_displacement(const Particles& p, const std::vector<std::uint32_t>& g, int axis) {
-  double s = 0;
-  for (auto i : g) s += p.x[3 * i + axis] - p.x0[3 * i + axis];
-  return g.empty() ? 0.0 : s / static_cast<double>(g.size());
-}
 double component(V3 v, int a) { return a == 0 ? v.x : a == 1 ? v.y : v.z; }
 }  // namespace
 
@@ -129,7 +124,7 @@ void Recorder::record(double t, std::uint64_t step, const Model& model, const st
     // The conventions of libs/post/delamination.hpp (docs/validation.md, "Which length is which").
     const int a = d->normal_axis;
     const double f_load = component(last("force_load"), a);
-    const double u_load = mean_displacement(p, d->load, a);
+    const double u_load = mean_displacement(p.x, p.x0, d->load, a);
     double F = 0, delta = 0, F1 = 0, F2 = 0, d1 = 0, d2 = 0;
     if (d->spec.test == "DCB") {
       F = f_load;  // pull on the upper arm
@@ -149,7 +144,7 @@ void Recorder::record(double t, std::uint64_t step, const Model& model, const st
         F = F2 - F1;                           // the lever's balance: F1 + F = F2
       }
       d1 = u_load;                               // the lower hinge is held
-      d2 = -mean_displacement(p, d->roller, a);
+      d2 = -mean_displacement(p.x, p.x0, d->roller, a);
       delta = (c / L) * d1 + ((c + L) / L) * d2;  // work-conjugate of F
     }
     const double values[9] = {delta, F, crack_length(*d, model), model.dissipated(), energies ? energies->external : 0.0,

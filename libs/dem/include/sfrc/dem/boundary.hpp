@@ -47,6 +47,10 @@ struct PointLoad {
 // load-point displacement, delta_a the mean displacement of `a` along +axis, delta_b that of `b`
 // along -axis. The stiffness is a penalty (the machine): F is the lever's load, delta its
 // measured displacement. Explicit solver only.
+// Mean displacement (x - x0) along `axis` of a group of particles ([n][3] arrays); 0 when empty.
+double mean_displacement(const std::vector<double>& x, const std::vector<double>& x0,
+                         const std::vector<std::uint32_t>& group, int axis);
+
 struct Lever {
   std::vector<std::uint32_t> a, b;
   int axis = 2;

@@ -88,30 +88,29 @@ inline CohesiveOpenings cohesive_openings(const CohesiveParameters& p, double un
 inline CohesiveResponse cohesive_update(const CohesiveParameters& p, double un, double us, double d_old) {
   CohesiveResponse r;
   const double unp = std::max(un, 0.0);
-  const double ue = std::sqrt(unp * unp + us * us);
-  double d = d_old;
-  if (ue > 0) {
+  const double ue2 = unp * unp + us * us;
+  r.damage = d_old;
+  if (ue2 > 0) {
+    const double ue = std::sqrt(ue2);
     const CohesiveOpenings o = cohesive_openings(p, un, us);
     double trial = 0;
     if (ue >= o.failure)
       trial = 1;
     else if (ue > o.onset)
       trial = o.failure * (ue - o.onset) / (ue * (o.failure - o.onset));  // eq. 28
-    d = std::max(d_old, std::min(1.0, trial));
-  }
-  r.damage = d;
-  if (d > d_old) {
-    const CohesiveOpenings o = cohesive_openings(p, un, us);
-    const double ue2 = unp * unp + us * us;
-    const double k_eff = (p.Kn * unp * unp + p.Ks * us * us) / ue2;
-    const double b = o.failure - o.onset;
-    if (b <= 1e-12 * o.failure) {
-      r.dissipated = 0.5 * k_eff * o.onset * o.onset * (d - d_old);  // brittle: the onset energy
-    } else {
-      const double a = o.failure * o.onset;
-      r.dissipated = 0.5 * k_eff * a * a / b * (1 / (o.failure - d * b) - 1 / (o.failure - d_old * b));
+    r.damage = std::max(d_old, std::min(1.0, trial));
+    if (r.damage > d_old) {
+      const double k_eff = (p.Kn * unp * unp + p.Ks * us * us) / ue2;
+      const double b = o.failure - o.onset;
+      if (b <= 1e-12 * o.failure) {
+        r.dissipated = 0.5 * k_eff * o.onset * o.onset * (r.damage - d_old);  // brittle: the onset energy
+      } else {
+        const double a = o.failure * o.onset;
+        r.dissipated = 0.5 * k_eff * a * a / b * (1 / (o.failure - r.damage * b) - 1 / (o.failure - d_old * b));
+      }
     }
   }
+  const double d = r.damage;
   r.kn = un > 0 ? (1 - d) * p.Kn : p.Kn;  // compression is not damaged
   r.ks = (1 - d) * p.Ks;
   r.fn = r.kn * un;

@@ -184,6 +184,7 @@ struct DelaminationSetup {
   int length_axis = 0, normal_axis = 2;
   double x_min = 0, length = 0, width = 0, thickness = 0;  // specimen extent, m
   double crack_length = 0;                                  // a0, m
+  double free_length = 0;                                   // ELS: load line to clamp, m (0 otherwise)
   double bin = 0;                                           // crack-front bin width, m
   // Groups whose reactions give the force: DCB top arm; ELS load; MMB upper hinge and roller.
   std::vector<std::uint32_t> load, roller;
