@@ -1,6 +1,7 @@
 // FFT homogeniser: time per iteration against the FFTs it needs alone, memory per voxel, one vs
 // two threads, iterations to 1e-6 for PA6/GF30, and iterations against the phase contrast.
-// Usage: bench_fft [max N (default 128)] [--estimate]  (FFTW_MEASURE plans by default)
+// Usage: bench_fft [max N (default 128)] [--estimate] [--em] [--no-tables] [--only-max]
+// (FFTW_MEASURE plans by default; --em: Eyre-Milton rows only; --only-max: N = max N only)
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -41,12 +42,20 @@ int main(int argc, char** argv) {
   log::init(-1);
   Progress::set_mode(Progress::Mode::silent);
   const std::size_t max_n = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 128;
-  const bool measure = !(argc > 2 && std::strcmp(argv[2], "--estimate") == 0);
+  bool measure = true, only_em = false, tables = true;
+  std::size_t min_n = 64;
+  for (int a = 2; a < argc; ++a) {
+    if (std::strcmp(argv[a], "--estimate") == 0) measure = false;
+    if (std::strcmp(argv[a], "--em") == 0) only_em = true;  // Eyre-Milton rows only
+    if (std::strcmp(argv[a], "--no-tables") == 0) tables = false;  // skip the iteration tables
+    if (std::strcmp(argv[a], "--only-max") == 0) min_n = max_n;
+  }
   bench::print_header("sfrc-fft: time per iteration, memory, threads", argc, argv);
-  std::printf("| N | scheme | fields | threads | FFT pair s | iteration s | iteration / FFT pair | MiB | bytes/voxel |\n"
-              "|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("| N | scheme | fields | passes | threads | FFT pair s | iteration s | iteration / FFT pair | MiB | bytes/voxel |\n"
+              "|---:|---|---:|---|---:|---:|---:|---:|---:|---:|\n");
   for (std::size_t n : {64u, 128u, 256u, 384u}) {
     if (n > max_n) break;
+    if (n < min_n) continue;
     const fft::MaterialGrid g = rev(n);
     for (int threads : {1, 2}) {
       // The FFTs alone: one forward and one backward transform of a 6-component field.
@@ -64,13 +73,16 @@ int main(int argc, char** argv) {
       const double fft_pair = (bench::now() - t0) / reps;
       struct Variant {
         fft::Scheme scheme;
-        bool single;
+        bool single, fused;
       };
-      for (Variant v : {Variant{fft::Scheme::eyre_milton, false}, Variant{fft::Scheme::eyre_milton, true},
-                        Variant{fft::Scheme::basic, false}, Variant{fft::Scheme::conjugate_gradient, false}}) {
+      for (Variant v : {Variant{fft::Scheme::eyre_milton, false, true}, Variant{fft::Scheme::eyre_milton, false, false},
+                        Variant{fft::Scheme::eyre_milton, true, true}, Variant{fft::Scheme::eyre_milton, true, false},
+                        Variant{fft::Scheme::basic, false, true}, Variant{fft::Scheme::conjugate_gradient, false, false}}) {
+        if (only_em && v.scheme != fft::Scheme::eyre_milton) continue;
         fft::SolverSettings s;
         s.scheme = v.scheme;
         s.single_field = v.single;
+        s.fused_passes = v.fused;
         s.threads = threads;
         s.tolerance = 1e-30;  // run a fixed number of iterations
         s.planning = measure ? fft::Planning::measure : fft::Planning::estimate;
@@ -88,12 +100,14 @@ int main(int argc, char** argv) {
         const double t_many = h_many.solve(load).seconds;
         const double per_it = (t_many - t_few) / (many - few);
         const int fields = v.scheme == fft::Scheme::conjugate_gradient ? 4 : v.single ? 1 : 2;
-        std::printf("| %zu | %s | %d | %d | %.4f | %.4f | %.2f | %.0f | %.1f |\n", n, name(v.scheme), fields, threads, fft_pair,
+        std::printf("| %zu | %s | %d | %s | %d | %.4f | %.4f | %.2f | %.0f | %.1f |\n", n, name(v.scheme), fields,
+                    v.fused ? "fused" : "separate", threads, fft_pair,
                     per_it, per_it / fft_pair, h_many.bytes() / 1048576.0, double(h_many.bytes()) / double(g.shape.voxels()));
       }
     }
   }
   std::printf("\nPeak RSS: %.0f MiB\n\n", bench::peak_rss_mib());
+  if (!tables) return 0;
 
   // Iterations to a relative tolerance of 1e-6, PA6/GF30 REV at 48^3 (3 normal load cases).
   std::printf("### Iterations to 1e-6 (PA6/GF30, 48^3, normal load cases)\n\n| scheme | iterations (3 cases) | E11 GPa | nu12 |\n|---|---:|---:|---:|\n");

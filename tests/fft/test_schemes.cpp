@@ -217,3 +217,74 @@ TEST(FftSchemes, CgRejectsStressLoading) {
   const MaterialGrid g = random_grid(8, 8, 8, 1);
   EXPECT_THROW(homogenise(g, settings(Scheme::conjugate_gradient), LoadSet::uniaxial, 0), Error);
 }
+
+// The fused sweeps (x-y planes, then z lines; split_transforms.hpp) compute the same iterates
+// as the 3-d transforms with separate passes: the same residual history to rounding, for each
+// polarisation scheme, one and two fields, strain and mixed loading, odd and composite grids.
+TEST(FftSchemes, FusedPassesGiveTheSameIteratesAsSeparatePasses) {
+  MaterialGrid odd = random_grid(11, 9, 13, 17);
+  MaterialGrid composite = random_grid(12, 10, 8, 19);
+  composite.fibre_fraction.assign(composite.shape.voxels(), 0.0f);
+  for (std::size_t v = 0; v < composite.phase.size(); ++v)
+    composite.fibre_fraction[v] = composite.phase[v] ? 1.0f - 0.3f * float(v % 3 == 0) : 0.2f * float(v % 5 == 0);
+  struct Case {
+    Scheme scheme;
+    bool single;
+  };
+  for (const MaterialGrid* g : {&odd, &composite})
+    for (Case c : {Case{Scheme::eyre_milton, false}, Case{Scheme::eyre_milton, true}, Case{Scheme::basic, false}})
+      for (bool uniaxial : {false, true}) {
+        SolverSettings fused = settings(c.scheme, GreenOperator::continuous, 1e-9), separate = fused;
+        fused.single_field = separate.single_field = c.single;
+        separate.fused_passes = false;
+        LoadCase load;
+        if (uniaxial) {
+          load.stress_controlled.fill(true);
+          load.stress[1] = 1e6;
+        } else {
+          load.strain[3] = 1e-3;
+        }
+        Homogeniser hf(*g, fused), hs(*g, separate);
+        const SolveResult rf = hf.solve(load), rs = hs.solve(load);
+        const std::string what = std::string(name(c.scheme)) + (c.single ? " one field" : " two fields") +
+                                 (uniaxial ? " uniaxial" : " shear") + (g == &odd ? " odd" : " composite");
+        ASSERT_TRUE(rf.converged) << what;
+        EXPECT_EQ(rf.iterations, rs.iterations) << what;
+        for (std::size_t i = 0; i < std::min<std::size_t>(rf.residuals.size(), 30); ++i)
+          EXPECT_NEAR(rf.residuals[i], rs.residuals[i], 1e-9 * rs.residuals[0]) << what << " iteration " << i + 1;
+        double scale = 0;
+        for (int k = 0; k < 6; ++k) scale = std::max(scale, std::abs(rs.mean_stress[k]));
+        for (int k = 0; k < 6; ++k) {
+          EXPECT_NEAR(rf.mean_stress[k], rs.mean_stress[k], 1e-10 * scale) << what;
+          EXPECT_NEAR(rf.mean_strain[k], rs.mean_strain[k], 1e-10 * std::abs(rs.mean_strain[uniaxial ? 1 : 3])) << what;
+        }
+        if (c.single) continue;
+        EXPECT_NEAR(rf.equilibrium, rs.equilibrium, 1e-6 + 1e-3 * rs.equilibrium) << what;
+        // The local fields left for local_fields() are the same too.
+        TensorField ef(g->shape), sf(g->shape), es(g->shape), ss(g->shape);
+        hf.local_fields(ef, sf);
+        hs.local_fields(es, ss);
+        double diff = 0, norm = 0;
+        for (int k = 0; k < 6; ++k)
+          for (std::size_t i = 0; i < g->shape.padded_size(); ++i) {
+            diff = std::max(diff, std::abs(sf.component(k)[i] - ss.component(k)[i]));
+            norm = std::max(norm, std::abs(ss.component(k)[i]));
+          }
+        EXPECT_LT(diff, 1e-8 * norm) << what;
+      }
+}
+
+// Each thread runs whole planes and line blocks with its own single-threaded plans, and the
+// sums are taken per plane in a fixed order: the fused sweeps give the same bits on 1 or 2 threads.
+TEST(FftSchemes, FusedPassesAreBitIdenticalOnOneAndTwoThreads) {
+  const MaterialGrid g = random_grid(12, 14, 10, 23);
+  SolverSettings a = settings(Scheme::eyre_milton, GreenOperator::continuous, 1e-9), b = a;
+  b.threads = 2;
+  LoadCase load;
+  load.strain[0] = 1e-3;
+  Homogeniser ha(g, a), hb(g, b);
+  const SolveResult ra = ha.solve(load), rb = hb.solve(load);
+  ASSERT_EQ(ra.residuals.size(), rb.residuals.size());
+  for (std::size_t i = 0; i < ra.residuals.size(); ++i) EXPECT_EQ(ra.residuals[i], rb.residuals[i]) << i;
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(ra.mean_stress[k], rb.mean_stress[k]);
+}

@@ -7,17 +7,22 @@
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/fft/engine.hpp"
+#include "fftw_planner.hpp"
 
 namespace sfrc::fft {
-namespace {
 
-std::mutex g_plan_mutex;  // FFTW's planner is not thread safe
+std::mutex& detail::fftw_planner_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+namespace {
 
 class FftwEngine final : public FftEngine {
  public:
   FftwEngine(const GridShape& s, TensorField& scratch, Planning planning, int threads, const std::string& wisdom)
       : wisdom_(wisdom) {
-    std::lock_guard<std::mutex> lock(g_plan_mutex);
+    std::lock_guard<std::mutex> lock(detail::fftw_planner_mutex());
     static const bool threads_ok = fftw_init_threads() != 0;
     if (threads_ok) fftw_plan_with_nthreads(std::max(1, threads));
     const unsigned flags = planning == Planning::measure ? FFTW_MEASURE : FFTW_ESTIMATE;
@@ -38,7 +43,7 @@ class FftwEngine final : public FftEngine {
     }
   }
   ~FftwEngine() override {
-    std::lock_guard<std::mutex> lock(g_plan_mutex);
+    std::lock_guard<std::mutex> lock(detail::fftw_planner_mutex());
     fftw_destroy_plan(forward_);
     fftw_destroy_plan(backward_);
   }

@@ -1,5 +1,6 @@
 #include "sfrc/fft/green.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -54,57 +55,68 @@ inline bool Projector::direction(std::size_t kx, std::size_t ky, std::size_t kz,
   return true;
 }
 
-void Projector::combine(TensorField& f, double scale, double a, double b) const {
-  const std::size_t nx = shape_.complex_x(), ny = shape_.n[1], nz = shape_.n[2];
+void Projector::combine_run(std::size_t ky, std::size_t kz, std::size_t kx0, std::size_t count, double* const x[6],
+                            double sa, double sb) const {
   // P has real coefficients: it acts on the real and the imaginary parts separately, so the
   // spectrum is processed as interleaved doubles (re, im), two real tensors per frequency.
-  double* x[6];
-  for (int c = 0; c < 6; ++c) x[c] = f.component(c);
-  const double sa = scale * a, sb = scale * b;
-#pragma omp parallel
-  {
-    // Directions of a whole row first: the square roots then pipeline (and vectorise) instead
-    // of sitting on the critical path of every frequency.
-    std::vector<double> d0(nx), d1(nx), d2(nx), has(nx);
-#pragma omp for schedule(static)
-    for (std::size_t kz = 0; kz < nz; ++kz) {
-      for (std::size_t ky = 0; ky < ny; ++ky) {
-        const std::size_t row = (kz * ny + ky) * nx;
-        const double sy = sine_[1][ky], cy = cosine_[1][ky], sz = sine_[2][kz], cz = cosine_[2][kz];
-        for (std::size_t kx = 0; kx < nx; ++kx) {
-          const double n0 = sine_[0][kx] * cy * cz, n1 = cosine_[0][kx] * sy * cz, n2 = cosine_[0][kx] * cy * sz;
-          const double norm2 = n0 * n0 + n1 * n1 + n2 * n2;
-          const double inv = norm2 > 0 ? 1.0 / std::sqrt(norm2 > 0 ? norm2 : 1.0) : 0.0;
-          d0[kx] = n0 * inv;
-          d1[kx] = n1 * inv;
-          d2[kx] = n2 * inv;
-          has[kx] = norm2 > 0 ? 1.0 : 0.0;
-        }
-        if (row == 0) has[0] = -1.0;  // zero frequency: the caller's
-        for (std::size_t kx = 0; kx < nx; ++kx) {
-          if (has[kx] < 0) continue;
-          // No direction (Nyquist planes): P = 0 there, and n = 0 below gives exactly that.
-          const double n0 = d0[kx], n1 = d1[kx], n2 = d2[kx];
-          const std::size_t i = row + kx;
-          // (re, im) of each component as one SSE2 vector: the same real map on both parts.
-          v2 t[6];
-          for (int c = 0; c < 6; ++c) __builtin_memcpy(&t[c], x[c] + 2 * i, sizeof(v2));
-          const v2 t12 = t[3] * kInvSqrt2, t02 = t[4] * kInvSqrt2, t01 = t[5] * kInvSqrt2;
-          const v2 v0 = t[0] * n0 + t01 * n1 + t02 * n2;
-          const v2 v1 = t01 * n0 + t[1] * n1 + t12 * n2;
-          const v2 v2_ = t02 * n0 + t12 * n1 + t[2] * n2;
-          const v2 s = n0 * v0 + n1 * v1 + n2 * v2_;
-          v2 y[6];
-          y[0] = sa * t[0] + sb * (2.0 * n0 * v0 - n0 * n0 * s);
-          y[1] = sa * t[1] + sb * (2.0 * n1 * v1 - n1 * n1 * s);
-          y[2] = sa * t[2] + sb * (2.0 * n2 * v2_ - n2 * n2 * s);
-          y[3] = sa * t[3] + sb * kSqrt2 * ((n1 * v2_ + n2 * v1) - n1 * n2 * s);
-          y[4] = sa * t[4] + sb * kSqrt2 * ((n0 * v2_ + n2 * v0) - n0 * n2 * s);
-          y[5] = sa * t[5] + sb * kSqrt2 * ((n0 * v1 + n1 * v0) - n0 * n1 * s);
-          for (int c = 0; c < 6; ++c) __builtin_memcpy(x[c] + 2 * i, &y[c], sizeof(v2));
-        }
-      }
+  // Directions of a chunk of frequencies first: the square roots then pipeline (and vectorise)
+  // instead of sitting on the critical path of every frequency.
+  constexpr std::size_t kChunk = 64;
+  double d0[kChunk], d1[kChunk], d2[kChunk];
+  const double sy = sine_[1][ky], cy = cosine_[1][ky], sz = sine_[2][kz], cz = cosine_[2][kz];
+  for (std::size_t first = 0; first < count; first += kChunk) {
+    const std::size_t len = std::min(kChunk, count - first);
+    for (std::size_t j = 0; j < len; ++j) {
+      const std::size_t kx = kx0 + first + j;
+      const double n0 = sine_[0][kx] * cy * cz, n1 = cosine_[0][kx] * sy * cz, n2 = cosine_[0][kx] * cy * sz;
+      const double norm2 = n0 * n0 + n1 * n1 + n2 * n2;
+      // No direction (Nyquist planes): P = 0 there, and n = 0 gives exactly that.
+      const double inv = norm2 > 0 ? 1.0 / std::sqrt(norm2 > 0 ? norm2 : 1.0) : 0.0;
+      d0[j] = n0 * inv;
+      d1[j] = n1 * inv;
+      d2[j] = n2 * inv;
     }
+    const std::size_t skip = (kx0 + first == 0 && ky == 0 && kz == 0) ? 1 : 0;  // zero frequency: the caller's
+    for (std::size_t j = skip; j < len; ++j) {
+      const double n0 = d0[j], n1 = d1[j], n2 = d2[j];
+      const std::size_t i = first + j;
+      // (re, im) of each component as one SSE2 vector: the same real map on both parts.
+      v2 t[6];
+      for (int c = 0; c < 6; ++c) __builtin_memcpy(&t[c], x[c] + 2 * i, sizeof(v2));
+      const v2 t12 = t[3] * kInvSqrt2, t02 = t[4] * kInvSqrt2, t01 = t[5] * kInvSqrt2;
+      const v2 v0 = t[0] * n0 + t01 * n1 + t02 * n2;
+      const v2 v1 = t01 * n0 + t[1] * n1 + t12 * n2;
+      const v2 v2_ = t02 * n0 + t12 * n1 + t[2] * n2;
+      const v2 s = n0 * v0 + n1 * v1 + n2 * v2_;
+      v2 y[6];
+      y[0] = sa * t[0] + sb * (2.0 * n0 * v0 - n0 * n0 * s);
+      y[1] = sa * t[1] + sb * (2.0 * n1 * v1 - n1 * n1 * s);
+      y[2] = sa * t[2] + sb * (2.0 * n2 * v2_ - n2 * n2 * s);
+      y[3] = sa * t[3] + sb * kSqrt2 * ((n1 * v2_ + n2 * v1) - n1 * n2 * s);
+      y[4] = sa * t[4] + sb * kSqrt2 * ((n0 * v2_ + n2 * v0) - n0 * n2 * s);
+      y[5] = sa * t[5] + sb * kSqrt2 * ((n0 * v1 + n1 * v0) - n0 * n1 * s);
+      for (int c = 0; c < 6; ++c) __builtin_memcpy(x[c] + 2 * i, &y[c], sizeof(v2));
+    }
+  }
+}
+
+void Projector::combine(TensorField& f, double scale, double a, double b) const {
+  const std::size_t nx = shape_.complex_x(), ny = shape_.n[1], nz = shape_.n[2];
+#pragma omp parallel for schedule(static)
+  for (std::size_t kz = 0; kz < nz; ++kz)
+    for (std::size_t ky = 0; ky < ny; ++ky) {
+      double* x[6];
+      for (int c = 0; c < 6; ++c) x[c] = f.component(c) + 2 * (kz * ny + ky) * nx;
+      combine_run(ky, kz, 0, nx, x, scale * a, scale * b);
+    }
+}
+
+void Projector::combine_block(std::size_t ky, std::size_t kx0, std::size_t count, std::complex<double>* const block[6],
+                              double scale, double a, double b) const {
+  for (std::size_t kz = 0; kz < shape_.n[2]; ++kz) {
+    double* x[6];
+    for (int c = 0; c < 6; ++c) x[c] = reinterpret_cast<double*>(block[c] + kz * count);
+    combine_run(ky, kz, kx0, count, x, scale * a, scale * b);
   }
 }
 

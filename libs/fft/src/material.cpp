@@ -183,99 +183,123 @@ void PointwiseMap::apply_and_compare(const TensorField& in, TensorField& out, st
   pass<true>(in, out, mean_in, mean_out, &change2, &norm2);
 }
 
+void PointwiseMap::apply_plane(std::size_t k, const double* const x[6], double* const y[6], const double* const prev[6],
+                               PlaneSums& sums, double* scratch) const {
+  if (prev)
+    plane<true, true>(k, x, y, prev, sums, scratch);
+  else
+    plane<false, true>(k, x, y, nullptr, sums, scratch);
+}
+
+template <bool Compare, bool Means>
+void PointwiseMap::plane(std::size_t k, const double* const x_plane[6], double* const y_plane[6],
+                         const double* const prev_plane[6], PlaneSums& sums, double* scratch) const {
+  // Row by row: each component's row is read and written as one contiguous run (a pass over
+  // 19 interleaved streams thrashed the prefetchers on large grids), pure voxels in
+  // vectorisable loops, composite voxels patched afterwards.
+  const std::size_t nx = shape_.n[0], ny = shape_.n[1], px = shape_.padded_x();
+  double* fs = scratch;
+  double* fd = scratch + nx;
+  double* mean = scratch + 2 * nx;
+  double* b = scratch + 3 * nx;  // 6 rows
+  auto next = std::lower_bound(composite_index_.begin(), composite_index_.end(), k * ny * nx);
+  for (std::size_t j = 0; j < ny; ++j) {
+    const std::size_t row = (k * ny + j) * nx, prow = j * px;
+    const std::uint8_t* ph = phase_ + row;
+    const double* x[6];
+    for (int c = 0; c < 6; ++c) x[c] = x_plane[c] + prow;
+    for (std::size_t i = 0; i < nx; ++i) {
+      fs[i] = phase_map_[ph[i]][0];
+      fd[i] = phase_map_[ph[i]][1];
+      mean[i] = (x[0][i] + x[1][i] + x[2][i]) * (1.0 / 3.0);
+    }
+    for (int c = 0; c < 6; ++c) {
+      const double* xc = x[c];
+      double* bc = b + c * nx;
+      if (c < 3)
+        for (std::size_t i = 0; i < nx; ++i) bc[i] = fd[i] * xc[i] + (fs[i] - fd[i]) * mean[i];
+      else
+        for (std::size_t i = 0; i < nx; ++i) bc[i] = fd[i] * xc[i];
+    }
+    // Composite voxels of this row.
+    for (; next != composite_index_.end() && *next < row + nx; ++next) {
+      const std::size_t m = static_cast<std::size_t>(next - composite_index_.begin());
+      const std::size_t i = *next - row;
+      double a[6];
+      for (int c = 0; c < 6; ++c) a[c] = x[c][i];
+      if (full_) {
+        const auto& M = composite_full_[m];
+        int t = 0;
+        double sym[6][6];
+        for (int r = 0; r < 6; ++r)
+          for (int c = r; c < 6; ++c) sym[r][c] = sym[c][r] = M[t++];
+        for (int r = 0; r < 6; ++r) {
+          double acc = 0;
+          for (int c = 0; c < 6; ++c) acc += sym[r][c] * a[c];
+          b[r * nx + i] = acc;
+        }
+      } else {
+        const auto& f = composite_iso_[m];
+        const double mm = (a[0] + a[1] + a[2]) / 3.0, ds = (f[0] - f[1]) * mm;
+        for (int c = 0; c < 3; ++c) b[c * nx + i] = f[1] * a[c] + ds;
+        for (int c = 3; c < 6; ++c) b[c * nx + i] = f[1] * a[c];
+      }
+    }
+    for (int c = 0; c < 6; ++c) {
+      const double* xc = x[c];
+      double* yc = y_plane[c] + prow;
+      const double* bc = b + c * nx;
+      if constexpr (Compare) {
+        const double* pc = prev_plane[c] + prow;
+        double d2 = 0, n2 = 0;
+        for (std::size_t i = 0; i < nx; ++i) {
+          const double d = xc[i] - pc[i];
+          d2 += d * d;
+          n2 += xc[i] * xc[i];
+        }
+        sums[12] += d2;
+        sums[13] += n2;
+      }
+      if constexpr (Means) {
+        double sx = 0, sb = 0;
+        for (std::size_t i = 0; i < nx; ++i) {
+          sx += xc[i];
+          sb += bc[i];
+        }
+        sums[c] += sx;
+        sums[6 + c] += sb;
+      }
+      std::copy(bc, bc + nx, yc);
+    }
+  }
+}
+
 template <bool Compare>
 void PointwiseMap::pass(const TensorField& in, TensorField& out, std::array<double, 6>* mean_in,
                         std::array<double, 6>* mean_out, double* change2, double* norm2) const {
-  const std::size_t nx = shape_.n[0], ny = shape_.n[1], nz = shape_.n[2], px = shape_.padded_x();
-  const double* x[6];
-  double* y[6];
-  for (int c = 0; c < 6; ++c) {
-    x[c] = in.component(c);
-    y[c] = out.component(c);
-  }
+  const std::size_t ny = shape_.n[1], nz = shape_.n[2], px = shape_.padded_x();
   const bool want_means = mean_in || mean_out || Compare;
-  std::vector<std::array<double, 14>> plane_sums(want_means ? nz : 0);
+  std::vector<PlaneSums> plane_sums(nz, PlaneSums{});
 #pragma omp parallel
   {
-    // Row by row: each component's row is read and written as one contiguous run (a pass over
-    // 19 interleaved streams thrashed the prefetchers on large grids), pure voxels in
-    // vectorisable loops, composite voxels patched afterwards.
-    std::vector<double> fs(nx), fd(nx), mean(nx), b(6 * nx);
+    std::vector<double> scratch(scratch_doubles());
 #pragma omp for schedule(static)
     for (std::size_t k = 0; k < nz; ++k) {
-      std::array<double, 14> sums{};
-      auto next = std::lower_bound(composite_index_.begin(), composite_index_.end(), k * ny * nx);
-      for (std::size_t j = 0; j < ny; ++j) {
-        const std::size_t row = (k * ny + j) * nx, prow = (k * ny + j) * px;
-        const std::uint8_t* ph = phase_ + row;
-        for (std::size_t i = 0; i < nx; ++i) {
-          fs[i] = phase_map_[ph[i]][0];
-          fd[i] = phase_map_[ph[i]][1];
-          mean[i] = (x[0][prow + i] + x[1][prow + i] + x[2][prow + i]) * (1.0 / 3.0);
-        }
-        for (int c = 0; c < 6; ++c) {
-          const double* xc = x[c] + prow;
-          double* bc = b.data() + c * nx;
-          if (c < 3)
-            for (std::size_t i = 0; i < nx; ++i) bc[i] = fd[i] * xc[i] + (fs[i] - fd[i]) * mean[i];
-          else
-            for (std::size_t i = 0; i < nx; ++i) bc[i] = fd[i] * xc[i];
-        }
-        // Composite voxels of this row.
-        for (; next != composite_index_.end() && *next < row + nx; ++next) {
-          const std::size_t m = static_cast<std::size_t>(next - composite_index_.begin());
-          const std::size_t i = *next - row;
-          double a[6];
-          for (int c = 0; c < 6; ++c) a[c] = x[c][prow + i];
-          if (full_) {
-            const auto& M = composite_full_[m];
-            int t = 0;
-            double sym[6][6];
-            for (int r = 0; r < 6; ++r)
-              for (int c = r; c < 6; ++c) sym[r][c] = sym[c][r] = M[t++];
-            for (int r = 0; r < 6; ++r) {
-              double acc = 0;
-              for (int c = 0; c < 6; ++c) acc += sym[r][c] * a[c];
-              b[r * nx + i] = acc;
-            }
-          } else {
-            const auto& f = composite_iso_[m];
-            const double mm = (a[0] + a[1] + a[2]) / 3.0, ds = (f[0] - f[1]) * mm;
-            for (int c = 0; c < 3; ++c) b[c * nx + i] = f[1] * a[c] + ds;
-            for (int c = 3; c < 6; ++c) b[c * nx + i] = f[1] * a[c];
-          }
-        }
-        for (int c = 0; c < 6; ++c) {
-          const double* xc = x[c] + prow;
-          double* yc = y[c] + prow;
-          const double* bc = b.data() + c * nx;
-          if constexpr (Compare) {
-            double d2 = 0, n2 = 0;
-            for (std::size_t i = 0; i < nx; ++i) {
-              const double d = xc[i] - yc[i];
-              d2 += d * d;
-              n2 += xc[i] * xc[i];
-            }
-            sums[12] += d2;
-            sums[13] += n2;
-          }
-          if (want_means) {
-            double sx = 0, sb = 0;
-            for (std::size_t i = 0; i < nx; ++i) {
-              sx += xc[i];
-              sb += bc[i];
-            }
-            sums[c] += sx;
-            sums[6 + c] += sb;
-          }
-          std::copy(bc, bc + nx, yc);
-        }
+      const double* x[6];
+      double* y[6];
+      for (int c = 0; c < 6; ++c) {
+        x[c] = in.component(c) + k * ny * px;
+        y[c] = out.component(c) + k * ny * px;
       }
-      if (want_means) plane_sums[k] = sums;
+      // Compare: the previous iterate is `out` itself, read before it is overwritten row by row.
+      if (want_means)
+        plane<Compare, true>(k, x, y, y, plane_sums[k], scratch.data());
+      else
+        plane<false, false>(k, x, y, nullptr, plane_sums[k], scratch.data());
     }
   }
   if (!want_means) return;
-  std::array<double, 14> total{};
+  PlaneSums total{};
   for (const auto& s : plane_sums)
     for (int c = 0; c < 14; ++c) total[c] += s[c];
   if constexpr (Compare) {

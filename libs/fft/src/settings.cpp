@@ -22,6 +22,9 @@ FftSettings read_fft_settings(const Config& c) {
   s.solver.single_field = c.choice("memory", "two-fields", {"two-fields", "one-field"}) == "one-field";
   if (s.solver.single_field && s.solver.scheme == Scheme::conjugate_gradient)
     c.fail("memory", "the conjugate-gradient scheme needs four fields", "two-fields with scheme cg");
+  // Fused sweeps (split_transforms.hpp) are ~20 % faster per iteration (docs/benchmarks.md);
+  // `separate` keeps the 3-d transforms with separate passes, for comparison.
+  s.solver.fused_passes = c.choice("passes", "fused", {"fused", "separate"}) == "fused";
   s.solver.threads = static_cast<int>(c.integer("threads", 1, Range::closed(1, 256)));
   // FFTW_MEASURE plans are up to 6x faster at 256^3 (docs/benchmarks.md); their cost (~1 s at
   // 128^3, ~4 s at 256^3) is paid once per grid size: the wisdom is kept in a file.

@@ -96,6 +96,8 @@ Homogeniser::Homogeniser(const MaterialGrid& grid, const SolverSettings& s)
   const int count = s.scheme == Scheme::conjugate_gradient ? 4 : (s.single_field ? 1 : 2);
   for (int i = 0; i < count; ++i) fields_.emplace_back(grid.shape);
   engine_ = make_fftw_engine(grid.shape, fields_[0], s.planning, s.threads, s.wisdom_file);
+  if (s.fused_passes && s.scheme != Scheme::conjugate_gradient)
+    split_ = std::make_unique<SplitTransforms>(grid.shape, s.planning, s.threads, s.wisdom_file);
 }
 
 Homogeniser::~Homogeniser() = default;
@@ -113,6 +115,7 @@ double Homogeniser::theoretical_rate() const {
 std::size_t Homogeniser::bytes() const {
   std::size_t b = map_->bytes() + grid_.phase.size() + grid_.fibre_fraction.size() * sizeof(float);
   for (const auto& f : fields_) b += f.bytes();
+  if (split_) b += split_->bytes();
   return b;
 }
 
@@ -159,15 +162,47 @@ SolveResult Homogeniser::solve_polarisation(const LoadCase& load) {
   // writes M x_k into B and, on the way, measures |x_k - x_k-1| (the residual of step k - 1).
   // A converged state is detected one pass late, with M x_k already in B for the final stress.
   bool converged = false;
+  // Fused passes: a field between the sweeps holds x-y spectra (SplitTransforms); per field, 0
+  // when it is in real space, else the factor its inverse plane transform needs (1 after a line
+  // sweep, whose 1/N scaling covers it; 1/(nx ny) fresh from a plane sweep).
+  std::array<double, 2> xy_spectral{0.0, 0.0};
+  const double plane_scale = 1.0 / double(grid_.shape.n[0] * grid_.shape.n[1]);
+  std::vector<PointwiseMap::PlaneSums> plane_sums(split_ ? grid_.shape.n[2] : 0);
+  std::vector<std::vector<double>> scratch(split_ ? static_cast<std::size_t>(split_->threads()) : 0);
+  for (auto& v : scratch) v.resize(map_->scratch_doubles());
   for (int it = 1; it <= settings_.max_iterations + 1; ++it) {
     TensorField& X = fields_[0];
     TensorField& T = settings_.single_field ? fields_[0] : fields_[1];
+    const bool compare = !settings_.single_field && it > 1;
     std::array<double, 6> mean_x{}, mean_t{};
     double change2 = 0, norm2 = 0;
-    if (settings_.single_field || it == 1)
+    if (split_) {
+      // Sweep 1 (planes): x_k in real space, T <- F_xy(M x_k), the means and |x_k - x_k-1| on the way.
+      using Input = SplitTransforms::Input;
+      const Input input = xy_spectral[0] == 0.0 ? Input::real : settings_.single_field ? Input::spectral : Input::spectral_keep_real;
+      const std::size_t plane = grid_.shape.n[1] * grid_.shape.padded_x();
+      std::fill(plane_sums.begin(), plane_sums.end(), PointwiseMap::PlaneSums{});
+      split_->plane_pass(X, input, &T, [&](std::size_t k, int thread, const double* const in[6], double* const out[6]) {
+        const double* prev[6];
+        for (int c = 0; c < 6; ++c) prev[c] = T.component(c) + k * plane;  // x_k-1, real
+        map_->apply_plane(k, in, out, compare ? prev : nullptr, plane_sums[k], scratch[thread].data());
+      });
+      xy_spectral[0] = settings_.single_field ? plane_scale : 0.0;
+      xy_spectral[settings_.single_field ? 0 : 1] = plane_scale;
+      PointwiseMap::PlaneSums total{};
+      for (const auto& p : plane_sums)
+        for (int c = 0; c < 14; ++c) total[c] += p[c];
+      for (int c = 0; c < 6; ++c) {
+        mean_x[c] = total[c] / N;
+        mean_t[c] = total[6 + c] / N;
+      }
+      change2 = total[12];
+      norm2 = total[13];
+    } else if (settings_.single_field || it == 1) {
       map_->apply(X, T, &mean_x, &mean_t);
-    else
+    } else {
       map_->apply_and_compare(X, T, &mean_x, &mean_t, change2, norm2);
+    }
     // EM: sigma = (q + tau)/2, eps = (q - tau)/(2 c0). Basic: sigma = tau + c0 eps.
     std::array<double, 6> sigma{}, eps{};
     for (int c = 0; c < 6; ++c) {
@@ -207,19 +242,33 @@ SolveResult Homogeniser::solve_polarisation(const LoadCase& load) {
     if (mixed)
       for (int c = 0; c < 6; ++c)
         if (load.stress_controlled[c]) E[c] += miss[c] / c0;
-    engine_->forward(T);
+    // EM (Eyre & Milton 1999): q_hat = tau_hat - 2 P tau_hat, q_hat(0) = tau_hat(0) + 2 c0 E.
+    // Basic (Moulinec & Suquet 1998): eps_hat = -P tau_hat / c0, eps_hat(0) = E.
+    const double a = em ? 1.0 : 0.0, b = em ? -2.0 : -1.0 / c0;
     std::array<double, 6> mean_new{};
-    if (em) {
-      projector_.combine(T, 1.0 / N, 1.0, -2.0);
-      for (int c = 0; c < 6; ++c) mean_new[c] = mean_t[c] + 2 * c0 * E[c];
+    for (int c = 0; c < 6; ++c) mean_new[c] = em ? mean_t[c] + 2 * c0 * E[c] : E[c];
+    if (split_) {
+      // Sweep 2 (z lines): F_z, the projection, the new mean, inverse F_z.
+      split_->line_pass(T, [&](std::size_t ky, std::size_t kx0, std::size_t count, std::complex<double>* const block[6]) {
+        projector_.combine_block(ky, kx0, count, block, 1.0 / N, a, b);
+        if (ky == 0 && kx0 == 0)
+          for (int c = 0; c < 6; ++c) block[c][0] = mean_new[c];
+      });
+      xy_spectral[settings_.single_field ? 0 : 1] = 1.0;
     } else {
-      projector_.combine(T, 1.0 / N, 0.0, -1.0 / c0);
-      mean_new = E;
+      engine_->forward(T);
+      projector_.combine(T, 1.0 / N, a, b);
+      set_mean(T, mean_new);
+      engine_->backward(T);
     }
-    set_mean(T, mean_new);
-    engine_->backward(T);
-    if (!settings_.single_field) std::swap(fields_[0], fields_[1]);
+    if (!settings_.single_field) {
+      std::swap(fields_[0], fields_[1]);
+      std::swap(xy_spectral[0], xy_spectral[1]);
+    }
   }
+  // Both fields back in real space.
+  for (std::size_t f = 0; f < fields_.size() && f < 2; ++f)
+    if (xy_spectral[f] != 0.0) split_->inverse_planes(fields_[f], xy_spectral[f]);
   res.converged = converged;
   progress.finish(fmt::format("{} iterations, residual {:.2e}", res.iterations,
                               res.residuals.empty() ? 0.0 : res.residuals.back()));

@@ -50,10 +50,22 @@ class PointwiseMap {
   void apply_and_compare(const TensorField& in, TensorField& out, std::array<double, 6>* mean_in,
                          std::array<double, 6>* mean_out, double& change2, double& norm2) const;
 
+  // One z plane k (for SplitTransforms' plane pass): y = M x on rows of padded_x doubles
+  // (x[c], y[c]: plane k of component c; y may be x). Adds to `sums` the sums over the plane of
+  // x (0-5) and M x (6-11) per component and, with prev (the previous iterate's plane), of
+  // |x - prev|^2 (12) and |x|^2 (13). `scratch`: 9 nx doubles, the caller's (per thread).
+  using PlaneSums = std::array<double, 14>;
+  void apply_plane(std::size_t k, const double* const x[6], double* const y[6], const double* const prev[6],
+                   PlaneSums& sums, double* scratch) const;
+  std::size_t scratch_doubles() const { return 9 * shape_.n[0]; }
+
   std::size_t composite_voxels() const { return composite_index_.size(); }
   std::size_t bytes() const;
 
  private:
+  template <bool Compare, bool Means>
+  void plane(std::size_t k, const double* const x[6], double* const y[6], const double* const prev[6], PlaneSums& sums,
+             double* scratch) const;
   template <bool Compare>
   void pass(const TensorField& in, TensorField& out, std::array<double, 6>* mean_in, std::array<double, 6>* mean_out,
             double* change2, double* norm2) const;

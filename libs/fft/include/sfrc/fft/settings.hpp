@@ -19,7 +19,7 @@ struct FftSettings {
 
 // Keys: matrix, fibre (materials), scheme (eyre-milton, basic, cg), green_operator (continuous,
 // willot), tolerance, max_iterations, memory (two-fields, one-field), load (all, normal,
-// uniaxial), axis, composite (auto, none, laminate, voigt, reuss), threads, planning
+// uniaxial), axis, passes (fused, separate), composite (auto, none, laminate, voigt, reuss), threads, planning
 // (estimate, measure), reference_stiffness, fields (write local fields of the first load case).
 FftSettings read_fft_settings(const Config& config);
 

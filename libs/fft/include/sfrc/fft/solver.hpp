@@ -21,6 +21,7 @@
 #include "sfrc/fft/engine.hpp"
 #include "sfrc/fft/green.hpp"
 #include "sfrc/fft/material.hpp"
+#include "sfrc/fft/split_transforms.hpp"
 
 namespace sfrc::fft {
 
@@ -36,6 +37,10 @@ struct SolverSettings {
   Planning planning = Planning::estimate;
   std::string wisdom_file;
   double reference = 0.0;       // c0 in Pa; 0: the scheme's optimum
+  // EM and basic: each iteration as two fused sweeps (x-y planes: inverse transforms, pointwise
+  // map, forward transforms; z lines: transforms and projection; split_transforms.hpp) instead
+  // of 3-d transforms plus separate passes. Same iterates up to rounding.
+  bool fused_passes = true;
 };
 
 // A macroscopic load: strain E (Mandel), with some components stress-controlled instead
@@ -82,6 +87,7 @@ class Homogeniser {
   Projector projector_;
   std::vector<TensorField> fields_;
   std::unique_ptr<FftEngine> engine_;
+  std::unique_ptr<SplitTransforms> split_;  // fused passes (EM and basic)
   std::unique_ptr<PointwiseMap> map_;  // Y (EM), C - c0 (basic), C (CG)
   std::array<double, 6> last_E_{};
 };
