@@ -279,6 +279,37 @@ TEST(Delamination, PropagationPointsSitOnTheCriterion) {
   check(mmb_model(s), "MMB alpha=2");
 }
 
+// The Benzeggagh-Kenane criterion G = G_Ic + (G_IIc - G_Ic) psi^eta: with equal toughnesses it
+// is the power law with alpha = 1 (both read G = G_c, whatever eta); with G_IIc = 3 G_Ic the
+// propagation path sits on it and the energy balance holds with G_c(psi) at the lever's mixity.
+TEST(Delamination, BenzeggaghKenaneMmb) {
+  MmbSpec power = paper_mmb();
+  power.power = 1;
+  MmbSpec bk = power;
+  bk.benzeggagh_kenane = true;
+  bk.eta = 2.3;
+  const auto cp = mmb_curve(power, fine()), cb = mmb_curve(bk, fine());
+  ASSERT_EQ(cp.points.size(), cb.points.size());
+  for (std::size_t i = 0; i < cp.points.size(); ++i) {
+    EXPECT_NEAR(cb.points[i].force, cp.points[i].force, 1e-9 * cp.peak.force) << i;
+    EXPECT_NEAR(cb.points[i].displacement, cp.points[i].displacement, 1e-9 * cp.points.back().displacement) << i;
+  }
+  bk.G_IIc = 3 * bk.G_Ic;
+  const double psi = 3.0 / 7.0;  // the paper's lever, c = L (EnergyBalanceAlongTheMmbCurve)
+  const double Gc = bk.G_Ic + (bk.G_IIc - bk.G_Ic) * std::pow(psi, bk.eta);
+  const auto c = mmb_curve(bk, fine());
+  expect_energy_balance(c, Gc, bk.width, bk.crack_length, 1e-6, "MMB B-K");
+  const DelaminationModel m = mmb_model(bk);
+  for (const auto& p : c.points) {
+    if (p.branch == Branch::elastic) continue;
+    EXPECT_NEAR(p.G_I + p.G_II, Gc, 1e-9 * Gc) << p.crack_length;
+  }
+  // Tougher in mode II: the onset force lies above the pure mode I toughness's.
+  MmbSpec mode_I = bk;
+  mode_I.G_IIc = mode_I.G_Ic;
+  EXPECT_GT(m.critical_force(bk.crack_length), mmb_model(mode_I).critical_force(bk.crack_length));
+}
+
 // ---------------------------------------------------------------------------------------------
 // MMB limits and lever.
 

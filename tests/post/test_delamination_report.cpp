@@ -58,6 +58,7 @@ struct FileOptions {
   std::string omit_series;       // a series left out
   std::string omit_attribute;    // an attribute left out
   bool specimen = true;          // write /delamination
+  std::vector<std::pair<std::string, std::string>> text_attributes;  // e.g. law
 };
 
 // A run file whose records are the points of `curve` (what an ideal DEM would record).
@@ -71,6 +72,7 @@ std::string run_file(const fs::path& dir, const std::string& name, const std::st
     g.set_attribute("test", test);
     for (const auto& [k, v] : attributes)
       if (k != o.omit_attribute) g.set_attribute(k, v);
+    for (const auto& [k, v] : o.text_attributes) g.set_attribute(k, v);
   }
   std::vector<double> t, d, F, a, D, W, other;
   for (const auto& p : curve.points) {
@@ -248,6 +250,41 @@ TEST(DelaminationReport, ElsAndMmbGetTheirReferences) {
   const double simple_peak = mmb_curve(paper_mmb()).peak.force;
   EXPECT_NEAR(figure(simple, "mmb", "reference_peak_force_N"), simple_peak, 1e-9 * simple_peak);
   EXPECT_NEAR(figure(simple, "mmb", "peak_force_error"), mmb_peak / simple_peak - 1, 1e-9);
+}
+
+// A run with the Benzeggagh-Kenane law (/delamination@law, @eta_bk) is compared with the B-K
+// reference: sampled from it, no error; its peak differs from the power law's.
+TEST(DelaminationReport, MmbWithBenzeggaghKenaneGetsItsReference) {
+  const auto dir = fresh("mmb_bk");
+  MmbSpec bk = paper_mmb();
+  bk.G_IIc = 3 * bk.G_Ic;
+  bk.benzeggagh_kenane = true;
+  bk.eta = 1;  // G_c = 1.86 G_Ic at the lever's mixity 3/7; the power law (alpha = 1) gives 1.4 G_Ic
+  Attributes attributes = mmb_attributes();
+  for (auto& [k, v] : attributes)
+    if (k == "G_IIc") v = bk.G_IIc;
+  attributes.push_back({"eta_bk", bk.eta});
+  FileOptions o;
+  o.text_attributes = {{"law", "benzeggagh-kenane"}};
+  const std::string file = run_file(dir, "mmb.h5", "MMB", attributes, displacement_controlled(mmb_model(bk), dem_grid()), o);
+  const ReportResult r = report("report: delamination\ncorrection: none\n", {file}, fresh("mmb_bk_out"));
+  const double peak = mmb_curve(bk).peak.force;
+  EXPECT_NEAR(figure(r, "mmb", "reference_peak_force_N"), peak, 1e-9 * peak);
+  EXPECT_LT(std::abs(figure(r, "mmb", "peak_force_error")), 1e-3);
+  EXPECT_LT(figure(r, "mmb", "force_rms"), 1e-3);
+  EXPECT_LT(std::abs(figure(r, "mmb", "fracture_energy_error")), 1e-6);
+  MmbSpec power = bk;
+  power.benzeggagh_kenane = false;
+  EXPECT_GT(std::abs(mmb_curve(power).peak.force / peak - 1), 0.05);
+  // An unknown law is named.
+  o.text_attributes = {{"law", "linear"}};
+  const std::string bad = run_file(dir, "bad.h5", "MMB", attributes, displacement_controlled(mmb_model(bk), dem_grid()), o);
+  try {
+    report("report: delamination\n", {bad}, fresh("mmb_bk_bad"));
+    FAIL() << "an unknown law was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("@law"), std::string::npos) << e.what();
+  }
 }
 
 TEST(DelaminationReport, JumpOfASnapBackShowsAsExcessEnergy) {

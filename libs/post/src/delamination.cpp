@@ -62,7 +62,14 @@ double curvature(const CubicCompliance& c, double a) { return 6 * c.k * (a + c.e
 
 // d(delta)/da along the propagation path delta(a) = C(a) F_c(a), with
 // F_c = S^(-1/(2 alpha)), S = sum over modes of (g_m / G_mc)^alpha, g_m = k_m^2 C_m'(a) / (2 w).
+double path_displacement(const DelaminationModel& m, double a);
+
 double path_slope(const DelaminationModel& m, double a) {
+  if (m.benzeggagh_kenane) {
+    // Central difference: delta(a) is smooth, and the closed form is not worth its length.
+    const double h = 1e-5 * std::max(a, m.final_crack_length - m.initial_crack_length);
+    return (path_displacement(m, a + h) - path_displacement(m, a - h)) / (2 * h);
+  }
   const double alpha = m.power;
   double S = 0, dS = 0;
   auto add = [&](double k, const CubicCompliance& c, double Gc) {
@@ -188,13 +195,21 @@ EnergyRelease DelaminationModel::energy_release(double a, double F) const {
 
 double DelaminationModel::failure_index(double a, double F) const {
   const EnergyRelease g = energy_release(a, F);
+  if (benzeggagh_kenane) {
+    // Benzeggagh & Kenane (1996): G_c(psi) = G_Ic + (G_IIc - G_Ic) psi^eta, psi = G_II / G.
+    const double G = g.total();
+    if (!(G > 0)) return 0.0;
+    return G / (G_Ic + (G_IIc - G_Ic) * std::pow(g.G_II / G, eta));
+  }
   // Power law, eq. 26; a mode that is absent has an infinite toughness and contributes 0.
   return std::pow(g.G_I / G_Ic, power) + std::pow(g.G_II / G_IIc, power);
 }
 
 double DelaminationModel::critical_force(double a) const {
-  // The index is homogeneous of degree 2 alpha in F: index(F) = F^(2 alpha) index(1).
-  return std::pow(failure_index(a, 1.0), -1 / (2 * power));
+  // The index is homogeneous in F, of degree 2 alpha (power law) or 2 (B-K: psi does not
+  // depend on F): index(F) = F^degree index(1).
+  const double degree = benzeggagh_kenane ? 2.0 : 2.0 * power;
+  return std::pow(failure_index(a, 1.0), -1 / degree);
 }
 
 double DelaminationModel::stored_energy(double a, double F) const { return 0.5 * F * F * compliance(a); }
@@ -273,6 +288,7 @@ DelaminationModel mmb_model(const MmbSpec& s) {
   positive("mmb.G_Ic", s.G_Ic, "J/m^2");
   positive("mmb.G_IIc", s.G_IIc, "J/m^2");
   positive("mmb.power", s.power, "");
+  if (s.benzeggagh_kenane) positive("mmb.eta", s.eta, "");
   non_negative("mmb.crack_length_correction", s.crack_length_correction, "");
   const double h = s.thickness / 2, Ewh3 = s.E * s.width * h * h * h, chi_h = s.crack_length_correction * h;
   DelaminationModel m;
@@ -285,6 +301,8 @@ DelaminationModel mmb_model(const MmbSpec& s) {
   m.G_Ic = s.G_Ic;
   m.G_IIc = s.G_IIc;
   m.power = s.power;
+  m.benzeggagh_kenane = s.benzeggagh_kenane;
+  m.eta = s.eta;
   // Reeder & Crews (1990): F1 = P_I + P_II/4 and the lower arm's reaction -P_I + P_II/4 give
   // P_I = F (3c - L)/(4L) (DCB loading) and P_II = F2 = F (c + L)/L (ENF loading, span 2L).
   m.k_I = (3 * c - L) / (4 * L);

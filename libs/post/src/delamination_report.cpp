@@ -214,9 +214,14 @@ DelaminationRun read_delamination_run(const std::string& path) {
     s.G_Ic = required("G_Ic");
     s.G_IIc = required("G_IIc");
     s.power = required("power");
-    if (g.has_attribute("law") && g.attribute_string("law") != "power")
-      throw Error(ErrorContext{path, "/delamination/@law", g.attribute_string("law"), "power"},
-                  "the MMB reference implements the power law (eq. 26) only");
+    const std::string law = g.has_attribute("law") ? g.attribute_string("law") : "power";
+    if (law != "power" && law != "benzeggagh-kenane")
+      throw Error(ErrorContext{path, "/delamination/@law", law, "power or benzeggagh-kenane"},
+                  "unknown mixed-mode law");
+    if (law == "benzeggagh-kenane") {
+      s.benzeggagh_kenane = true;
+      s.eta = required("eta_bk");
+    }
     s.half_span = required("half_span");
     s.lever_arm = required("lever_arm");
   }
@@ -291,6 +296,8 @@ DelaminationModel delamination_model(const DelaminationSpecimen& s, bool isotrop
   m.G_Ic = s.G_Ic;
   m.G_IIc = s.G_IIc;
   m.power = s.power;
+  m.benzeggagh_kenane = s.benzeggagh_kenane;
+  m.eta = s.eta;
   m.crack_length_correction = chi();
   return mmb_model(m);
 }

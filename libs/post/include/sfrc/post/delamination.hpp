@@ -68,6 +68,9 @@ struct MmbSpec {
   double G_Ic = 0;          // J/m^2
   double G_IIc = 0;         // J/m^2
   double power = 1;         // alpha of the power law (G_I/G_Ic)^alpha + (G_II/G_IIc)^alpha = 1 (eq. 26)
+  // Or the Benzeggagh-Kenane (1996) criterion G = G_Ic + (G_IIc - G_Ic) (G_II/G)^eta.
+  bool benzeggagh_kenane = false;
+  double eta = 1;
   // chi: a + chi h in the mode I part and a + 0.42 chi h in the mode II part (ASTM D6671).
   double crack_length_correction = 0;
 };
@@ -109,6 +112,8 @@ struct DelaminationModel {
   double G_Ic = std::numeric_limits<double>::infinity();   // infinite where the mode is absent
   double G_IIc = std::numeric_limits<double>::infinity();
   double power = 1;                   // alpha
+  bool benzeggagh_kenane = false;     // instead of the power law: G = G_Ic + (G_IIc - G_Ic) psi^eta
+  double eta = 1;
   double k_I = 0, k_II = 0;           // P_I / F, P_II / F
   CubicCompliance C_I, C_II;          // displacement conjugate to P_I (opening) and P_II, per load
   double reported_per_conjugate = 1;  // reported displacement / delta (DCB arm displacement: 1/2)
@@ -116,7 +121,7 @@ struct DelaminationModel {
   double compliance(double a) const;                     // delta / F, m/N
   double reported_compliance(double a) const;            // reported displacement / F, m/N
   EnergyRelease energy_release(double a, double F) const;
-  double failure_index(double a, double F) const;        // (G_I/G_Ic)^alpha + (G_II/G_IIc)^alpha
+  double failure_index(double a, double F) const;        // (G_I/G_Ic)^alpha + (G_II/G_IIc)^alpha, or G / G_c(psi)
   double critical_force(double a) const;                 // F at which the failure index is 1
   double stored_energy(double a, double F) const;        // F^2 C(a) / 2, J
   // Fracture energy spent in growing the crack from a0 to a on the propagation path:

@@ -24,6 +24,8 @@ struct DelaminationSpecimen {
   double G_Ic = std::numeric_limits<double>::quiet_NaN();
   double G_IIc = std::numeric_limits<double>::quiet_NaN();
   double power = 1;                                          // alpha (MMB)
+  bool benzeggagh_kenane = false;                            // MMB: the B-K criterion instead
+  double eta = 1;                                            // its exponent (@eta_bk)
   double length = std::numeric_limits<double>::quiet_NaN();  // DCB l
   double free_length = std::numeric_limits<double>::quiet_NaN(), shear_modulus = 0;   // ELS
   double half_span = std::numeric_limits<double>::quiet_NaN(), lever_arm = std::numeric_limits<double>::quiet_NaN();  // MMB
