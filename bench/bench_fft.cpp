@@ -1,9 +1,11 @@
 // FFT homogeniser: time per iteration against the FFTs it needs alone, memory per voxel, one vs
 // two threads, iterations to 1e-6 for PA6/GF30, and iterations against the phase contrast.
 // Usage: bench_fft [max N (default 128)] [--estimate] [--em] [--no-tables] [--only-max]
+//        [--threads 1|2] [--fused-only] [--lines W (z lines per block of the fused line sweep)]
 // (FFTW_MEASURE plans by default; --em: Eyre-Milton rows only; --only-max: N = max N only)
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -43,12 +45,18 @@ int main(int argc, char** argv) {
   Progress::set_mode(Progress::Mode::silent);
   const std::size_t max_n = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 128;
   bool measure = true, only_em = false, tables = true;
+  int only_threads = 0;
+  bool fused_only = false;
+  std::size_t lines = 0;  // z lines per block of the fused line sweep (0: the default)
   std::size_t min_n = 64;
   for (int a = 2; a < argc; ++a) {
     if (std::strcmp(argv[a], "--estimate") == 0) measure = false;
     if (std::strcmp(argv[a], "--em") == 0) only_em = true;  // Eyre-Milton rows only
     if (std::strcmp(argv[a], "--no-tables") == 0) tables = false;  // skip the iteration tables
     if (std::strcmp(argv[a], "--only-max") == 0) min_n = max_n;
+    if (std::strcmp(argv[a], "--fused-only") == 0) fused_only = true;
+    if (std::strcmp(argv[a], "--lines") == 0 && a + 1 < argc) lines = std::strtoul(argv[++a], nullptr, 10);
+    if (std::strcmp(argv[a], "--threads") == 0 && a + 1 < argc) only_threads = std::atoi(argv[++a]);
   }
   bench::print_header("sfrc-fft: time per iteration, memory, threads", argc, argv);
   std::printf("| N | scheme | fields | passes | threads | FFT pair s | iteration s | iteration / FFT pair | MiB | bytes/voxel |\n"
@@ -58,6 +66,7 @@ int main(int argc, char** argv) {
     if (n < min_n) continue;
     const fft::MaterialGrid g = rev(n);
     for (int threads : {1, 2}) {
+      if (only_threads && threads != only_threads) continue;
       // The FFTs alone: one forward and one backward transform of a 6-component field.
       omp_set_num_threads(threads);  // fftw3_omp draws its threads from OpenMP
       fft::TensorField f(g.shape);
@@ -79,10 +88,12 @@ int main(int argc, char** argv) {
                         Variant{fft::Scheme::eyre_milton, true, true}, Variant{fft::Scheme::eyre_milton, true, false},
                         Variant{fft::Scheme::basic, false, true}, Variant{fft::Scheme::conjugate_gradient, false, false}}) {
         if (only_em && v.scheme != fft::Scheme::eyre_milton) continue;
+        if (fused_only && !v.fused) continue;
         fft::SolverSettings s;
         s.scheme = v.scheme;
         s.single_field = v.single;
         s.fused_passes = v.fused;
+        s.lines_per_block = lines;
         s.threads = threads;
         s.tolerance = 1e-30;  // run a fixed number of iterations
         s.planning = measure ? fft::Planning::measure : fft::Planning::estimate;

@@ -237,6 +237,7 @@ TEST(FftSchemes, FusedPassesGiveTheSameIteratesAsSeparatePasses) {
         SolverSettings fused = settings(c.scheme, GreenOperator::continuous, 1e-9), separate = fused;
         fused.single_field = separate.single_field = c.single;
         separate.fused_passes = false;
+        fused.lines_per_block = 4;  // 6 or 7 x frequencies: full blocks and a remainder
         LoadCase load;
         if (uniaxial) {
           load.stress_controlled.fill(true);

@@ -97,7 +97,7 @@ Homogeniser::Homogeniser(const MaterialGrid& grid, const SolverSettings& s)
   for (int i = 0; i < count; ++i) fields_.emplace_back(grid.shape);
   engine_ = make_fftw_engine(grid.shape, fields_[0], s.planning, s.threads, s.wisdom_file);
   if (s.fused_passes && s.scheme != Scheme::conjugate_gradient)
-    split_ = std::make_unique<SplitTransforms>(grid.shape, s.planning, s.threads, s.wisdom_file);
+    split_ = std::make_unique<SplitTransforms>(grid.shape, s.planning, s.threads, s.wisdom_file, s.lines_per_block);
 }
 
 Homogeniser::~Homogeniser() = default;

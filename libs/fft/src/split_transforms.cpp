@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdlib>
 #include <vector>
 
 #include "fftw_planner.hpp"
@@ -28,12 +27,13 @@ struct FftwBuffer {
 
 fftw_complex* as_complex(double* p) { return reinterpret_cast<fftw_complex*>(p); }
 
-// Lines per block of the line pass: the block (6 components x nz lines) should stay in the
-// second-level cache; at least a few lines so that each gathered run fills cache lines.
-std::size_t line_block(std::size_t nz, std::size_t nxc) {
-  std::size_t w = 0;
-  if (const char* e = std::getenv("SFRC_FFT_LINE_BLOCK"); e && *e) w = std::strtoul(e, nullptr, 10);
-  if (w == 0) w = (256 * 1024) / (6 * 16 * std::max<std::size_t>(nz, 1));
+// Lines per block of the line pass: the block (6 components x nz lines) should stay in cache,
+// and each gathered run (one row of the block, `w` complex numbers from one x-y plane) should
+// be long: with 7 lines (112 bytes, sized for the second-level cache) 384^3 ran 1.07x the
+// separate passes, with 32 (512 bytes) 0.77x (docs/benchmarks.md).
+std::size_t line_block(std::size_t nz, std::size_t nxc, std::size_t requested) {
+  std::size_t w = requested;
+  if (w == 0) w = std::max<std::size_t>(32, (256 * 1024) / (6 * 16 * std::max<std::size_t>(nz, 1)));
   return std::clamp<std::size_t>(w, 1, nxc);
 }
 
@@ -58,14 +58,15 @@ struct SplitTransforms::Impl {
   }
 };
 
-SplitTransforms::SplitTransforms(const GridShape& s, Planning planning, int threads, const std::string& wisdom)
+SplitTransforms::SplitTransforms(const GridShape& s, Planning planning, int threads, const std::string& wisdom,
+                                 std::size_t lines_per_block)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.shape = s;
   m.threads = std::max(1, threads);
   const std::size_t nx = s.n[0], ny = s.n[1], nz = s.n[2], nxc = s.complex_x();
   m.plane = ny * s.padded_x();
-  m.width = line_block(nz, nxc);
+  m.width = line_block(nz, nxc, lines_per_block);
   m.remainder = nxc % m.width;
   m.work.resize(static_cast<std::size_t>(m.threads));
   for (auto& w : m.work)

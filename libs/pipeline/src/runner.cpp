@@ -143,7 +143,8 @@ Estimate estimate(const Plan& plan, const Job& job) {
     e.bytes = n * n * n * (c.has("composite") && c.string("composite") == "true" ? 5.0 : 1.0);
   } else if (job.tool == "sfrc-fft") {
     // Grid size from the input is unknown here: taken from the voxelise step's setting when it
-    // is a member parameter; otherwise 128^3. ~1.6 FFT pairs per iteration (docs/benchmarks.md).
+    // is a member parameter; otherwise 128^3. An iteration costs ~0.95 FFT pairs with the fused
+    // sweeps, 0.87 s at 256^3 on one core here (docs/benchmarks.md): 2.2e-9 s x V log2 V.
     double n = 128;
     for (std::size_t j : job.inputs) {
       const Config in = Config::from_text(plan.jobs[j].config_yaml, plan.jobs[j].step);
@@ -152,7 +153,7 @@ Estimate estimate(const Plan& plan, const Job& job) {
     const double voxels = n * n * n;
     const std::string load = c.has("load") ? c.string("load") : "all";
     const double cases = load == "all" ? 6 : load == "normal" ? 3 : 1;
-    const double per_iteration = 1.0e-7 * voxels * std::log2(std::max(voxels, 2.0)) / 21.0 * 1.6;
+    const double per_iteration = 2.2e-9 * voxels * std::log2(std::max(voxels, 2.0));
     e.seconds = cases * (load == "uniaxial" ? 90 : 65) * per_iteration;  // iterations at 1e-5..1e-6
     e.bytes = voxels * (c.has("memory") && c.string("memory") == "one-field" ? 50.0 : 100.0);
   } else if (job.tool == "sfrc-pack") {

@@ -41,6 +41,7 @@ struct SolverSettings {
   // map, forward transforms; z lines: transforms and projection; split_transforms.hpp) instead
   // of 3-d transforms plus separate passes. Same iterates up to rounding.
   bool fused_passes = true;
+  std::size_t lines_per_block = 0;  // of the fused line sweep; 0: the default (>= 32)
 };
 
 // A macroscopic load: strain E (Mandel), with some components stress-controlled instead

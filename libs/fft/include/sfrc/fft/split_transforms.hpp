@@ -21,7 +21,9 @@ namespace sfrc::fft {
 
 class SplitTransforms {
  public:
-  SplitTransforms(const GridShape& shape, Planning planning, int threads, const std::string& wisdom_file);
+  // lines_per_block: z lines per block of the line pass (0: the default, >= 32).
+  SplitTransforms(const GridShape& shape, Planning planning, int threads, const std::string& wisdom_file,
+                  std::size_t lines_per_block = 0);
   ~SplitTransforms();
   SplitTransforms(const SplitTransforms&) = delete;
   SplitTransforms& operator=(const SplitTransforms&) = delete;
