@@ -181,3 +181,43 @@ TEST(InterfaceLinks, CheckpointRestoresDamageAndDissipation) {
   EXPECT_EQ(static_cast<const InterfaceLinks&>(*fresh.bonds[0]).damage(0), links.damage(0));
   EXPECT_EQ(fresh.dissipated(), m.dissipated());
 }
+
+// The tangent for path following (quasi_static link_stiffness: tangent): in mode I softening the
+// element stiffness is the derivative of the forces, the bilinear law's softening slope
+// -K_n Ucn / (Ume - Ucn) (negative), where the secant is (1 - D) K_n.
+TEST(InterfaceLinks, TangentInSofteningIsTheDerivativeOfTheForces) {
+  Model m = pair_model();
+  auto* links = dynamic_cast<InterfaceLinks*>(m.bonds[0].get());
+  const double kn = 1e15 * test_law().cohesive.area, ucn = 3e-7, ume = 2e-6;  // N / Kn, 2 A GIc / N
+  displace(m, 1, {0, 0, 7e-7}, {0, 0, 0});
+  forces(m);
+  m.commit();
+  displace(m, 1, {0, 0, 1e-7}, {0, 0, 0});  // loading on: the trial damage grows
+  const std::vector<double> f0 = forces(m);
+  auto kzz = [&](bool tangent) {
+    links->set_tangent(tangent);
+    double v = 0;
+    links->for_each_element(m.particles, [&](std::uint32_t, std::uint32_t, const double* k) { v = k[12 * 8 + 8]; });
+    links->set_tangent(false);
+    return v;
+  };
+  const double tangent = kzz(true), secant = kzz(false);
+  Model mm = pair_model();
+  displace(mm, 1, {0, 0, 7e-7}, {0, 0, 0});
+  forces(mm);
+  mm.commit();
+  const double h = 1e-12;
+  displace(mm, 1, {0, 0, 1e-7 + h}, {0, 0, 0});
+  const std::vector<double> f1 = forces(mm);
+  const double fd = -(f1[8] - f0[8]) / h;
+  EXPECT_NEAR(tangent, fd, 1e-3 * kn);
+  EXPECT_NEAR(tangent, -kn * ucn / (ume - ucn), 1e-3 * kn);
+  EXPECT_GT(secant, 0.0);
+  EXPECT_LT(tangent, 0.0);
+  // Effective opening and its linearisation (the crack-tip control's constraint).
+  EXPECT_NEAR(links->effective_opening(m.particles, 0), 8e-7, 1e-12);
+  EXPECT_NEAR(links->failure_opening(m.particles, 0), ume, 1e-12);
+  std::vector<double> u(6, 0.0), th(6, 0.0);
+  u[5] = 1e-9;
+  EXPECT_NEAR(links->effective_opening_change(m.particles, 0, u.data(), th.data()), 1e-9, 1e-15);
+}

@@ -23,10 +23,13 @@ struct SparseCholesky::Impl {
   }
 };
 
-SparseCholesky::SparseCholesky(const BlockMatrix& a) : impl_(std::make_unique<Impl>()) {
+SparseCholesky::SparseCholesky(const BlockMatrix& a) : SparseCholesky(a, false) {}
+
+SparseCholesky::SparseCholesky(const BlockMatrix& a, bool indefinite) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.common.print = 0;
-  m.common.supernodal = CHOLMOD_SUPERNODAL;
+  m.common.supernodal = indefinite ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
+  m.common.final_ll = indefinite ? 0 : 1;
   // One ordering (CHOLMOD's default tries several): nested dissection by METIS, the best of
   // them on 3D lattices here.
   m.common.nmethods = 1;
@@ -79,6 +82,13 @@ SparseCholesky::SparseCholesky(const BlockMatrix& a) : impl_(std::make_unique<Im
   m.t_factor = std::chrono::duration<double>(t2 - t1).count();
   spdlog::debug("CHOLMOD: {} rows, analyse {:.3f} s, factorise {:.3f} s", n, m.t_analyse, m.t_factor);
   cholmod_l_free_sparse(&s, &m.common);
+  if (indefinite && m.factor && ok && m.common.status == CHOLMOD_OK) {
+    // LDL': no pivot may vanish (CHOLMOD reports only what it cannot factorise).
+    const double r = cholmod_l_rcond(m.factor, &m.common);
+    if (!(r > 1e-14))
+      throw Error("the tangent stiffness matrix is singular (LDL' reciprocal condition " + std::to_string(r) + ")");
+    return;
+  }
   if (!m.factor || !ok || m.common.status == CHOLMOD_NOT_POSDEF || m.common.status < 0)
     throw Error(ErrorContext{"", "boundary", "",
                              "enough prescribed degrees of freedom to hold the structure (no rigid-body motion)"},

@@ -37,6 +37,29 @@ InterfaceLinks::Openings InterfaceLinks::openings(const Particles& p, std::size_
   return o;
 }
 
+double InterfaceLinks::effective_opening(const Particles& p, std::size_t b) const {
+  const Openings o = openings(p, b);
+  return std::hypot(std::max(o.un, 0.0), o.s);
+}
+
+double InterfaceLinks::failure_opening(const Particles& p, std::size_t b) const {
+  const Openings o = openings(p, b);
+  return cohesive_openings(link(b), o.un, o.s).failure;
+}
+
+double InterfaceLinks::effective_opening_change(const Particles& p, std::size_t b, const double* u,
+                                                const double* theta) const {
+  const Openings o = openings(p, b);
+  const double ue = std::hypot(std::max(o.un, 0.0), o.s);
+  if (!(ue > 0)) return 0.0;
+  const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
+  const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
+  const V3 dtheta = 0.5 * (load3(&theta[3 * i]) + load3(&theta[3 * j]));
+  const V3 du = (load3(&u[3 * j]) - load3(&u[3 * i])) - cross(dtheta, d0);
+  const V3 dir = std::max(o.un, 0.0) * n_ + o.us;  // gradient of Ue in u, times Ue
+  return dot(dir, du) / ue;
+}
+
 CohesiveParameters InterfaceLinks::link(std::size_t b) const {
   CohesiveParameters c = law_.cohesive;
   c.Kn = kn_[b];
@@ -130,6 +153,8 @@ void InterfaceLinks::for_each_element(const Particles& p, const ElementSink& sin
   for (std::size_t b = 0; b < m; ++b) {
     double kn = 0, ks = 0;
     secant(b, openings(p, b).un, kn, ks);
+    kn = std::max(kn, floor_ * kn_[b]);
+    ks = std::max(ks, floor_ * ks_[b]);
     if (kn == 0 && ks == 0) continue;
     // B (3 x 12) = [-I, [h]x, I, [h]x], K_e = B^T k B.
     const V3 h = 0.5 * (load3(&p.x[3 * ij_[2 * b + 1]]) - load3(&p.x[3 * ij_[2 * b]]));
@@ -140,11 +165,28 @@ void InterfaceLinks::for_each_element(const Particles& p, const ElementSink& sin
       B[r][6 + r] = 1;
       for (int c = 0; c < 3; ++c) B[r][3 + c] = B[r][9 + c] = H[r][c];
     }
+    // 3 x 3 link stiffness: secant, minus the damage growth term when the tangent is asked for.
+    double kl[3][3];
+    for (int r = 0; r < 3; ++r)
+      for (int q = 0; q < 3; ++q) kl[r][q] = (kn - ks) * n[r] * n[q] + (r == q ? ks : 0.0);
+    if (tangent_ && trial_[b] > damage_[b] + 1e-3 && trial_[b] < 1.0) {  // clearly loading: at the kink, the secant
+      const Openings o = openings(p, b);
+      const double ue = std::hypot(std::max(o.un, 0.0), o.s);
+      const CohesiveOpenings c = cohesive_openings(link(b), o.un, o.s);
+      if (ue > c.onset && c.failure > c.onset) {
+        const double dD = c.failure * c.onset / (ue * ue * (c.failure - c.onset));  // dD/dUe (eq. 28)
+        const V3 a = (kn_[b] * std::max(o.un, 0.0)) * n_ + ks_[b] * o.us;             // K0 u (tension)
+        const V3 g = (dD / ue) * (std::max(o.un, 0.0) * n_ + o.us);                  // dD/du
+        const double av[3] = {a.x, a.y, a.z}, gv[3] = {g.x, g.y, g.z};
+        for (int r = 0; r < 3; ++r)
+          for (int q = 0; q < 3; ++q) kl[r][q] -= 0.5 * (av[r] * gv[q] + gv[r] * av[q]);
+      }
+    }
     double kB[3][12];
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 12; ++c) {
         double s = 0;
-        for (int q = 0; q < 3; ++q) s += ((kn - ks) * n[r] * n[q] + (r == q ? ks : 0.0)) * B[q][c];
+        for (int q = 0; q < 3; ++q) s += kl[r][q] * B[q][c];
         kB[r][c] = s;
       }
     for (int r = 0; r < 12; ++r)

@@ -137,7 +137,7 @@ LinearSystem::LinearSystem(const Model& model, const Boundary& boundary_in, cons
   m.setup.method = method_name(m.method);
   const auto t1 = std::chrono::steady_clock::now();
   if (m.method == LinearSettings::Method::direct) {
-    m.chol = std::make_unique<SparseCholesky>(K);
+    m.chol = std::make_unique<SparseCholesky>(K, s.indefinite);
     m.setup.solver_bytes = m.chol->factor_bytes();
   } else if (m.method == LinearSettings::Method::amg) {
     // Near-null space: the six rigid-body modes, in the scaled unknowns (B' = S^-1 B).

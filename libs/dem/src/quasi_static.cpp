@@ -8,8 +8,26 @@
 
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/log.hpp"
+#include "sfrc/dem/interface_links.hpp"
 
 namespace sfrc::dem {
+
+namespace {
+
+// The convergence measures of an iterate: the out-of-balance force of the free DOFs (r, with
+// the prescribed rows zeroed) over the scale of the reactions and loads, and their balance.
+void measure(const std::vector<double>& r, const std::vector<double>& reactions, const std::vector<double>& loads,
+             const Particles& p, const Boundary& b, IncrementReport& rep) {
+  double rr = 0, scale = 0;
+  for (double x : r) rr += x * x;
+  for (double x : reactions) scale += x * x;
+  for (double x : loads) scale += x * x;
+  scale = std::sqrt(scale);
+  rep.residual = scale > 0 ? std::sqrt(rr) / scale : std::sqrt(rr);
+  rep.balance = reaction_balance(p, b, reactions, loads);
+}
+
+}  // namespace
 
 QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const QuasiStaticSettings& s,
                                      const LinearSettings& linear)
@@ -22,10 +40,21 @@ QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const Quas
     const auto& c = boundary_.constraints[k];
     if (c.dof < 3) applied_[k] = model_.particles.x[3 * c.particle + c.dof] - c.base;
   }
-  residual(0.0, &bond_energy_);
+  residual(boundary_.load_vector(0.0, model_.size()), &bond_energy_);
+  if (s.control == QuasiStaticSettings::Control::crack_tip) {
+    for (const auto& set : model_.bonds)
+      if (auto* l = dynamic_cast<InterfaceLinks*>(set.get())) links_.push_back(l);
+    if (links_.empty())
+      throw Error(ErrorContext{"", "quasi_static.control", "crack-tip", "displacement, or a scene with interface links"},
+                  "crack-tip control follows the opening of interface links, and the model has none");
+    for (const auto& mo : boundary_.motions)
+      if (mo.kind == Motion::Kind::velocity)
+        throw Error(ErrorContext{"", "quasi_static.control", "crack-tip", "displacement, or prescribed displacements"},
+                    "crack-tip control scales prescribed displacements, and a motion is an imposed velocity");
+  }
 }
 
-std::vector<double> QuasiStaticSolver::residual(double t, BondEnergy* energy) {
+std::vector<double> QuasiStaticSolver::residual(const std::vector<double>& loads, BondEnergy* energy) {
   const std::size_t n = model_.size();
   std::vector<double> f(3 * n), m(3 * n), r(6 * n, 0.0);
   if (energy) *energy = BondEnergy{};
@@ -35,7 +64,7 @@ std::vector<double> QuasiStaticSolver::residual(double t, BondEnergy* energy) {
       r[6 * i + d] = f[3 * i + d];
       r[6 * i + 3 + d] = m[3 * i + d];
     }
-  for (const auto& l : boundary_.loads) r[6 * l.particle + l.dof] += l.at(t);
+  for (std::size_t k = 0; k < loads.size(); ++k) r[k] += loads[k];
   return r;
 }
 
@@ -52,23 +81,17 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
   std::vector<double> previous_reaction = reaction_;
   std::vector<double> delta(boundary_.constraints.size(), 0.0), moved(boundary_.constraints.size(), 0.0);
   for (std::size_t k = 0; k < delta.size(); ++k) delta[k] = boundary_.motions[boundary_.constraints[k].motion].u(t) - applied_[k];
-  double reaction_scale = 0, previous_residual = 0;
+  double previous_residual = 0;
   bool refactor = true;
   for (int it = 1;; ++it) {
-    std::vector<double> r = residual(t, &bond_energy_);
+    std::vector<double> r = residual(loads, &bond_energy_);
     for (std::size_t k = 0; k < boundary_.constraints.size(); ++k) {
       const auto& c = boundary_.constraints[k];
       reaction_[k] = -r[6 * c.particle + c.dof];
       r[6 * c.particle + c.dof] = 0.0;
     }
     if (it > 1) {
-      double rr = 0, scale = 0;
-      for (double x : r) rr += x * x;
-      for (double x : reaction_) scale += x * x;
-      for (double x : loads) scale += x * x;
-      reaction_scale = std::sqrt(scale);
-      rep.residual = reaction_scale > 0 ? std::sqrt(rr) / reaction_scale : std::sqrt(rr);
-      rep.balance = reaction_balance(model_.particles, boundary_, reaction_, loads);
+      measure(r, reaction_, loads, model_.particles, boundary_, rep);
       rep.iterations = it - 1;
       spdlog::debug("t = {:.6g}, Newton iteration {}: out-of-balance {:.3e}, reaction balance {:.3e}", t, it - 1,
                     rep.residual, rep.balance);
@@ -106,6 +129,217 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
     external_ += 0.5 * (boundary_.loads[k].at(t_) + boundary_.loads[k].at(t)) * load_motion[k];
   model_.commit();
   t_ = t;
+  return rep;
+}
+
+IncrementReport QuasiStaticSolver::follow(double end) {
+  const std::size_t n = model_.size();
+  if (pattern_.empty() && !boundary_.constraints.empty()) {
+    pattern_.resize(boundary_.constraints.size());
+    for (std::size_t k = 0; k < pattern_.size(); ++k) {
+      const Motion& mo = boundary_.motions[boundary_.constraints[k].motion];
+      pattern_[k] = mo.u(end) - mo.u(0.0);
+    }
+  }
+  if (unit_loads_.empty()) unit_loads_ = boundary_.load_vector(end, n);
+  // The state to go back to when an increment fails (damage is recomputed from the committed
+  // history at the next force evaluation).
+  const std::vector<double> x = model_.particles.x, q = model_.particles.q, applied = applied_, reaction = reaction_;
+  const double lambda = lambda_;
+  for (int cut = 0;; ++cut) {
+    try {
+      IncrementReport rep = follow_once(end, std::ldexp(1.0, -cut));
+      rep.cutbacks = cut;
+      return rep;
+    } catch (const Error& e) {
+      if (cut >= settings_.cutbacks) throw;
+      spdlog::debug("lambda = {:.6g}: increment failed ({}); again with step x {}", lambda, e.what(), std::ldexp(1.0, -cut - 1));
+      model_.particles.x = x;
+      model_.particles.q = q;
+      applied_ = applied;
+      reaction_ = reaction;
+      lambda_ = lambda;
+    }
+  }
+}
+
+// The Newton matrix of path following: with the softening links' tangent when asked for and
+// factorisable (LDL', the tangent may be indefinite; with CG always the secant), else the secant.
+std::unique_ptr<LinearSystem> QuasiStaticSolver::newton_matrix(IncrementReport& rep, bool tangent) {
+  struct Floor {  // broken links keep 1e-9 K0 in the matrix (a particle held only by them)
+    std::vector<InterfaceLinks*>& links;
+    explicit Floor(std::vector<InterfaceLinks*>& l) : links(l) {
+      for (auto* x : links) x->set_matrix_floor(1e-9);
+    }
+    ~Floor() {
+      for (auto* x : links) x->set_matrix_floor(0.0);
+    }
+  } floor(links_);
+  const bool direct = linear_.method == LinearSettings::Method::direct ||
+                      (linear_.method == LinearSettings::Method::automatic && model_.size() <= linear_.direct_limit);
+  if (tangent && direct) {
+    for (auto* l : links_) l->set_tangent(true);
+    std::unique_ptr<LinearSystem> system;
+    LinearSettings ldl = linear_;
+    ldl.indefinite = true;  // softening makes the tangent indefinite past a local snap-back
+    try {
+      system = std::make_unique<LinearSystem>(model_, boundary_, ldl);
+    } catch (const Error& e) {
+      spdlog::debug("lambda = {:.6g}: no tangent factorisation ({}), secant instead", lambda_, e.what());
+    }
+    for (auto* l : links_) l->set_tangent(false);
+    if (system) {
+      ++rep.tangent_matrices;
+      return system;
+    }
+  }
+  ++rep.secant_matrices;
+  return std::make_unique<LinearSystem>(model_, boundary_, linear_);
+}
+
+IncrementReport QuasiStaticSolver::follow_once(double end, double scale) {
+  IncrementReport rep;
+  const Particles& p = model_.particles;
+  const std::size_t n = model_.size(), nc = boundary_.constraints.size();
+  // The crack-tip link: the unbroken link closest to failure (largest Ue / Ume).
+  const InterfaceLinks* tip = nullptr;
+  std::size_t tb = 0;
+  double closest = -1;
+  for (const InterfaceLinks* set : links_)
+    for (std::size_t b = 0; b < set->size(); ++b) {
+      if (set->damage(b) >= 1.0) continue;
+      const double ratio = set->effective_opening(p, b) / set->failure_opening(p, b);
+      if (ratio > closest) closest = ratio, tip = set, tb = b;
+    }
+  // The unit solution (K b = f(end), prescribed increments = pattern) gives the tip opening per
+  // unit load factor; the increment is the smaller of the load-factor step and the tip step.
+  // The tangent gives quadratic convergence on smooth parts of the path; a link that switches
+  // between loading and unloading, or breaks, can make Newton cycle: once the out-of-balance
+  // force has risen twice, the rest of the increment iterates on the secant, which converges
+  // (linearly) wherever the controlled equilibrium is stable.
+  bool tangent = settings_.tangent;
+  int rises = 0;
+  std::unique_ptr<LinearSystem> system = newton_matrix(rep, tangent);
+  LinearSolution unit = system->solve(pattern_, unit_loads_);
+  const double step_lambda = scale * std::min(1.0 / settings_.increments, 1.0 - lambda_);
+  double target = 0, step_tip = 0;
+  if (tip) {
+    step_tip = scale * settings_.tip_step * tip->failure_opening(p, tb);
+    const double slope = tip->effective_opening_change(p, tb, unit.u.data(), unit.theta.data());
+    rep.tip_control = slope > 0 && step_tip < slope * step_lambda;
+    target = tip->effective_opening(p, tb) + step_tip;
+    spdlog::debug("lambda = {:.6g}: crack-tip link {} (D = {:.3f}, Ue / Ume = {:.3f}), dUe/dlambda {:.3e} m, tip step {:.3e} m "
+                  "-> {} control",
+                  lambda_, tb, tip->damage(tb), closest, slope, step_tip, rep.tip_control ? "crack-tip" : "load-factor");
+  }
+  const double lambda0 = lambda_;
+  const std::vector<double> previous_reaction = reaction_;
+  std::vector<double> moved(nc, 0.0), load_motion(boundary_.loads.size(), 0.0), loads(6 * n), zero(nc, 0.0);
+  std::vector<double> u(3 * n), theta(3 * n), ds_u(3 * n), ds_theta(3 * n);
+  // |r| over the free DOFs (prescribed rows zeroed).
+  auto free_norm = [&](std::vector<double> r) {
+    double rr = 0;
+    for (const auto& c : boundary_.constraints) r[6 * c.particle + c.dof] = 0.0;
+    for (double x : r) rr += x * x;
+    return std::sqrt(rr);
+  };
+  double previous_residual = 0;
+  bool refactor = false;
+  for (int it = 1;; ++it) {
+    for (std::size_t k = 0; k < loads.size(); ++k) loads[k] = lambda_ * unit_loads_[k];
+    std::vector<double> r = residual(loads, &bond_energy_);
+    for (std::size_t k = 0; k < nc; ++k) {
+      const auto& c = boundary_.constraints[k];
+      reaction_[k] = -r[6 * c.particle + c.dof];
+      r[6 * c.particle + c.dof] = 0.0;
+    }
+    const double r_norm = free_norm(r);
+    if (it > 1) {
+      measure(r, reaction_, loads, p, boundary_, rep);
+      rep.iterations = it - 1;
+      const double miss = rep.tip_control ? std::fabs(tip->effective_opening(p, tb) - target) / step_tip : 0.0;
+      spdlog::debug("lambda = {:.6g}, Newton iteration {}: out-of-balance {:.3e}, reaction balance {:.3e}, tip {:.2e}",
+                    lambda_, it - 1, rep.residual, rep.balance, miss);
+      // Diverging (an out-of-balance force above the reactions, past the first iterations): give
+      // up at once, follow() retries with half the step.
+      if (!std::isfinite(rep.residual) || !std::isfinite(lambda_) || (it > 3 && rep.residual > 1.0))
+        throw Error(fmt::format("Newton diverged at lambda = {:.6g} (out-of-balance {:.3g})", lambda_, rep.residual));
+      if (rep.residual <= settings_.tolerance && rep.balance <= std::max(settings_.tolerance, 1e3 * 2.2e-16) &&
+          miss <= 1e-4)
+        break;
+      refactor = settings_.stiffness == QuasiStaticSettings::Stiffness::every_iteration ||
+                 (settings_.stiffness == QuasiStaticSettings::Stiffness::adaptive && it > 2 &&
+                  rep.residual > 0.5 * previous_residual);
+      if (tangent && it > 2 && rep.residual > previous_residual && ++rises >= settings_.tangent_rises) {
+        tangent = false;
+        refactor = true;
+      }
+      previous_residual = rep.residual;
+      if (it > settings_.max_iterations)
+        throw Error(ErrorContext{"", "quasi_static.max_iterations", std::to_string(settings_.max_iterations),
+                                 "more iterations, a smaller quasi_static.tip_step, or a looser tolerance"},
+                    fmt::format("Newton did not converge at lambda = {:.6g}: out-of-balance force {:.3g} of the "
+                                "reactions (tolerance {:.3g}), reaction balance {:.3g}",
+                                lambda_, rep.residual, settings_.tolerance, rep.balance));
+    }
+    if (refactor) {
+      system = newton_matrix(rep, tangent);
+      unit = system->solve(pattern_, unit_loads_);
+    }
+    // K a = r (prescribed DOFs held), then the load-factor correction: a fixed step at the first
+    // iteration (load-factor control), or the one that brings the linearised tip opening to its
+    // target, Ue + dUe(a) + dlambda dUe(b) = target (indirect displacement control).
+    const LinearSolution a = system->solve(zero, r);
+    rep.linear_iterations += a.report.iterations + unit.report.iterations;
+    last_linear_ = a.report;
+    double dl = it == 1 ? step_lambda : 0.0;
+    if (rep.tip_control) {
+      const double ga = tip->effective_opening_change(p, tb, a.u.data(), a.theta.data());
+      const double gb = tip->effective_opening_change(p, tb, unit.u.data(), unit.theta.data());
+      if (!(std::fabs(gb) > 0)) throw Error("the crack-tip link does not open with the load factor");
+      dl = (target - tip->effective_opening(p, tb) - ga) / gb;
+    }
+    for (std::size_t k = 0; k < 3 * n; ++k) {
+      u[k] = a.u[k] + dl * unit.u[k];
+      theta[k] = a.theta[k] + dl * unit.theta[k];
+    }
+    // Take s x the step (s < 0 moves back).
+    auto take = [&](double s) {
+      for (std::size_t k = 0; k < 3 * n; ++k) {
+        ds_u[k] = s * u[k];
+        ds_theta[k] = s * theta[k];
+      }
+      apply_increment(model_, ds_u, ds_theta);
+      lambda_ += s * dl;
+      for (std::size_t k = 0; k < nc; ++k) moved[k] += s * dl * pattern_[k];
+      for (std::size_t k = 0; k < boundary_.loads.size(); ++k) {
+        const auto& l = boundary_.loads[k];
+        load_motion[k] += s * (l.dof < 3 ? u[3 * l.particle + l.dof] : theta[3 * l.particle + l.dof - 3]);
+      }
+    };
+    take(1.0);
+    // Backtracking (halving) while the out-of-balance force rises: a link that flips between
+    // loading and unloading otherwise makes Newton cycle between two states.
+    for (double s = 1.0; it > 1 && s > 0.1;) {
+      for (std::size_t k = 0; k < loads.size(); ++k) loads[k] = lambda_ * unit_loads_[k];
+      const double trial = free_norm(residual(loads, nullptr));
+      if (trial <= r_norm) break;
+      take(-0.5 * s);
+      s *= 0.5;
+    }
+  }
+  for (std::size_t k = 0; k < nc; ++k) applied_[k] += moved[k];
+  // External work (trapezoid): supports, and the loads lambda f(end).
+  for (std::size_t k = 0; k < nc; ++k) external_ += 0.5 * (previous_reaction[k] + reaction_[k]) * moved[k];
+  for (std::size_t k = 0; k < boundary_.loads.size(); ++k) {
+    const auto& l = boundary_.loads[k];
+    external_ += 0.5 * (lambda0 + lambda_) * l.at(end) * load_motion[k];
+  }
+  rep.load_factor = lambda_;
+  rep.tip_opening = tip ? tip->effective_opening(p, tb) : 0.0;
+  model_.commit();
+  t_ = lambda_ * end;
+  rep.time = t_;
   return rep;
 }
 

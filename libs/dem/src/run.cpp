@@ -601,11 +601,21 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
     } else {
       QuasiStaticSolver qs(model, rs.boundary, scene.quasi_static, scene.linear);
       Json incs = Json::array();
-      int newton = 0;
-      for (int k = 1; k <= scene.quasi_static.increments; ++k) {
-        const double t = duration * k / scene.quasi_static.increments;
-        const IncrementReport ir = qs.advance_to(t);
+      int newton = 0, tip_increments = 0;
+      const QuasiStaticSettings& qss = scene.quasi_static;
+      const bool tip = qss.control == QuasiStaticSettings::Control::crack_tip;
+      // Displacement control: `increments` equal steps in time. Crack-tip control: increments of
+      // the load factor until it reaches 1 (the final displacement), each recorded.
+      for (int k = 1; tip ? qs.load_factor() < 1.0 - 1e-12 : k <= qss.increments; ++k) {
+        if (tip && k > qss.max_increments)
+          throw Error(ErrorContext{scene.source, "quasi_static.max_increments", std::to_string(qss.max_increments),
+                                   "more increments or a larger quasi_static.tip_step"},
+                      fmt::format("crack-tip control reached load factor {:.4g} of 1 in {} increments", qs.load_factor(),
+                                  qss.max_increments));
+        const IncrementReport ir = tip ? qs.follow(duration) : qs.advance_to(duration * k / qss.increments);
+        const double t = ir.time;
         newton += ir.iterations;
+        tip_increments += ir.tip_control;
         Energies e = qs.energies();
         rec.record(t, static_cast<std::uint64_t>(k), model, qs.reactions(), &e);
         Json j = Json::object();
@@ -613,13 +623,26 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
         j["linear_iterations"] = ir.linear_iterations;
         j["residual"] = ir.residual;
         j["reaction_balance"] = ir.balance;
+        if (tip) {
+          j["load_factor"] = ir.load_factor;
+          j["control"] = ir.tip_control ? "crack-tip" : "load-factor";
+          j["tip_opening_m"] = ir.tip_opening;
+          j["cutbacks"] = ir.cutbacks;
+          spdlog::info("increment {} ({}): load factor {:.4f}, {} Newton iterations ({} linear), out-of-balance {:.2e}, "
+                       "reaction balance {:.2e}{}",
+                       k, ir.tip_control ? "crack tip" : "load factor", ir.load_factor, ir.iterations,
+                       ir.linear_iterations, ir.residual, ir.balance,
+                       ir.cutbacks ? fmt::format(", step halved {} times", ir.cutbacks) : "");
+        } else {
+          spdlog::info("increment {}/{}: {} Newton iterations ({} linear), out-of-balance {:.2e}, reaction balance {:.2e}",
+                       k, qss.increments, ir.iterations, ir.linear_iterations, ir.residual, ir.balance);
+        }
         incs.push_back(j);
-        spdlog::info("increment {}/{}: {} Newton iterations ({} linear), out-of-balance {:.2e}, reaction balance {:.2e}", k,
-                     scene.quasi_static.increments, ir.iterations, ir.linear_iterations, ir.residual, ir.balance);
       }
       reactions = qs.reactions();
       solver_json["increments"] = incs;
       solver_json["newton_iterations"] = newton;
+      if (tip) solver_json["crack_tip_increments"] = tip_increments;
       solver_json["method"] = qs.last_linear().method;
     }
     seconds_solve = now() - t0;

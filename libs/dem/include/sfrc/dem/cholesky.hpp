@@ -14,6 +14,10 @@ class SparseCholesky {
   // Factorises A (both triangles stored; the upper one is used). Throws sfrc::Error when A is
   // not positive definite (e.g. a structure free to move).
   explicit SparseCholesky(const BlockMatrix& a);
+  // `indefinite`: a simplicial LDL' factorisation without pivoting instead (symmetric
+  // indefinite matrices with no zero pivot, e.g. a tangent with softening; throws when a pivot
+  // vanishes).
+  SparseCholesky(const BlockMatrix& a, bool indefinite);
   ~SparseCholesky();
   SparseCholesky(const SparseCholesky&) = delete;
   SparseCholesky& operator=(const SparseCholesky&) = delete;

@@ -55,6 +55,23 @@ class InterfaceLinks final : public BondSet {
   const InterfaceLaw& parameters() const { return law_; }
   V3 normal() const { return n_; }
 
+  // Path following by the crack tip (quasi_static.control: crack-tip): the effective opening
+  // Ue = sqrt(<Un>^2 + Us^2) of link b (eq. 21) and its failure opening Ume at the current mode
+  // mix (eq. 27), and the linearised change of Ue for small increments u, theta ([n][3]) from
+  // the current configuration: dUe = (<Un> n + u_s) . du / Ue, du the change of eq.'s u above.
+  double effective_opening(const Particles& p, std::size_t b) const;
+  double failure_opening(const Particles& p, std::size_t b) const;
+  double effective_opening_change(const Particles& p, std::size_t b, const double* u, const double* theta) const;
+  // Element stiffness of the links whose damage grows at the last force evaluation: the
+  // secant (1 - D) K (default), or the tangent (1 - D) K - sym(K0 u (dD/du)^T), dD/dUe =
+  // Ume Uce / (Ue^2 (Ume - Uce)) from eq. 28 at a fixed mode mix (negative in softening: the
+  // matrix may then be indefinite, so a solver that factorises it must be ready to fall back).
+  void set_tangent(bool tangent) { tangent_ = tangent; }
+  // Newton matrices only: a broken (or fully softened) link keeps this fraction of its initial
+  // stiffness, so that a particle held only by broken links leaves the matrix regular; the
+  // forces are unchanged, so the converged state is too.
+  void set_matrix_floor(double fraction) { floor_ = fraction; }
+
  private:
   struct Openings {
     V3 u, us;       // relative displacement, its in-plane part
@@ -73,6 +90,8 @@ class InterfaceLinks final : public BondSet {
   V3 n_{0, 0, 1};
   InterfaceLaw law_;
   double dissipated_total_ = 0;
+  bool tangent_ = false;
+  double floor_ = 0;
 };
 
 }  // namespace sfrc::dem

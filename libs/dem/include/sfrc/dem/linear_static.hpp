@@ -25,6 +25,7 @@ struct LinearSettings {
   int max_iterations = 1000;
   AmgSettings amg;
   std::string field_prefix = "linear";
+  bool indefinite = false;  // direct: LDL' (symmetric indefinite, e.g. a softening tangent) instead of Cholesky
 };
 const char* method_name(LinearSettings::Method m);
 

@@ -4,8 +4,10 @@
 // secant stiffness of the bond sets (for beams, the material stiffness at the current
 // configuration; damage laws give (1 - D) K), solved with the linear-static solvers
 // (CHOLMOD or multigrid-preconditioned CG). Each increment stops on the out-of-balance force AND
-// on the balance of reactions. Displacement control; bond sets commit their history after each
-// converged increment.
+// on the balance of reactions. Displacement control (advance_to), or path following by the
+// crack-tip opening (follow, quasi_static.control: crack-tip) for softening interfaces; bond
+// sets commit their history after each converged increment.
+#include <memory>
 #include <vector>
 
 #include "sfrc/dem/boundary.hpp"
@@ -22,7 +24,16 @@ struct IncrementReport {
   int linear_iterations = 0;
   double residual = 0;     // out-of-balance force / reaction scale
   double balance = 0;
+  // follow(): the load factor reached, whether the crack-tip opening drove the increment (else a
+  // load-factor step), the tip link's effective opening at the end (m), halvings of the step.
+  double load_factor = 0;
+  bool tip_control = false;
+  double tip_opening = 0;
+  int cutbacks = 0;
+  int tangent_matrices = 0, secant_matrices = 0;  // follow(): Newton matrices with the links' tangent / secant
 };
+
+class InterfaceLinks;
 
 class QuasiStaticSolver {
  public:
@@ -30,13 +41,25 @@ class QuasiStaticSolver {
   // Brings the model to equilibrium with the motions and loads of time t (throws sfrc::Error
   // when Newton does not converge).
   IncrementReport advance_to(double t);
+  // Path following (indirect displacement control, de Borst 1987): one increment with the
+  // prescribed motions and loads scaled by the load factor lambda, u = u0 + lambda (u(end) -
+  // u(0)), f = lambda f(end) (proportional loading: the rate-independent solve does not see the
+  // profile). The increment is the smaller of a load-factor step 1/increments and the step
+  // whose crack-tip link (the unbroken interface link with the largest Ue / Ume) opens by
+  // tip_step x Ume; under the latter lambda is an unknown of Newton's iterations (it may
+  // decrease: snap-back). A failed increment is retried with half the step (`cutbacks` times).
+  // Not to be mixed with advance_to() on one solver.
+  IncrementReport follow(double end);
+  double load_factor() const { return lambda_; }
   const std::vector<double>& reactions() const { return reaction_; }
   const Boundary& boundary() const { return boundary_; }
   Energies energies();  // external work (trapezoid over increments) and elastic energy
   const LinearReport& last_linear() const { return last_linear_; }
 
  private:
-  std::vector<double> residual(double t, BondEnergy* energy);  // [n][6] f_ext + bond forces
+  std::vector<double> residual(const std::vector<double>& loads, BondEnergy* energy);  // [n][6] f_ext + bond forces
+  IncrementReport follow_once(double end, double scale);
+  std::unique_ptr<LinearSystem> newton_matrix(IncrementReport& rep, bool tangent);
   Model& model_;
   Boundary boundary_;
   QuasiStaticSettings settings_;
@@ -46,6 +69,10 @@ class QuasiStaticSolver {
   double t_ = 0, external_ = 0;
   BondEnergy bond_energy_;
   LinearReport last_linear_;
+  // Path following: the interface link sets, the prescribed increment and loads per unit lambda.
+  std::vector<InterfaceLinks*> links_;
+  std::vector<double> pattern_, unit_loads_;
+  double lambda_ = 0;
 };
 
 }  // namespace sfrc::dem

@@ -127,6 +127,22 @@ struct QuasiStaticSettings {
   // increment, or adaptively (once per increment, again whenever an iteration reduces the
   // out-of-balance force by less than half: damage has softened the model since).
   enum class Stiffness { every_iteration, every_increment, adaptive } stiffness = Stiffness::every_iteration;
+  // Path following (indirect displacement control, de Borst 1987): `displacement` brings each
+  // increment to the prescribed motions of its time; `crack-tip` scales the motions and loads
+  // by an unknown load factor (u = lambda u(end), f = lambda f(end)) whenever that gives the
+  // smaller step, with the constraint that the effective opening of the crack-tip link (the
+  // unbroken interface link closest to failure, Ue / Ume largest) grows by tip_step x its failure
+  // opening Ume per increment; the load point may then move back (snap-back). It stops when
+  // lambda reaches 1 (the scene's final displacement); `increments` sets the largest step 1/increments.
+  enum class Control { displacement, crack_tip } control = Control::displacement;
+  double tip_step = 0.25;        // crack-tip: growth of the tip link's Ue per increment / its Ume
+  int max_increments = 100000;   // crack-tip: increments before giving up
+  int cutbacks = 6;              // crack-tip: halvings of the step after a failed increment
+  // crack-tip: the interface links' part of the Newton matrix, secant (1 - D) K or the tangent of
+  // the softening links (quadratic convergence; the secant is used when the tangent matrix is
+  // not positive definite, e.g. at a local snap-back).
+  bool tangent = true;
+  int tangent_rises = 2;  // rises of the out-of-balance force after which an increment goes on with the secant
 };
 
 struct OutputSpec {
