@@ -88,3 +88,108 @@ TEST(Delamination, SmallDcbFollowsBeamTheoryAndSpendsGIcPerCrackArea) {
   ASSERT_TRUE(links && links->find("brittle_mode_I"));
   EXPECT_EQ(links->find("brittle_mode_I")->number(), 0.0);
 }
+
+// Path following (quasi_static.control: crack-tip) on a smaller DCB than the explicit test's
+// (12 x 2 x 2 mm, 600 particles, a0 = 4 mm; same material): the quasi-static solver follows the
+// crack through propagation by the opening of the crack-tip link, where displacement control in
+// the same increments does not converge (or needs several times the Newton iterations).
+namespace {
+
+constexpr double kQsLength = 12e-3, kQsWidth = 2e-3, kQsThickness = 2e-3, kQsCrack = 4e-3;
+
+std::string qs_specimen() {
+  const std::string path = temp_path("dcb_qs_specimen.h5");
+  if (std::filesystem::exists(path)) return path;
+  pack::PackSettings s;
+  s.box.size = {kQsLength, kQsWidth, kQsThickness};
+  s.particles = 600;
+  s.compacity = 0.55;
+  s.seed = 5;
+  pack::write_packing(path, pack::pack(s), {"test", "", ""});
+  return path;
+}
+
+std::string qs_scene(const std::string& solver) {
+  return R"(
+scene: delamination
+physics: [beams, interface_links]
+material: {E_mu: 50 GPa, r_mu: 0.5, density: 1500 kg/m^3}
+interface_links:
+  normal_strength: 60 MPa
+  shear_strength: 60 MPa
+  G_Ic: 300 J/m^2
+  G_IIc: 300 J/m^2
+  precrack: {length: 4 mm}
+  contact: false
+delamination: {test: DCB, displacement: 0.4 mm, E: 20 GPa}
+output: {frames: 0, series: 200}
+)" + solver + "\n";
+}
+
+std::string quasi_static(const std::string& settings) {
+  return "solver: quasi-static\nlinear: {solver: direct}\nquasi_static: " + settings;
+}
+
+}  // namespace
+
+TEST(Delamination, CrackTipControlFollowsPropagationWhereDisplacementControlStalls) {
+  const std::string out = temp_path("dcb_qs_tip.h5");
+  const Json j = run(qs_scene(quasi_static("{control: crack-tip, increments: 10, tip_step: 0.25, max_iterations: 60}")),
+                     {qs_specimen()}, out);
+  const Json* report = j.find("solver_report");
+  ASSERT_TRUE(report);
+  const double tip_iterations = report->find("newton_iterations")->number();
+  EXPECT_GT(report->find("crack_tip_increments")->number(), 0.0);
+
+  const io::File f = io::File::open_read(out);
+  const auto d = f.group("series").read<double>("displacement");
+  const auto F = f.group("series").read<double>("force");
+  const auto a = f.group("series").read<double>("crack_length");
+  const auto diss = f.group("series").read<double>("dissipated");
+  const auto work = f.group("series").read<double>("external_work");
+  const auto balance = f.group("series").read<double>("energy_balance_error");
+  const io::Group g = f.group("delamination");
+  const double w = g.attribute_number("width"), h = 0.5 * g.attribute_number("thickness");
+  const double a0 = g.attribute_number("crack_length");
+  // The run reaches the final displacement, and the crack grows by several links (the mean
+  // particle diameter here is about 0.45 mm).
+  EXPECT_NEAR(d.back(), 0.4e-3, 1e-9);
+  ASSERT_GT(a.back(), a0 + 1.5e-3);
+  // Conservation: external work = elastic energy + dissipated energy (trapezoid rule over the
+  // increments; a static solve has no kinetic or damped energy), within 3 % of the work.
+  EXPECT_LT(std::fabs(balance.back()), 0.03 * work.back());
+  // The energy spent per unit crack area is G_Ic (as the explicit test: 25 %).
+  EXPECT_NEAR(diss.back() / (w * (a.back() - a[0])), 300.0, 75.0);
+  // Beam theory with the DEM's own elastic compliance (first points): in propagation
+  // P = sqrt(G_Ic E w^2 h^3 / 12) / a at the DEM's crack length a (from the broken links, which
+  // lag the cohesive tip: 30 %). (The onset peak is above LEFM at 2.5 diameters of cohesive zone.)
+  std::size_t k = 1;
+  while (k + 1 < d.size() && d[k] < 0.05 * d.back()) ++k;
+  const double E_eff = 4 * a0 * a0 * a0 * F[k] / (d[k] * w * h * h * h);
+  const double P_end = (w / a.back()) * std::sqrt(300.0 * E_eff * h * h * h / 12);
+  EXPECT_NEAR(F.back(), P_end, 0.3 * P_end) << "E_eff " << E_eff;
+
+  // The explicit solver on the same specimen (2.5 periods, critical damping): the same crack
+  // length at the end within one mean diameter (0.45 mm), force within 25 % (the explicit
+  // curve oscillates), dissipated energy within 10 %.
+  const std::string out_x = temp_path("dcb_qs_explicit.h5");
+  run(qs_scene("solver: explicit\nexplicit: {Ct: 0.9}\nloading: {periods: 2.5, damping_ratio: 1, profile: linear}"),
+      {qs_specimen()}, out_x);
+  const io::File fx = io::File::open_read(out_x);
+  const auto Fx = fx.group("series").read<double>("force");
+  const auto ax = fx.group("series").read<double>("crack_length");
+  const auto dx = fx.group("series").read<double>("dissipated");
+  EXPECT_NEAR(a.back(), ax.back(), 0.45e-3);
+  EXPECT_NEAR(F.back(), Fx.back(), 0.25 * Fx.back());
+  EXPECT_NEAR(diss.back(), dx.back(), 0.1 * dx.back());
+
+  // Displacement control in the same increments and iteration limit: no convergence through
+  // the propagation, or several times the iterations.
+  try {
+    const Json jd = run(qs_scene(quasi_static("{control: displacement, increments: 10, max_iterations: 60}")), {qs_specimen()},
+                        temp_path("dcb_qs_displacement.h5"));
+    EXPECT_GT(jd.find("solver_report")->find("newton_iterations")->number(), 3 * tip_iterations);
+  } catch (const Error& e) {
+    SUCCEED() << e.what();
+  }
+}

@@ -169,7 +169,7 @@ void InterfaceLinks::for_each_element(const Particles& p, const ElementSink& sin
     double kl[3][3];
     for (int r = 0; r < 3; ++r)
       for (int q = 0; q < 3; ++q) kl[r][q] = (kn - ks) * n[r] * n[q] + (r == q ? ks : 0.0);
-    if (tangent_ && trial_[b] > damage_[b] + 1e-3 && trial_[b] < 1.0) {  // clearly loading: at the kink, the secant
+    if (tangent_ && trial_[b] > damage_[b] && trial_[b] < 1.0) {
       const Openings o = openings(p, b);
       const double ue = std::hypot(std::max(o.un, 0.0), o.s);
       const CohesiveOpenings c = cohesive_openings(link(b), o.un, o.s);

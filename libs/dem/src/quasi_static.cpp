@@ -235,14 +235,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale) {
   const double lambda0 = lambda_;
   const std::vector<double> previous_reaction = reaction_;
   std::vector<double> moved(nc, 0.0), load_motion(boundary_.loads.size(), 0.0), loads(6 * n), zero(nc, 0.0);
-  std::vector<double> u(3 * n), theta(3 * n), ds_u(3 * n), ds_theta(3 * n);
-  // |r| over the free DOFs (prescribed rows zeroed).
-  auto free_norm = [&](std::vector<double> r) {
-    double rr = 0;
-    for (const auto& c : boundary_.constraints) r[6 * c.particle + c.dof] = 0.0;
-    for (double x : r) rr += x * x;
-    return std::sqrt(rr);
-  };
+  std::vector<double> u(3 * n), theta(3 * n);
   double previous_residual = 0;
   bool refactor = false;
   for (int it = 1;; ++it) {
@@ -253,7 +246,6 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale) {
       reaction_[k] = -r[6 * c.particle + c.dof];
       r[6 * c.particle + c.dof] = 0.0;
     }
-    const double r_norm = free_norm(r);
     if (it > 1) {
       measure(r, reaction_, loads, p, boundary_, rep);
       rep.iterations = it - 1;
@@ -303,29 +295,12 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale) {
       u[k] = a.u[k] + dl * unit.u[k];
       theta[k] = a.theta[k] + dl * unit.theta[k];
     }
-    // Take s x the step (s < 0 moves back).
-    auto take = [&](double s) {
-      for (std::size_t k = 0; k < 3 * n; ++k) {
-        ds_u[k] = s * u[k];
-        ds_theta[k] = s * theta[k];
-      }
-      apply_increment(model_, ds_u, ds_theta);
-      lambda_ += s * dl;
-      for (std::size_t k = 0; k < nc; ++k) moved[k] += s * dl * pattern_[k];
-      for (std::size_t k = 0; k < boundary_.loads.size(); ++k) {
-        const auto& l = boundary_.loads[k];
-        load_motion[k] += s * (l.dof < 3 ? u[3 * l.particle + l.dof] : theta[3 * l.particle + l.dof - 3]);
-      }
-    };
-    take(1.0);
-    // Backtracking (halving) while the out-of-balance force rises: a link that flips between
-    // loading and unloading otherwise makes Newton cycle between two states.
-    for (double s = 1.0; it > 1 && s > 0.1;) {
-      for (std::size_t k = 0; k < loads.size(); ++k) loads[k] = lambda_ * unit_loads_[k];
-      const double trial = free_norm(residual(loads, nullptr));
-      if (trial <= r_norm) break;
-      take(-0.5 * s);
-      s *= 0.5;
+    apply_increment(model_, u, theta);
+    lambda_ += dl;
+    for (std::size_t k = 0; k < nc; ++k) moved[k] += dl * pattern_[k];
+    for (std::size_t k = 0; k < boundary_.loads.size(); ++k) {
+      const auto& l = boundary_.loads[k];
+      load_motion[k] += l.dof < 3 ? u[3 * l.particle + l.dof] : theta[3 * l.particle + l.dof - 3];
     }
   }
   for (std::size_t k = 0; k < nc; ++k) applied_[k] += moved[k];
