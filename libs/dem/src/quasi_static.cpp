@@ -211,15 +211,14 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale) {
       const double ratio = set->effective_opening(p, b) / set->failure_opening(p, b);
       if (ratio > closest) closest = ratio, tip = set, tb = b;
     }
-  // The unit solution (K b = f(end), prescribed increments = pattern) gives the tip opening per
-  // unit load factor; the increment is the smaller of the load-factor step and the tip step.
   // The tangent gives quadratic convergence on smooth parts of the path; a link that switches
   // between loading and unloading, or breaks, can make Newton cycle: once the out-of-balance
-  // force has risen twice, the rest of the increment iterates on the secant, which converges
-  // (linearly) wherever the controlled equilibrium is stable.
+  // force has risen `tangent_rises` times, the rest of the increment iterates on the secant.
   bool tangent = settings_.tangent;
   int rises = 0;
   std::unique_ptr<LinearSystem> system = newton_matrix(rep, tangent);
+  // The unit solution (K b = f(end), prescribed increments = pattern) gives the tip opening per
+  // unit load factor; the increment is the smaller of the load-factor step and the tip step.
   LinearSolution unit = system->solve(pattern_, unit_loads_);
   const double step_lambda = scale * std::min(1.0 / settings_.increments, 1.0 - lambda_);
   double target = 0, step_tip = 0;

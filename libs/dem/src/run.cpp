@@ -628,6 +628,8 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
           j["control"] = ir.tip_control ? "crack-tip" : "load-factor";
           j["tip_opening_m"] = ir.tip_opening;
           j["cutbacks"] = ir.cutbacks;
+          j["tangent_matrices"] = ir.tangent_matrices;
+          j["secant_matrices"] = ir.secant_matrices;
           spdlog::info("increment {} ({}): load factor {:.4f}, {} Newton iterations ({} linear), out-of-balance {:.2e}, "
                        "reaction balance {:.2e}{}",
                        k, ir.tip_control ? "crack tip" : "load factor", ir.load_factor, ir.iterations,
