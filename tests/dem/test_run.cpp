@@ -64,6 +64,24 @@ TEST(RunTensile, ExplicitAndQuasiStaticAgreeWithLinearStatic) {
   EXPECT_NEAR(number(ex, "solver_report", "loading_periods"), 10.0, 1e-9);
 }
 
+// Crack-tip control needs interface links, and its settings are range-checked; both errors name
+// the field.
+TEST(RunTensile, CrackTipControlWithoutInterfaceLinksIsRefused) {
+  const std::string pk = packing_file(1500, 1);
+  try {
+    run(with(kTensile, "solver: quasi-static\nquasi_static: {control: crack-tip}\n"), {pk}, temp_path("tip_refused.h5"));
+    ADD_FAILURE() << "crack-tip control ran without interface links";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("quasi_static.control"), std::string::npos) << e.what();
+  }
+  try {
+    scene_from(with(kTensile, "solver: quasi-static\nquasi_static: {control: crack-tip, tip_step: 0}\n"));
+    ADD_FAILURE() << "tip_step 0 accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("tip_step"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RunTensile, EnergyBalanceClosesWithDamping) {
   const std::string pk = packing_file(1500, 1);
   const Json ex = run(with(kTensile, "solver: explicit\nloading: {periods: 5, profile: linear}\nexplicit: {beta: 3}\n"), {pk},
