@@ -138,9 +138,9 @@ struct QuasiStaticSettings {
   double tip_step = 0.25;        // crack-tip: growth of the tip link's Ue per increment / its Ume
   int max_increments = 100000;   // crack-tip: increments before giving up
   int cutbacks = 6;              // crack-tip: halvings of the step after a failed increment
-  // crack-tip: the interface links' part of the Newton matrix, secant (1 - D) K or the tangent of
-  // the softening links (quadratic convergence; the secant is used when the tangent matrix is
-  // not positive definite, e.g. at a local snap-back).
+  // crack-tip (link_stiffness): the interface links' part of the Newton matrix, the tangent of
+  // the softening links (LDL', indefinite past a local snap-back; direct solver only) or the
+  // secant (1 - D) K, used anyway when the tangent cannot be factorised or Newton cycles on it.
   bool tangent = true;
   int tangent_rises = 2;  // rises of the out-of-balance force after which an increment goes on with the secant
 };
