@@ -134,8 +134,12 @@ TEST(PackingFile, ReadSideValidation) {
 }
 
 TEST(PackingFile, NothingHalfWritten) {
-  // A failed write (here: an inconsistent model) leaves no file and no temporary behind.
-  const std::string path = temp_path("never.h5");
+  // A failed write (here: an inconsistent model) leaves no file and no temporary behind. In a
+  // folder of its own: ctest runs the other tests beside it, and their writes have temporaries.
+  const auto dir = std::filesystem::path(testing::TempDir()) / "sfrc_pack_nothing_half_written";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "never.h5").string();
   Model m{tiny(), {1, 0}, {}};
   EXPECT_THROW(write_model(path, m, {"test", "", ""}), Error);
   EXPECT_FALSE(std::filesystem::exists(path));
