@@ -71,7 +71,7 @@ Homogeniser::Homogeniser(const MaterialGrid& grid, const SolverSettings& s)
     : grid_(grid), settings_(s), range_(stiffness_eigenvalue_range(grid)),
       projector_(grid.shape, grid.spacing, s.green) {
   // The pointwise and Fourier passes use as many OpenMP threads as FFTW (docs/benchmarks.md:
-  // on 2 cores a second thread rarely pays, and spinning threads hurt a shared machine).
+  // two threads give 1.8x on a quiet 2-core machine, nothing when a core is taken).
   omp_set_num_threads(std::max(1, s.threads));
   if (grid.phase.size() != grid.shape.voxels())
     throw Error("material grid: the phase array does not match the grid size");
