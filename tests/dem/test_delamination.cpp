@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "dem_run_util.hpp"
@@ -17,23 +18,26 @@ using namespace sfrc::dem::test;
 
 namespace {
 
-constexpr double kLength = 16e-3, kWidth = 3e-3, kThickness = 2e-3, kCrack = 5e-3, kGIc = 300;
+constexpr double kCrack = 5e-3, kGIc = 300;
 
-std::string dcb_specimen() {
-  const std::string path = temp_path("dcb_specimen.h5");
+// A packed box for a DCB specimen, made once per test run.
+std::string packed_box(const std::string& name, const std::array<double, 3>& size, std::size_t particles,
+                       double compacity, std::uint64_t seed) {
+  const std::string path = temp_path(name);
   if (std::filesystem::exists(path)) return path;
   pack::PackSettings s;
-  s.box.size = {kLength, kWidth, kThickness};
-  s.particles = 1500;
-  s.compacity = 0.57;
-  s.seed = 3;
+  s.box.size = size;
+  s.particles = particles;
+  s.compacity = compacity;
+  s.seed = seed;
   pack::write_packing(path, pack::pack(s), {"test", "", ""});
   return path;
 }
 
-const char* kDcb = R"(
+// The DCB scene of these tests (one material and interface): pre-crack, opening, solver block.
+std::string dcb_scene(const std::string& precrack, const std::string& displacement, const std::string& solver) {
+  return R"(
 scene: delamination
-solver: explicit
 physics: [beams, interface_links]
 material: {E_mu: 50 GPa, r_mu: 0.5, density: 1500 kg/m^3}
 interface_links:
@@ -41,19 +45,22 @@ interface_links:
   shear_strength: 60 MPa
   G_Ic: 300 J/m^2
   G_IIc: 300 J/m^2
-  precrack: {length: 5 mm}
+  precrack: {length: )" + precrack + R"(}
   contact: false
-delamination: {test: DCB, displacement: 1.0 mm, E: 20 GPa}
-explicit: {Ct: 0.9}
-loading: {periods: 2.5, damping_ratio: 1, profile: linear}
+delamination: {test: DCB, displacement: )" + displacement + R"(, E: 20 GPa}
 output: {frames: 0, series: 200}
-)";
+)" + solver + "\n";
+}
+
+const char* kExplicit = "solver: explicit\nexplicit: {Ct: 0.9}\nloading: {periods: 2.5, damping_ratio: 1, profile: linear}";
+
+std::string dcb_specimen() { return packed_box("dcb_specimen.h5", {16e-3, 3e-3, 2e-3}, 1500, 0.57, 3); }
 
 }  // namespace
 
 TEST(Delamination, SmallDcbFollowsBeamTheoryAndSpendsGIcPerCrackArea) {
   const std::string out = temp_path("dcb_run.h5");
-  const Json j = run(kDcb, {dcb_specimen()}, out);
+  const Json j = run(dcb_scene("5 mm", "1.0 mm", kExplicit), {dcb_specimen()}, out);
   const io::File f = io::File::open_read(out);
   const auto d = f.group("series").read<double>("displacement");
   const auto F = f.group("series").read<double>("force");
@@ -95,36 +102,9 @@ TEST(Delamination, SmallDcbFollowsBeamTheoryAndSpendsGIcPerCrackArea) {
 // the same increments does not converge (or needs several times the Newton iterations).
 namespace {
 
-constexpr double kQsLength = 12e-3, kQsWidth = 2e-3, kQsThickness = 2e-3, kQsCrack = 4e-3;
+std::string qs_specimen() { return packed_box("dcb_qs_specimen.h5", {12e-3, 2e-3, 2e-3}, 600, 0.55, 5); }
 
-std::string qs_specimen() {
-  const std::string path = temp_path("dcb_qs_specimen.h5");
-  if (std::filesystem::exists(path)) return path;
-  pack::PackSettings s;
-  s.box.size = {kQsLength, kQsWidth, kQsThickness};
-  s.particles = 600;
-  s.compacity = 0.55;
-  s.seed = 5;
-  pack::write_packing(path, pack::pack(s), {"test", "", ""});
-  return path;
-}
-
-std::string qs_scene(const std::string& solver) {
-  return R"(
-scene: delamination
-physics: [beams, interface_links]
-material: {E_mu: 50 GPa, r_mu: 0.5, density: 1500 kg/m^3}
-interface_links:
-  normal_strength: 60 MPa
-  shear_strength: 60 MPa
-  G_Ic: 300 J/m^2
-  G_IIc: 300 J/m^2
-  precrack: {length: 4 mm}
-  contact: false
-delamination: {test: DCB, displacement: 0.4 mm, E: 20 GPa}
-output: {frames: 0, series: 200}
-)" + solver + "\n";
-}
+std::string qs_scene(const std::string& solver) { return dcb_scene("4 mm", "0.4 mm", solver); }
 
 std::string quasi_static(const std::string& settings) {
   return "solver: quasi-static\nlinear: {solver: direct}\nquasi_static: " + settings;
@@ -173,8 +153,7 @@ TEST(Delamination, CrackTipControlFollowsPropagationWhereDisplacementControlStal
   // length at the end within one mean diameter (0.45 mm), force within 25 % (the explicit
   // curve oscillates), dissipated energy within 10 %.
   const std::string out_x = temp_path("dcb_qs_explicit.h5");
-  run(qs_scene("solver: explicit\nexplicit: {Ct: 0.9}\nloading: {periods: 2.5, damping_ratio: 1, profile: linear}"),
-      {qs_specimen()}, out_x);
+  run(qs_scene(kExplicit), {qs_specimen()}, out_x);
   const io::File fx = io::File::open_read(out_x);
   const auto Fx = fx.group("series").read<double>("force");
   const auto ax = fx.group("series").read<double>("crack_length");

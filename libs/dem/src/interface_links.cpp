@@ -38,8 +38,7 @@ InterfaceLinks::Openings InterfaceLinks::openings(const Particles& p, std::size_
 }
 
 double InterfaceLinks::effective_opening(const Particles& p, std::size_t b) const {
-  const Openings o = openings(p, b);
-  return std::hypot(std::max(o.un, 0.0), o.s);
+  return openings(p, b).effective();
 }
 
 double InterfaceLinks::failure_opening(const Particles& p, std::size_t b) const {
@@ -50,7 +49,7 @@ double InterfaceLinks::failure_opening(const Particles& p, std::size_t b) const 
 double InterfaceLinks::effective_opening_change(const Particles& p, std::size_t b, const double* u,
                                                 const double* theta) const {
   const Openings o = openings(p, b);
-  const double ue = std::hypot(std::max(o.un, 0.0), o.s);
+  const double ue = o.effective();
   if (!(ue > 0)) return 0.0;
   const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
   const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
@@ -171,7 +170,7 @@ void InterfaceLinks::for_each_element(const Particles& p, const ElementSink& sin
       for (int q = 0; q < 3; ++q) kl[r][q] = (kn - ks) * n[r] * n[q] + (r == q ? ks : 0.0);
     if (tangent_ && trial_[b] > damage_[b] && trial_[b] < 1.0) {
       const Openings o = openings(p, b);
-      const double ue = std::hypot(std::max(o.un, 0.0), o.s);
+      const double ue = o.effective();
       const CohesiveOpenings c = cohesive_openings(link(b), o.un, o.s);
       if (ue > c.onset && c.failure > c.onset) {
         const double dD = c.failure * c.onset / (ue * ue * (c.failure - c.onset));  // dD/dUe (eq. 28)

@@ -27,6 +27,18 @@ void measure(const std::vector<double>& r, const std::vector<double>& reactions,
   rep.balance = reaction_balance(p, b, reactions, loads);
 }
 
+// Equilibrium reached: the out-of-balance force and the balance of reactions within tolerance.
+bool balanced(const IncrementReport& rep, double tolerance) {
+  return rep.residual <= tolerance && rep.balance <= std::max(tolerance, 1e3 * 2.2e-16);
+}
+
+// Whether iteration `it` rebuilds the Newton matrix: always, or (adaptive) when the last
+// iteration reduced the out-of-balance force by less than half.
+bool refactor_due(QuasiStaticSettings::Stiffness stiffness, int it, double residual, double previous_residual) {
+  return stiffness == QuasiStaticSettings::Stiffness::every_iteration ||
+         (stiffness == QuasiStaticSettings::Stiffness::adaptive && it > 2 && residual > 0.5 * previous_residual);
+}
+
 }  // namespace
 
 QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const QuasiStaticSettings& s,
@@ -95,10 +107,8 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
       rep.iterations = it - 1;
       spdlog::debug("t = {:.6g}, Newton iteration {}: out-of-balance {:.3e}, reaction balance {:.3e}", t, it - 1,
                     rep.residual, rep.balance);
-      if (rep.residual <= settings_.tolerance && rep.balance <= std::max(settings_.tolerance, 1e3 * 2.2e-16)) break;
-      refactor = settings_.stiffness == QuasiStaticSettings::Stiffness::every_iteration ||
-                 (settings_.stiffness == QuasiStaticSettings::Stiffness::adaptive && it > 2 &&
-                  rep.residual > 0.5 * previous_residual);
+      if (balanced(rep, settings_.tolerance)) break;
+      refactor = refactor_due(settings_.stiffness, it, rep.residual, previous_residual);
       previous_residual = rep.residual;
       if (it > settings_.max_iterations)
         throw Error(ErrorContext{"", "quasi_static.max_iterations", std::to_string(settings_.max_iterations),
@@ -255,12 +265,8 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale) {
       // up at once, follow() retries with half the step.
       if (!std::isfinite(rep.residual) || !std::isfinite(lambda_) || (it > 3 && rep.residual > 1.0))
         throw Error(fmt::format("Newton diverged at lambda = {:.6g} (out-of-balance {:.3g})", lambda_, rep.residual));
-      if (rep.residual <= settings_.tolerance && rep.balance <= std::max(settings_.tolerance, 1e3 * 2.2e-16) &&
-          miss <= 1e-4)
-        break;
-      refactor = settings_.stiffness == QuasiStaticSettings::Stiffness::every_iteration ||
-                 (settings_.stiffness == QuasiStaticSettings::Stiffness::adaptive && it > 2 &&
-                  rep.residual > 0.5 * previous_residual);
+      if (balanced(rep, settings_.tolerance) && miss <= 1e-4) break;
+      refactor = refactor_due(settings_.stiffness, it, rep.residual, previous_residual);
       if (tangent && it > 2 && rep.residual > previous_residual && ++rises >= settings_.tangent_rises) {
         tangent = false;
         refactor = true;

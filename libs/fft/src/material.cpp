@@ -299,18 +299,23 @@ void PointwiseMap::pass(const TensorField& in, TensorField& out, std::array<doub
     }
   }
   if (!want_means) return;
-  PlaneSums total{};
-  for (const auto& s : plane_sums)
-    for (int c = 0; c < 14; ++c) total[c] += s[c];
+  const PlaneSums sum = total(plane_sums);
   if constexpr (Compare) {
-    *change2 = total[12];
-    *norm2 = total[13];
+    *change2 = sum[12];
+    *norm2 = sum[13];
   }
   const double inv = 1.0 / static_cast<double>(shape_.voxels());
   for (int c = 0; c < 6; ++c) {
-    if (mean_in) (*mean_in)[c] += total[c] * inv;
-    if (mean_out) (*mean_out)[c] += total[6 + c] * inv;
+    if (mean_in) (*mean_in)[c] += sum[c] * inv;
+    if (mean_out) (*mean_out)[c] += sum[6 + c] * inv;
   }
+}
+
+PointwiseMap::PlaneSums PointwiseMap::total(const std::vector<PlaneSums>& planes) {
+  PlaneSums sum{};
+  for (const auto& p : planes)
+    for (int c = 0; c < 14; ++c) sum[c] += p[c];
+  return sum;
 }
 
 }  // namespace sfrc::fft

@@ -189,9 +189,7 @@ SolveResult Homogeniser::solve_polarisation(const LoadCase& load) {
       });
       xy_spectral[0] = settings_.single_field ? plane_scale : 0.0;
       xy_spectral[settings_.single_field ? 0 : 1] = plane_scale;
-      PointwiseMap::PlaneSums total{};
-      for (const auto& p : plane_sums)
-        for (int c = 0; c < 14; ++c) total[c] += p[c];
+      const PointwiseMap::PlaneSums total = PointwiseMap::total(plane_sums);
       for (int c = 0; c < 6; ++c) {
         mean_x[c] = total[c] / N;
         mean_t[c] = total[6 + c] / N;

@@ -13,6 +13,8 @@
 // commit() (after each explicit step or converged increment) makes it permanent and adds the
 // energy dissipated. A broken link (D = 1) acts as a contact when the scene asks for contact
 // (it still resists closing with K_n, nothing else), and as no link otherwise.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -76,6 +78,7 @@ class InterfaceLinks final : public BondSet {
   struct Openings {
     V3 u, us;       // relative displacement, its in-plane part
     double un, s;   // normal opening, |us|
+    double effective() const { return std::hypot(std::max(un, 0.0), s); }  // Ue, eq. 21
   };
   Openings openings(const Particles& p, std::size_t b) const;
   CohesiveParameters link(std::size_t b) const;

@@ -55,6 +55,8 @@ class PointwiseMap {
   // x (0-5) and M x (6-11) per component and, with prev (the previous iterate's plane), of
   // |x - prev|^2 (12) and |x|^2 (13). `scratch`: 9 nx doubles, the caller's (per thread).
   using PlaneSums = std::array<double, 14>;
+  // The sums of all planes, added in plane order (the same bits on any thread count).
+  static PlaneSums total(const std::vector<PlaneSums>& planes);
   void apply_plane(std::size_t k, const double* const x[6], double* const y[6], const double* const prev[6],
                    PlaneSums& sums, double* scratch) const;
   std::size_t scratch_doubles() const { return 9 * shape_.n[0]; }
