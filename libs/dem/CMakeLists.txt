@@ -7,7 +7,7 @@ find_library(SUITESPARSE_CONFIG_LIBRARY suitesparseconfig REQUIRED)
 sfrc_add_library(dem
   SOURCES src/particles.cpp src/beam.cpp src/model.cpp src/boundary.cpp src/explicit.cpp src/state.cpp
           src/sparse.cpp src/amg.cpp src/cholesky.cpp src/linear_static.cpp src/material.cpp src/build.cpp
-          src/scene.cpp src/sensors.cpp src/interface_links.cpp src/quasi_static.cpp src/run.cpp
+          src/scene.cpp src/sensors.cpp src/interface_links.cpp src/quasi_static.cpp src/updated_system.cpp src/run.cpp
   PUBLIC_DEPS sfrc::core sfrc::io sfrc::pack
   PRIVATE_DEPS sfrc::geom ${CHOLMOD_LIBRARY} ${SUITESPARSE_CONFIG_LIBRARY})
 target_include_directories(sfrc_dem SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "dem_test_util.hpp"
 #include "sfrc/dem/interface_links.hpp"
@@ -60,18 +61,19 @@ std::vector<double> forces(Model& m) {
 
 }  // namespace
 
-TEST(InterfaceLinks, StiffnessIsTheDerivativeOfTheForces) {
-  Model m = pair_model();
-  displace(m, 1, {1e-9, -2e-9, 3e-9}, {1e-5, 2e-5, -1e-5});  // elastic, slightly opened
+namespace {
+
+// The element matrix of the model's link against finite differences of its forces, column by
+// column, and against the stiffness product; `make` builds the configuration.
+void expect_stiffness_is_the_derivative_of_the_forces(const std::function<Model()>& make) {
+  Model m = make();
   const std::vector<double> f0 = forces(m);
-  // Finite differences of the forces against the stiffness product, column by column.
   const double h_u = 1e-12, h_t = 1e-8;
   std::vector<double> k144;
   m.bonds[0]->for_each_element(m.particles, [&](std::uint32_t, std::uint32_t, const double* k) { k144.assign(k, k + 144); });
   ASSERT_EQ(k144.size(), 144u);
   for (int col = 0; col < 12; ++col) {
-    Model mm = pair_model();
-    displace(mm, 1, {1e-9, -2e-9, 3e-9}, {1e-5, 2e-5, -1e-5});
+    Model mm = make();
     const std::size_t i = col < 6 ? 0 : 1;
     const int d = col % 6;
     const double h = d < 3 ? h_u : h_t;
@@ -95,6 +97,44 @@ TEST(InterfaceLinks, StiffnessIsTheDerivativeOfTheForces) {
   // Symmetric element matrix.
   for (int r = 0; r < 12; ++r)
     for (int c = 0; c < 12; ++c) EXPECT_NEAR(k144[12 * r + c], k144[12 * c + r], 1e-9 * std::fabs(k144[0]) + 1e-30);
+}
+
+// The pair turned rigidly by the rotation vector `phi` about particle 0.
+void turn_pair(Model& m, V3 phi) {
+  const Q4 q = rotation_quaternion(phi);
+  const V3 d0 = load3(&m.particles.x[3]) - load3(&m.particles.x[0]);
+  store3(&m.particles.x[3], load3(&m.particles.x[0]) + rotate(q, d0));
+  for (std::size_t i = 0; i < 2; ++i) store4(&m.particles.q[4 * i], normalised(q * load4(&m.particles.q[4 * i])));
+}
+
+}  // namespace
+
+TEST(InterfaceLinks, StiffnessIsTheDerivativeOfTheForces) {
+  expect_stiffness_is_the_derivative_of_the_forces([] {
+    Model m = pair_model();
+    displace(m, 1, {1e-9, -2e-9, 3e-9}, {1e-5, 2e-5, -1e-5});  // elastic, slightly opened
+    return m;
+  });
+}
+
+// The opening is written with the particles' rotations (u = xj - xi - (Ri + Rj) d0 / 2): a
+// finite rigid rotation of the pair opens nothing (the first-order form theta x d0 would open
+// it by about |theta|^2 |d0| / 2, here 6e-6 m, three times the failure opening), and the
+// stiffness stays the derivative of the forces there, which Newton's convergence needs (the
+// first-order form is off by about |theta| / 2 in the rotation columns).
+TEST(InterfaceLinks, RigidRotationOpensNothingAndTheStiffnessFollowsIt) {
+  const V3 phi{0.2, -0.25, 0.15};  // 0.36 rad
+  Model m = pair_model();
+  turn_pair(m, phi);
+  auto* links = dynamic_cast<InterfaceLinks*>(m.bonds[0].get());
+  EXPECT_LT(links->effective_opening(m.particles, 0), 1e-12 * 1.9 * kR);
+  EXPECT_LT(max_abs(forces(m)), 1e-12 * 1e15 * test_law().cohesive.area * kR);
+  expect_stiffness_is_the_derivative_of_the_forces([&] {
+    Model mm = pair_model();
+    turn_pair(mm, phi);
+    displace(mm, 1, {1e-9, -2e-9, 3e-9}, {1e-5, 2e-5, -1e-5});
+    return mm;
+  });
 }
 
 TEST(InterfaceLinks, ForcesAndMomentsBalanceAndATranslationIsFree) {

@@ -98,12 +98,12 @@ SparseCholesky::SparseCholesky(const BlockMatrix& a, bool indefinite) : impl_(st
 
 SparseCholesky::~SparseCholesky() = default;
 
-void SparseCholesky::solve(const double* b, double* x) const {
+void SparseCholesky::solve(const double* b, double* x, std::size_t columns) const {
   Impl& m = *impl_;
-  cholmod_dense* rhs = cholmod_l_allocate_dense(m.n, 1, m.n, CHOLMOD_REAL, &m.common);
-  std::memcpy(rhs->x, b, m.n * sizeof(double));
+  cholmod_dense* rhs = cholmod_l_allocate_dense(m.n, columns, m.n, CHOLMOD_REAL, &m.common);
+  std::memcpy(rhs->x, b, m.n * columns * sizeof(double));
   cholmod_dense* sol = cholmod_l_solve(CHOLMOD_A, m.factor, rhs, &m.common);
-  std::memcpy(x, sol->x, m.n * sizeof(double));
+  std::memcpy(x, sol->x, m.n * columns * sizeof(double));
   cholmod_l_free_dense(&sol, &m.common);
   cholmod_l_free_dense(&rhs, &m.common);
 }

@@ -29,8 +29,7 @@ InterfaceLinks::Openings InterfaceLinks::openings(const Particles& p, std::size_
   const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
   Openings o;
   const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
-  const V3 theta = 0.5 * (rotation_vector(load4(&p.q[4 * i])) + rotation_vector(load4(&p.q[4 * j])));
-  o.u = (load3(&p.x[3 * j]) - load3(&p.x[3 * i])) - d0 - cross(theta, d0);
+  o.u = (load3(&p.x[3 * j]) - load3(&p.x[3 * i])) - (lever(p, i, d0) + lever(p, j, d0));
   o.un = dot(o.u, n_);
   o.us = o.u - o.un * n_;
   o.s = norm(o.us);
@@ -53,8 +52,8 @@ double InterfaceLinks::effective_opening_change(const Particles& p, std::size_t 
   if (!(ue > 0)) return 0.0;
   const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
   const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
-  const V3 dtheta = 0.5 * (load3(&theta[3 * i]) + load3(&theta[3 * j]));
-  const V3 du = (load3(&u[3 * j]) - load3(&u[3 * i])) - cross(dtheta, d0);
+  const V3 du = (load3(&u[3 * j]) - load3(&u[3 * i])) + cross(lever(p, i, d0), load3(&theta[3 * i])) +
+                cross(lever(p, j, d0), load3(&theta[3 * j]));
   const V3 dir = std::max(o.un, 0.0) * n_ + o.us;  // gradient of Ue in u, times Ue
   return dot(dir, du) / ue;
 }
@@ -105,8 +104,8 @@ void InterfaceLinks::add_forces(const Particles& p, double* f, double* m, BondEn
   }
 }
 
-// The linearised link: u = B [ui ti uj tj] with B = [-I, [d/2]x, I, [d/2]x], K_e = B^T k B,
-// k = kn n n^T + ks (I - n n^T) (secant).
+// The linearised link: du = B [dui dti duj dtj] with B = [-I, [hi]x, I, [hj]x] (link_kinematics),
+// K_e = B^T k B, k = kn n n^T + ks (I - n n^T) (secant).
 void InterfaceLinks::add_stiffness_product(const Particles& p, const double* u, const double* theta, double scale, double* f,
                                            double* m) const {
   const std::size_t nl = size();
@@ -115,15 +114,15 @@ void InterfaceLinks::add_stiffness_product(const Particles& p, const double* u, 
     secant(b, openings(p, b).un, kn, ks);
     if (kn == 0 && ks == 0) continue;
     const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
-    const V3 h = 0.5 * (load3(&p.x[3 * j]) - load3(&p.x[3 * i]));
-    const V3 du = load3(&u[3 * j]) - load3(&u[3 * i]) + cross(h, load3(&theta[3 * i]) + load3(&theta[3 * j]));
+    const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
+    const V3 hi = lever(p, i, d0), hj = lever(p, j, d0);
+    const V3 du = load3(&u[3 * j]) - load3(&u[3 * i]) + cross(hi, load3(&theta[3 * i])) + cross(hj, load3(&theta[3 * j]));
     const double dn = dot(du, n_);
     const V3 fj = (-scale) * ((kn * dn) * n_ + ks * (du - dn * n_));
     add3(&f[3 * j], fj);
     sub3(&f[3 * i], fj);
-    const V3 mm = cross(-1.0 * h, fj);
-    add3(&m[3 * i], mm);
-    add3(&m[3 * j], mm);
+    add3(&m[3 * i], cross(-1.0 * hi, fj));
+    add3(&m[3 * j], cross(-1.0 * hj, fj));
   }
 }
 
@@ -145,52 +144,69 @@ void InterfaceLinks::add_frequency_bounds(const Particles& p, double* lt, double
   }
 }
 
+bool InterfaceLinks::link_matrix(const Particles& p, std::size_t b, double* kl, V3& hi, V3& hj) const {
+  double kn = 0, ks = 0;
+  secant(b, openings(p, b).un, kn, ks);
+  kn = std::max(kn, floor_ * kn_[b]);
+  ks = std::max(ks, floor_ * ks_[b]);
+  const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
+  const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
+  hi = lever(p, i, d0);
+  hj = lever(p, j, d0);
+  const double n[3] = {n_.x, n_.y, n_.z};
+  for (int r = 0; r < 3; ++r)
+    for (int q = 0; q < 3; ++q) kl[3 * r + q] = (kn - ks) * n[r] * n[q] + (r == q ? ks : 0.0);
+  if (kn == 0 && ks == 0) return false;
+  // The tangent: minus the damage growth term sym(K0 u (dD/du)^T).
+  if (tangent_ && trial_[b] > damage_[b] && trial_[b] < 1.0) {
+    const Openings o = openings(p, b);
+    const double ue = o.effective();
+    const CohesiveOpenings c = cohesive_openings(link(b), o.un, o.s);
+    if (ue > c.onset && c.failure > c.onset) {
+      const double dD = c.failure * c.onset / (ue * ue * (c.failure - c.onset));  // dD/dUe (eq. 28)
+      const V3 a = (kn_[b] * std::max(o.un, 0.0)) * n_ + ks_[b] * o.us;             // K0 u (tension)
+      const V3 g = (dD / ue) * (std::max(o.un, 0.0) * n_ + o.us);                  // dD/du
+      const double av[3] = {a.x, a.y, a.z}, gv[3] = {g.x, g.y, g.z};
+      for (int r = 0; r < 3; ++r)
+        for (int q = 0; q < 3; ++q) kl[3 * r + q] -= 0.5 * (av[r] * gv[q] + gv[r] * av[q]);
+    }
+  }
+  return true;
+}
+
 void InterfaceLinks::for_each_element(const Particles& p, const ElementSink& sink) const {
   const std::size_t m = size();
-  double k[144];
-  const double n[3] = {n_.x, n_.y, n_.z};
+  double k[144], kl[9];
   for (std::size_t b = 0; b < m; ++b) {
-    double kn = 0, ks = 0;
-    secant(b, openings(p, b).un, kn, ks);
-    kn = std::max(kn, floor_ * kn_[b]);
-    ks = std::max(ks, floor_ * ks_[b]);
-    if (kn == 0 && ks == 0) continue;
-    // B (3 x 12) = [-I, [h]x, I, [h]x], K_e = B^T k B.
-    const V3 h = 0.5 * (load3(&p.x[3 * ij_[2 * b + 1]]) - load3(&p.x[3 * ij_[2 * b]]));
-    const double H[3][3] = {{0, -h.z, h.y}, {h.z, 0, -h.x}, {-h.y, h.x, 0}};
-    double B[3][12] = {};
-    for (int r = 0; r < 3; ++r) {
-      B[r][r] = -1;
-      B[r][6 + r] = 1;
-      for (int c = 0; c < 3; ++c) B[r][3 + c] = B[r][9 + c] = H[r][c];
-    }
-    // 3 x 3 link stiffness: secant, minus the damage growth term when the tangent is asked for.
-    double kl[3][3];
-    for (int r = 0; r < 3; ++r)
-      for (int q = 0; q < 3; ++q) kl[r][q] = (kn - ks) * n[r] * n[q] + (r == q ? ks : 0.0);
-    if (tangent_ && trial_[b] > damage_[b] && trial_[b] < 1.0) {
-      const Openings o = openings(p, b);
-      const double ue = o.effective();
-      const CohesiveOpenings c = cohesive_openings(link(b), o.un, o.s);
-      if (ue > c.onset && c.failure > c.onset) {
-        const double dD = c.failure * c.onset / (ue * ue * (c.failure - c.onset));  // dD/dUe (eq. 28)
-        const V3 a = (kn_[b] * std::max(o.un, 0.0)) * n_ + ks_[b] * o.us;             // K0 u (tension)
-        const V3 g = (dD / ue) * (std::max(o.un, 0.0) * n_ + o.us);                  // dD/du
-        const double av[3] = {a.x, a.y, a.z}, gv[3] = {g.x, g.y, g.z};
-        for (int r = 0; r < 3; ++r)
-          for (int q = 0; q < 3; ++q) kl[r][q] -= 0.5 * (av[r] * gv[q] + gv[r] * av[q]);
-      }
-    }
+    V3 hi, hj;
+    if (!link_matrix(p, b, kl, hi, hj)) continue;
+    double B[3][12];
+    link_kinematics(hi, hj, B);  // K_e = B^T k B
     double kB[3][12];
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 12; ++c) {
         double s = 0;
-        for (int q = 0; q < 3; ++q) s += kl[r][q] * B[q][c];
+        for (int q = 0; q < 3; ++q) s += kl[3 * r + q] * B[q][c];
         kB[r][c] = s;
       }
     for (int r = 0; r < 12; ++r)
       for (int c = 0; c < 12; ++c) k[12 * r + c] = B[0][r] * kB[0][c] + B[1][r] * kB[1][c] + B[2][r] * kB[2][c];
     sink(ij_[2 * b], ij_[2 * b + 1], k);
+  }
+}
+
+void link_kinematics(V3 hi, V3 hj, double B[3][12]) {
+  const double Hi[3][3] = {{0, -hi.z, hi.y}, {hi.z, 0, -hi.x}, {-hi.y, hi.x, 0}};
+  const double Hj[3][3] = {{0, -hj.z, hj.y}, {hj.z, 0, -hj.x}, {-hj.y, hj.x, 0}};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 12; ++c) B[r][c] = 0.0;
+  for (int r = 0; r < 3; ++r) {
+    B[r][r] = -1;
+    B[r][6 + r] = 1;
+    for (int c = 0; c < 3; ++c) {
+      B[r][3 + c] = Hi[r][c];
+      B[r][9 + c] = Hj[r][c];
+    }
   }
 }
 

@@ -278,6 +278,30 @@ LinearSolution LinearSystem::solve(const std::vector<double>& prescribed, const 
   return sol;
 }
 
+std::vector<double> LinearSystem::solve_held(const std::vector<double>& loads, std::size_t columns) const {
+  const Impl& m = *impl_;
+  const std::size_t N = m.N, n = m.n;
+  if (loads.size() != N * columns) throw Error("LinearSystem::solve_held: loads must be [columns][n][6]");
+  std::vector<double> x(N * columns);
+  if (!m.chol) {
+    const std::vector<double> held(m.boundary.constraints.size(), 0.0);
+    for (std::size_t c = 0; c < columns; ++c) {
+      const LinearSolution s = solve(held, std::vector<double>(loads.begin() + c * N, loads.begin() + (c + 1) * N));
+      for (std::size_t i = 0; i < n; ++i)
+        for (int d = 0; d < 3; ++d) {
+          x[c * N + 6 * i + d] = s.u[3 * i + d];
+          x[c * N + 6 * i + 3 + d] = s.theta[3 * i + d];
+        }
+    }
+    return x;
+  }
+  // The scaled system A y = S f (held rows: 0), x = S y.
+  for (std::size_t k = 0; k < N * columns; ++k) x[k] = m.fixed[k % N] ? 0.0 : loads[k] * m.scale[k % N];
+  m.chol->solve(x.data(), x.data(), columns);
+  for (std::size_t k = 0; k < N * columns; ++k) x[k] *= m.scale[k % N];
+  return x;
+}
+
 LinearSolution solve_linear(const Model& model, const Boundary& boundary, const std::vector<double>& prescribed,
                             const std::vector<double>& loads, const LinearSettings& settings) {
   const LinearSystem system(model, boundary, settings);

@@ -9,6 +9,7 @@
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/dem/interface_links.hpp"
+#include "sfrc/dem/updated_system.hpp"
 
 namespace sfrc::dem {
 
@@ -63,8 +64,16 @@ QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const Quas
       if (mo.kind == Motion::Kind::velocity)
         throw Error(ErrorContext{"", "quasi_static.control", "crack-tip", "displacement, or prescribed displacements"},
                     "crack-tip control scales prescribed displacements, and a motion is an imposed velocity");
+    const bool direct = linear_.method == LinearSettings::Method::direct ||
+                        (linear_.method == LinearSettings::Method::automatic && model_.size() <= linear_.direct_limit);
+    if (s.matrix_updates && direct) updated_ = std::make_unique<UpdatedSystem>(boundary_, linear_, links_);
   }
 }
+
+QuasiStaticSolver::~QuasiStaticSolver() = default;
+
+int QuasiStaticSolver::factorisations() const { return updated_ ? updated_->factorisations() : factorisations_; }
+int QuasiStaticSolver::column_solves() const { return updated_ ? updated_->column_solves() : 0; }
 
 std::vector<double> QuasiStaticSolver::residual(const std::vector<double>& loads, BondEnergy* energy) {
   const std::size_t n = model_.size();
@@ -158,7 +167,7 @@ IncrementReport QuasiStaticSolver::follow(double end) {
   const double lambda = lambda_;
   for (int cut = 0;; ++cut) {
     try {
-      IncrementReport rep = follow_once(end, std::ldexp(1.0, -cut));
+      IncrementReport rep = follow_once(end, std::ldexp(1.0, -cut), cut > 0);
       rep.cutbacks = cut;
       return rep;
     } catch (const Error& e) {
@@ -185,6 +194,7 @@ std::unique_ptr<LinearSystem> QuasiStaticSolver::newton_matrix(IncrementReport& 
       for (auto* x : links) x->set_matrix_floor(0.0);
     }
   } floor(links_);
+  ++factorisations_;
   const bool direct = linear_.method == LinearSettings::Method::direct ||
                       (linear_.method == LinearSettings::Method::automatic && model_.size() <= linear_.direct_limit);
   if (tangent && direct) {
@@ -207,7 +217,7 @@ std::unique_ptr<LinearSystem> QuasiStaticSolver::newton_matrix(IncrementReport& 
   return std::make_unique<LinearSystem>(model_, boundary_, linear_);
 }
 
-IncrementReport QuasiStaticSolver::follow_once(double end, double scale) {
+IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool retry) {
   IncrementReport rep;
   const Particles& p = model_.particles;
   const std::size_t n = model_.size(), nc = boundary_.constraints.size();
@@ -226,16 +236,52 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale) {
   // force has risen `tangent_rises` times, the rest of the increment iterates on the secant.
   bool tangent = settings_.tangent;
   int rises = 0;
-  std::unique_ptr<LinearSystem> system = newton_matrix(rep, tangent);
+  // The Newton matrix: rebuilt and factorised at every iteration (system), or (matrix: updated)
+  // K0 factorised at the configuration the increment starts from, with the links' changes since
+  // as a low-rank update at every iteration (updated_; K0 again when more than
+  // max_updated_links links change: contact switching, a cascade).
+  std::unique_ptr<LinearSystem> system;
+  auto build = [&](bool with_tangent, bool fresh) {
+    if (!updated_) {
+      system = newton_matrix(rep, with_tangent);
+      return;
+    }
+    constexpr double floor = 1e-9;  // as newton_matrix: broken links keep 1e-9 K0 in the matrix
+    if (fresh || !updated_->ready()) updated_->refactor(model_, floor);
+    auto update = [&](bool t) {
+      auto status = updated_->update(model_, t, floor, settings_.max_updated_links);
+      if (status == UpdatedSystem::Status::full) {
+        updated_->refactor(model_, floor);
+        status = updated_->update(model_, t, floor, settings_.max_updated_links);
+      }
+      return status == UpdatedSystem::Status::ok;
+    };
+    const bool ok = with_tangent && update(true);
+    spdlog::trace("lambda = {:.6g}: updated matrix, {} links changed, {} column solves, {} factorisations so far", lambda_,
+                  updated_->changed(), updated_->column_solves(), updated_->factorisations());
+    if (ok) {
+      ++rep.tangent_matrices;
+      return;
+    }
+    if (!update(false)) throw Error("the updated secant matrix is singular");
+    ++rep.secant_matrices;
+  };
+  auto solve = [&](const std::vector<double>& prescribed, const std::vector<double>& f) {
+    return updated_ ? updated_->solve(prescribed, f) : system->solve(prescribed, f);
+  };
+  build(tangent, true);  // K0 at the configuration the increment starts from
   // The unit solution (K b = f(end), prescribed increments = pattern) gives the tip opening per
   // unit load factor; the increment is the smaller of the load-factor step and the tip step.
-  LinearSolution unit = system->solve(pattern_, unit_loads_);
+  LinearSolution unit = solve(pattern_, unit_loads_);
   const double step_lambda = scale * std::min(1.0 / settings_.increments, 1.0 - lambda_);
   double target = 0, step_tip = 0;
   if (tip) {
     step_tip = scale * settings_.tip_step * tip->failure_opening(p, tb);
     const double slope = tip->effective_opening_change(p, tb, unit.u.data(), unit.theta.data());
-    rep.tip_control = slope > 0 && step_tip < slope * step_lambda;
+    // A retry after a failed increment keeps to crack-tip control (with the smaller of the two
+    // steps): a load-factor step that failed usually met a local snap-back.
+    rep.tip_control = slope > 0 && (retry || step_tip < slope * step_lambda);
+    if (rep.tip_control) step_tip = std::min(step_tip, slope * step_lambda);
     target = tip->effective_opening(p, tb) + step_tip;
     spdlog::debug("lambda = {:.6g}: crack-tip link {} (D = {:.3f}, Ue / Ume = {:.3f}), dUe/dlambda {:.3e} m, tip step {:.3e} m "
                   "-> {} control",
@@ -266,7 +312,8 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale) {
       if (!std::isfinite(rep.residual) || !std::isfinite(lambda_) || (it > 3 && rep.residual > 1.0))
         throw Error(fmt::format("Newton diverged at lambda = {:.6g} (out-of-balance {:.3g})", lambda_, rep.residual));
       if (balanced(rep, settings_.tolerance) && miss <= 1e-4) break;
-      refactor = refactor_due(settings_.stiffness, it, rep.residual, previous_residual);
+      // An updated matrix costs little: every iteration has the links' current stiffness.
+      refactor = updated_ || refactor_due(settings_.stiffness, it, rep.residual, previous_residual);
       if (tangent && it > 2 && rep.residual > previous_residual && ++rises >= settings_.tangent_rises) {
         tangent = false;
         refactor = true;
@@ -280,13 +327,13 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale) {
                                 lambda_, rep.residual, settings_.tolerance, rep.balance));
     }
     if (refactor) {
-      system = newton_matrix(rep, tangent);
-      unit = system->solve(pattern_, unit_loads_);
+      build(tangent, false);
+      unit = solve(pattern_, unit_loads_);
     }
     // K a = r (prescribed DOFs held), then the load-factor correction: a fixed step at the first
     // iteration (load-factor control), or the one that brings the linearised tip opening to its
     // target, Ue + dUe(a) + dlambda dUe(b) = target (indirect displacement control).
-    const LinearSolution a = system->solve(zero, r);
+    const LinearSolution a = solve(zero, r);
     rep.linear_iterations += a.report.iterations + unit.report.iterations;
     last_linear_ = a.report;
     double dl = it == 1 ? step_lambda : 0.0;

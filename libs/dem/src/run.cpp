@@ -644,7 +644,13 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
       reactions = qs.reactions();
       solver_json["increments"] = incs;
       solver_json["newton_iterations"] = newton;
-      if (tip) solver_json["crack_tip_increments"] = tip_increments;
+      if (tip) {
+        solver_json["crack_tip_increments"] = tip_increments;
+        solver_json["factorisations"] = qs.factorisations();
+        solver_json["column_solves"] = qs.column_solves();
+        spdlog::info("crack-tip control: {} increments, {} Newton iterations, {} factorisations, {} solves for updates",
+                     incs.items().size(), newton, qs.factorisations(), qs.column_solves());
+      }
       solver_json["method"] = qs.last_linear().method;
     }
     seconds_solve = now() - t0;

@@ -364,6 +364,9 @@ Scene read_scene(const Config& c) {
     s.quasi_static.cutbacks = static_cast<int>(q->integer("cutbacks", 6, Range::closed(0, 30)));
     s.quasi_static.tangent = q->choice("link_stiffness", "tangent", {"tangent", "secant"}) == "tangent";
     s.quasi_static.tangent_rises = static_cast<int>(q->integer("tangent_rises", 2, Range::closed(1, 10000)));
+    s.quasi_static.matrix_updates = q->choice("matrix", "updated", {"updated", "factorised"}) == "updated";
+    s.quasi_static.max_updated_links =
+        static_cast<std::size_t>(q->integer("max_updated_links", 100, Range::closed(1, 100000)));
   }
   if (s.solver != SolverKind::quasi_static && c.has("quasi_static"))
     c.fail("quasi_static", "quasi-static settings with another solver", "solver: quasi-static");

@@ -21,8 +21,9 @@ class SparseCholesky {
   ~SparseCholesky();
   SparseCholesky(const SparseCholesky&) = delete;
   SparseCholesky& operator=(const SparseCholesky&) = delete;
-  // x = A^-1 b (6 rows entries each; x and b may alias).
-  void solve(const double* b, double* x) const;
+  // x = A^-1 b for `columns` right-hand sides (column-major, one column after the other; x and
+  // b may alias). Several columns at once use the factor's supernodes with BLAS-3.
+  void solve(const double* b, double* x, std::size_t columns = 1) const;
   std::size_t factor_bytes() const;   // memory of the factor
   double analyse_seconds() const;
   double factor_seconds() const;

@@ -4,10 +4,14 @@
 // law of cohesive_law.hpp (eqs. 11-28). The openings are the relative displacement of the two
 // particles at the link's midpoint (particle rotations theta included, small rotations as in the
 // beam-theory references), split along the plane's normal n (fixed in space) and in the plane:
-//   u = (xj - xj0) - (xi - xi0) - (theta_i + theta_j)/2 x d0,  d0 = xj0 - xi0,
-//   Un = u . n,  Us = |u - Un n|,   i on the negative side of n.
+//   u = (xj - xi) - (Ri + Rj) d0 / 2,  d0 = xj0 - xi0,  Ri the rotation of particle i,
+//   Un = u . n,  Us = |u - Un n|,   i on the negative side of n
+// (to first order u = (xj - xj0) - (xi - xi0) - (theta_i + theta_j)/2 x d0; written with the
+// rotations themselves, a rigid rotation of the pair opens nothing, and the linearisation
+// below is exact for the rotation increments the solvers apply, q <- exp(dtheta) q).
 // The force acts at the midpoint: f_j = -(fn n + ks u_s), f_i = -f_j, and the moments
-// m_i = m_j = -(d/2) x f_j (d = xj - xi) balance the couple of the two forces exactly.
+// m_i = m_j = -(d/2) x f_j (d = xj - xi) balance the couple of the two forces exactly (the
+// Newton matrix's moment rows use the levers hi = Ri d0 / 2 instead: equal to first order).
 //
 // Damage is a history variable: forces use the trial damage max(D_committed, D(u)), and
 // commit() (after each explicit step or converged increment) makes it permanent and adds the
@@ -28,6 +32,11 @@ struct InterfaceLaw {
   CohesiveParameters cohesive;  // Kn, Ks ignored: per link below
   bool contact = true;          // broken links keep their compression (crack faces do not interpenetrate)
 };
+
+// B (3 x 12) maps small increments [ui ti uj tj] of a link's two particles to the change of its
+// relative displacement: B = [-I, [hi]x, I, [hj]x] (the particles' levers hi = Ri d0 / 2,
+// hj = Rj d0 / 2; [h]x the cross-product matrix).
+void link_kinematics(V3 hi, V3 hj, double B[3][12]);
 
 class InterfaceLinks final : public BondSet {
  public:
@@ -73,6 +82,10 @@ class InterfaceLinks final : public BondSet {
   // stiffness, so that a particle held only by broken links leaves the matrix regular; the
   // forces are unchanged, so the converged state is too.
   void set_matrix_floor(double fraction) { floor_ = fraction; }
+  // The 3 x 3 stiffness k (row-major) link b puts in the Newton matrix (secant or tangent as
+  // set above, with the floor) and the levers of its particles: K_e = B^T k B with B of
+  // link_kinematics(hi, hj). False when the link has no stiffness (k = 0).
+  bool link_matrix(const Particles& p, std::size_t b, double* k, V3& hi, V3& hj) const;
 
  private:
   struct Openings {
@@ -81,6 +94,8 @@ class InterfaceLinks final : public BondSet {
     double effective() const { return std::hypot(std::max(un, 0.0), s); }  // Ue, eq. 21
   };
   Openings openings(const Particles& p, std::size_t b) const;
+  // Ri d0 / 2: the half link vector d0 turned with particle i.
+  static V3 lever(const Particles& p, std::uint32_t i, V3 d0) { return 0.5 * rotate(load4(&p.q[4 * i]), d0); }
   CohesiveParameters link(std::size_t b) const;
   // Secant normal and tangential stiffness of link b at normal opening un, trial damage.
   void secant(std::size_t b, double un, double& kn, double& ks) const;

@@ -63,6 +63,10 @@ class LinearSystem {
   // configuration the system was built at) and f = loads ([n][6]: forces then moments per
   // particle; empty for none). Throws sfrc::Error when the iterative solver does not converge.
   LinearSolution solve(const std::vector<double>& prescribed, const std::vector<double>& loads) const;
+  // K^-1 f for `columns` load vectors at once with the prescribed DOFs held (increments 0):
+  // loads and the result are [columns][n][6] (forces then moments per particle; the result's
+  // displacements then rotations). With the direct solver one multi-column solve.
+  std::vector<double> solve_held(const std::vector<double>& loads, std::size_t columns) const;
   const LinearReport& setup_report() const;
 
  private:

@@ -34,10 +34,12 @@ struct IncrementReport {
 };
 
 class InterfaceLinks;
+class UpdatedSystem;
 
 class QuasiStaticSolver {
  public:
   QuasiStaticSolver(Model& model, Boundary boundary, const QuasiStaticSettings& settings, const LinearSettings& linear);
+  ~QuasiStaticSolver();
   // Brings the model to equilibrium with the motions and loads of time t (throws sfrc::Error
   // when Newton does not converge).
   IncrementReport advance_to(double t);
@@ -47,7 +49,8 @@ class QuasiStaticSolver {
   // profile). The increment is the smaller of a load-factor step 1/increments and the step
   // whose crack-tip link (the unbroken interface link with the largest Ue / Ume) opens by
   // tip_step x Ume; under the latter lambda is an unknown of Newton's iterations (it may
-  // decrease: snap-back). A failed increment is retried with half the step (`cutbacks` times).
+  // decrease: snap-back). A failed increment is retried with half the step (`cutbacks` times),
+  // under crack-tip control.
   // Not to be mixed with advance_to() on one solver.
   IncrementReport follow(double end);
   double load_factor() const { return lambda_; }
@@ -55,10 +58,14 @@ class QuasiStaticSolver {
   const Boundary& boundary() const { return boundary_; }
   Energies energies();  // external work (trapezoid over increments) and elastic energy
   const LinearReport& last_linear() const { return last_linear_; }
+  // follow(): the Newton matrices factorised so far, and the solves for the low-rank updates'
+  // columns (matrix: updated).
+  int factorisations() const;
+  int column_solves() const;
 
  private:
   std::vector<double> residual(const std::vector<double>& loads, BondEnergy* energy);  // [n][6] f_ext + bond forces
-  IncrementReport follow_once(double end, double scale);
+  IncrementReport follow_once(double end, double scale, bool retry);
   std::unique_ptr<LinearSystem> newton_matrix(IncrementReport& rep, bool tangent);
   Model& model_;
   Boundary boundary_;
@@ -73,6 +80,8 @@ class QuasiStaticSolver {
   std::vector<InterfaceLinks*> links_;
   std::vector<double> pattern_, unit_loads_;
   double lambda_ = 0;
+  std::unique_ptr<UpdatedSystem> updated_;  // crack-tip with a direct solver and matrix_updates
+  int factorisations_ = 0;
 };
 
 }  // namespace sfrc::dem

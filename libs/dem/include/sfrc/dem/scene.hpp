@@ -143,6 +143,12 @@ struct QuasiStaticSettings {
   // secant (1 - D) K, used anyway when the tangent cannot be factorised or Newton cycles on it.
   bool tangent = true;
   int tangent_rises = 2;  // rises of the out-of-balance force after which an increment goes on with the secant
+  // crack-tip, direct solver: keep one factorised secant matrix K0 and add the links whose
+  // stiffness changed since as a low-rank (Woodbury) update, so that a Newton iteration costs a
+  // solve instead of a factorisation; K0 is refactorised once more than max_updated_links
+  // links have changed, and after a failed increment.
+  bool matrix_updates = true;
+  std::size_t max_updated_links = 100;
 };
 
 struct OutputSpec {
