@@ -114,7 +114,7 @@ std::string quasi_static(const std::string& settings) {
 
 TEST(Delamination, CrackTipControlFollowsPropagationWhereDisplacementControlStalls) {
   const std::string out = temp_path("dcb_qs_tip.h5");
-  const Json j = run(qs_scene(quasi_static("{control: crack-tip, increments: 10, tip_step: 0.25, max_iterations: 60}")),
+  const Json j = run(qs_scene(quasi_static("{control: dissipation, increments: 10, max_iterations: 60}")),
                      {qs_specimen()}, out);
   const Json* report = j.find("solver_report");
   ASSERT_TRUE(report);

@@ -261,3 +261,38 @@ TEST(InterfaceLinks, TangentInSofteningIsTheDerivativeOfTheForces) {
   u[5] = 1e-9;
   EXPECT_NEAR(links->effective_opening_change(m.particles, 0, u.data(), th.data()), 1e-9, 1e-15);
 }
+
+// Dissipation control's constraint (quasi_static.control: dissipation): the energy a trial
+// opening would dissipate, and its linearisation, against finite differences on one softening
+// link in mode I and in mixed mode; none while the link unloads or has not reached its onset.
+TEST(InterfaceLinks, DissipationChangeIsTheDerivativeOfTheTrialDissipation) {
+  for (const V3 dir : {V3{0, 0, 1}, V3{0.6, 0, 0.8}}) {
+    Model m = pair_model();
+    auto* links = dynamic_cast<InterfaceLinks*>(m.bonds[0].get());
+    displace(m, 1, 7e-7 * dir, {0, 0, 0});  // softening (mode I onset 3e-7 m, failure 2e-6 m)
+    forces(m);
+    m.commit();
+    EXPECT_EQ(links->trial_dissipation(), 0.0);  // at the committed state
+    std::vector<double> u(6, 0.0), th(6, 0.0);
+    for (int d = 0; d < 3; ++d) u[3 + d] = (&dir.x)[d];  // opening further along dir, per metre
+    const double rate = links->dissipation_change(m.particles, u.data(), th.data());
+    ASSERT_GT(rate, 0.0);
+    const double h = 1e-10;
+    displace(m, 1, h * dir, {0, 0, 0});
+    forces(m);
+    EXPECT_NEAR(links->trial_dissipation() / h, rate, 1e-3 * rate);
+    // Closing instead: elastic unloading, no dissipation, and no rate once inside the surface.
+    displace(m, 1, -2 * h * dir, {0, 0, 0});
+    forces(m);
+    EXPECT_EQ(links->trial_dissipation(), 0.0);
+    EXPECT_EQ(links->dissipation_change(m.particles, u.data(), th.data()), 0.0);
+  }
+  // Below onset: no rate.
+  Model m = pair_model();
+  auto* links = dynamic_cast<InterfaceLinks*>(m.bonds[0].get());
+  displace(m, 1, {0, 0, 1e-7}, {0, 0, 0});
+  forces(m);
+  std::vector<double> u(6, 0.0), th(6, 0.0);
+  u[5] = 1.0;
+  EXPECT_EQ(links->dissipation_change(m.particles, u.data(), th.data()), 0.0);
+}

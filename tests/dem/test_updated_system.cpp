@@ -72,15 +72,12 @@ struct Specimen {
 
   // The Newton matrix factorised afresh at the current state (tangent: LDL').
   std::unique_ptr<LinearSystem> factorised(bool tangent) {
-    links->set_tangent(tangent);
-    links->set_matrix_floor(1e-9);
+    const std::vector<InterfaceLinks*> sets{links};
+    const LinkMatrixScope scope(sets, tangent, 1e-9);
     LinearSettings s;
     s.method = LinearSettings::Method::direct;
     s.indefinite = tangent;
-    auto system = std::make_unique<LinearSystem>(model, boundary, s);
-    links->set_tangent(false);
-    links->set_matrix_floor(0.0);
-    return system;
+    return std::make_unique<LinearSystem>(model, boundary, s);
   }
 };
 

@@ -1,6 +1,7 @@
 #include "sfrc/dem/cholesky.hpp"
 
 #include <cholmod.h>
+#include <dlfcn.h>
 
 #include <chrono>
 #include <cstring>
@@ -11,12 +12,32 @@
 
 namespace sfrc::dem {
 
+namespace {
+
+// OpenBLAS's threads spin (sched_yield) between the many small dense calls of a supernodal
+// factorisation and, worse, of each solve: on the quasi-static ELS more than half of the CPU
+// time went there (perf, 2026-12-12), and the solver's jobs run side by side anyway. One BLAS
+// thread, set once, when the BLAS behind CHOLMOD is OpenBLAS (looked up at run time).
+void single_threaded_blas() {
+  static const bool once = [] {
+    using SetThreads = void (*)(int);
+    if (auto* set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+    return true;
+  }();
+  (void)once;
+}
+
+}  // namespace
+
 struct SparseCholesky::Impl {
   cholmod_common common;
   cholmod_factor* factor = nullptr;
   std::size_t n = 0;
   double t_analyse = 0, t_factor = 0;
-  Impl() { cholmod_l_start(&common); }
+  Impl() {
+    single_threaded_blas();
+    cholmod_l_start(&common);
+  }
   ~Impl() {
     if (factor) cholmod_l_free_factor(&factor, &common);
     cholmod_l_finish(&common);

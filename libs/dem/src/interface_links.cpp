@@ -58,6 +58,31 @@ double InterfaceLinks::effective_opening_change(const Particles& p, std::size_t 
   return dot(dir, du) / ue;
 }
 
+double InterfaceLinks::trial_dissipation() const {
+  double total = 0;
+  for (std::size_t b = 0; b < size(); ++b)
+    if (trial_[b] > damage_[b]) total += trial_dissipation_[b];
+  return total;
+}
+
+double InterfaceLinks::dissipation_change(const Particles& p, const double* u, const double* theta) const {
+  double total = 0;
+  for (std::size_t b = 0; b < size(); ++b) {
+    if (trial_[b] >= 1.0) continue;
+    const Openings o = openings(p, b);
+    const double ue = o.effective();
+    const CohesiveOpenings c = cohesive_openings(link(b), o.un, o.s);
+    if (!(ue > c.onset) || !(c.failure > c.onset * (1 + 1e-12))) continue;
+    const double d = c.failure * (ue - c.onset) / (ue * (c.failure - c.onset));  // eq. 28 at Ue
+    if (d < trial_[b] * (1 - 1e-9)) continue;  // inside the damage surface: unloads elastically
+    const double unp = std::max(o.un, 0.0);
+    const double k_eff = (kn_[b] * unp * unp + ks_[b] * o.s * o.s) / (ue * ue);
+    const double w = 0.5 * k_eff * c.failure * c.onset / (c.failure - c.onset);
+    total += w * effective_opening_change(p, b, u, theta);  // signed: a linear functional of (u, theta)
+  }
+  return total;
+}
+
 CohesiveParameters InterfaceLinks::link(std::size_t b) const {
   CohesiveParameters c = law_.cohesive;
   c.Kn = kn_[b];

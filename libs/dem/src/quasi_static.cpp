@@ -15,6 +15,10 @@ namespace sfrc::dem {
 
 namespace {
 
+// Newton matrices: broken links keep this fraction of their stiffness (a particle held only by
+// them stays regular; the forces do not see it).
+constexpr double kMatrixFloor = 1e-9;
+
 // The convergence measures of an iterate: the out-of-balance force of the free DOFs (r, with
 // the prescribed rows zeroed) over the scale of the reactions and loads, and their balance.
 void measure(const std::vector<double>& r, const std::vector<double>& reactions, const std::vector<double>& loads,
@@ -54,16 +58,17 @@ QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const Quas
     if (c.dof < 3) applied_[k] = model_.particles.x[3 * c.particle + c.dof] - c.base;
   }
   residual(boundary_.load_vector(0.0, model_.size()), &bond_energy_);
-  if (s.control == QuasiStaticSettings::Control::crack_tip) {
+  if (s.control != QuasiStaticSettings::Control::displacement) {
+    const std::string name = s.control == QuasiStaticSettings::Control::crack_tip ? "crack-tip" : "dissipation";
     for (const auto& set : model_.bonds)
       if (auto* l = dynamic_cast<InterfaceLinks*>(set.get())) links_.push_back(l);
     if (links_.empty())
-      throw Error(ErrorContext{"", "quasi_static.control", "crack-tip", "displacement, or a scene with interface links"},
-                  "crack-tip control follows the opening of interface links, and the model has none");
+      throw Error(ErrorContext{"", "quasi_static.control", name, "displacement, or a scene with interface links"},
+                  name + " control follows the damage of interface links, and the model has none");
     for (const auto& mo : boundary_.motions)
       if (mo.kind == Motion::Kind::velocity)
-        throw Error(ErrorContext{"", "quasi_static.control", "crack-tip", "displacement, or prescribed displacements"},
-                    "crack-tip control scales prescribed displacements, and a motion is an imposed velocity");
+        throw Error(ErrorContext{"", "quasi_static.control", name, "displacement, or prescribed displacements"},
+                    name + " control scales prescribed displacements, and a motion is an imposed velocity");
     const bool direct = linear_.method == LinearSettings::Method::direct ||
                         (linear_.method == LinearSettings::Method::automatic && model_.size() <= linear_.direct_limit);
     if (s.matrix_updates && direct) updated_ = std::make_unique<UpdatedSystem>(boundary_, linear_, links_);
@@ -175,6 +180,10 @@ IncrementReport QuasiStaticSolver::follow(double end) {
       spdlog::debug("lambda = {:.6g}: increment failed ({}); again with step x {}", lambda, e.what(), std::ldexp(1.0, -cut - 1));
       model_.particles.x = x;
       model_.particles.q = q;
+      // The links' trial damage back to the committed state (the retry's first matrix uses it).
+      std::vector<double> loads = unit_loads_;
+      for (double& f : loads) f *= lambda;
+      residual(loads, &bond_energy_);
       applied_ = applied;
       reaction_ = reaction;
       lambda_ = lambda;
@@ -185,35 +194,26 @@ IncrementReport QuasiStaticSolver::follow(double end) {
 // The Newton matrix of path following: with the softening links' tangent when asked for and
 // factorisable (LDL', the tangent may be indefinite; with CG always the secant), else the secant.
 std::unique_ptr<LinearSystem> QuasiStaticSolver::newton_matrix(IncrementReport& rep, bool tangent) {
-  struct Floor {  // broken links keep 1e-9 K0 in the matrix (a particle held only by them)
-    std::vector<InterfaceLinks*>& links;
-    explicit Floor(std::vector<InterfaceLinks*>& l) : links(l) {
-      for (auto* x : links) x->set_matrix_floor(1e-9);
-    }
-    ~Floor() {
-      for (auto* x : links) x->set_matrix_floor(0.0);
-    }
-  } floor(links_);
   ++factorisations_;
   const bool direct = linear_.method == LinearSettings::Method::direct ||
                       (linear_.method == LinearSettings::Method::automatic && model_.size() <= linear_.direct_limit);
   if (tangent && direct) {
-    for (auto* l : links_) l->set_tangent(true);
     std::unique_ptr<LinearSystem> system;
     LinearSettings ldl = linear_;
     ldl.indefinite = true;  // softening makes the tangent indefinite past a local snap-back
     try {
+      const LinkMatrixScope scope(links_, true, kMatrixFloor);
       system = std::make_unique<LinearSystem>(model_, boundary_, ldl);
     } catch (const Error& e) {
       spdlog::debug("lambda = {:.6g}: no tangent factorisation ({}), secant instead", lambda_, e.what());
     }
-    for (auto* l : links_) l->set_tangent(false);
     if (system) {
       ++rep.tangent_matrices;
       return system;
     }
   }
   ++rep.secant_matrices;
+  const LinkMatrixScope scope(links_, false, kMatrixFloor);
   return std::make_unique<LinearSystem>(model_, boundary_, linear_);
 }
 
@@ -221,16 +221,6 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
   IncrementReport rep;
   const Particles& p = model_.particles;
   const std::size_t n = model_.size(), nc = boundary_.constraints.size();
-  // The crack-tip link: the unbroken link closest to failure (largest Ue / Ume).
-  const InterfaceLinks* tip = nullptr;
-  std::size_t tb = 0;
-  double closest = -1;
-  for (const InterfaceLinks* set : links_)
-    for (std::size_t b = 0; b < set->size(); ++b) {
-      if (set->damage(b) >= 1.0) continue;
-      const double ratio = set->effective_opening(p, b) / set->failure_opening(p, b);
-      if (ratio > closest) closest = ratio, tip = set, tb = b;
-    }
   // The tangent gives quadratic convergence on smooth parts of the path; a link that switches
   // between loading and unloading, or breaks, can make Newton cycle: once the out-of-balance
   // force has risen `tangent_rises` times, the rest of the increment iterates on the secant.
@@ -246,7 +236,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
       system = newton_matrix(rep, with_tangent);
       return;
     }
-    constexpr double floor = 1e-9;  // as newton_matrix: broken links keep 1e-9 K0 in the matrix
+    constexpr double floor = kMatrixFloor;
     if (fresh || !updated_->ready()) updated_->refactor(model_, floor);
     auto update = [&](bool t) {
       auto status = updated_->update(model_, t, floor, settings_.max_updated_links);
@@ -273,20 +263,60 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
   // The unit solution (K b = f(end), prescribed increments = pattern) gives the tip opening per
   // unit load factor; the increment is the smaller of the load-factor step and the tip step.
   LinearSolution unit = solve(pattern_, unit_loads_);
+  // The path-following constraint g and its linearised change along an increment (u, theta):
+  // the effective opening Ue of the crack-tip link (crack-tip control), or the energy the
+  // increment dissipates (dissipation control).
+  const bool by_dissipation = settings_.control == QuasiStaticSettings::Control::dissipation;
+  const InterfaceLinks* tip = nullptr;
+  std::size_t tb = 0;
+  auto constraint = [&] {
+    if (!by_dissipation) return tip->effective_opening(p, tb);
+    double g = 0;
+    for (const InterfaceLinks* set : links_) g += set->trial_dissipation();
+    return g;
+  };
+  auto constraint_change = [&](const LinearSolution& v) {
+    if (!by_dissipation) return tip->effective_opening_change(p, tb, v.u.data(), v.theta.data());
+    double dg = 0;
+    for (const InterfaceLinks* set : links_) dg += set->dissipation_change(p, v.u.data(), v.theta.data());
+    return dg;
+  };
+  double slope = 0, step = 0, closest = -1;
+  if (by_dissipation) {
+    double energy = 0, count = 0;
+    for (const InterfaceLinks* set : links_)
+      for (std::size_t b = 0; b < set->size(); ++b) energy += set->link_energy(b), count += 1;
+    step = scale * settings_.dissipation_step * energy / std::max(count, 1.0);
+    slope = constraint_change(unit);
+  } else {
+    // The crack-tip link: the unbroken link closest to failure (largest Ue / Ume) among those
+    // the load factor opens (dUe / dlambda > 0 on the unit solution; one that unloads cannot
+    // control).
+    for (const InterfaceLinks* set : links_)
+      for (std::size_t b = 0; b < set->size(); ++b) {
+        if (set->damage(b) >= 1.0) continue;
+        const double ratio = set->effective_opening(p, b) / set->failure_opening(p, b);
+        if (ratio <= closest) continue;
+        const double rate = set->effective_opening_change(p, b, unit.u.data(), unit.theta.data());
+        if (rate > 0) closest = ratio, tip = set, tb = b, slope = rate;
+      }
+    if (tip) step = scale * settings_.tip_step * tip->failure_opening(p, tb);
+  }
   const double step_lambda = scale * std::min(1.0 / settings_.increments, 1.0 - lambda_);
-  double target = 0, step_tip = 0;
-  if (tip) {
-    step_tip = scale * settings_.tip_step * tip->failure_opening(p, tb);
-    const double slope = tip->effective_opening_change(p, tb, unit.u.data(), unit.theta.data());
-    // A retry after a failed increment keeps to crack-tip control (with the smaller of the two
-    // steps): a load-factor step that failed usually met a local snap-back.
-    rep.tip_control = slope > 0 && (retry || step_tip < slope * step_lambda);
-    if (rep.tip_control) step_tip = std::min(step_tip, slope * step_lambda);
-    target = tip->effective_opening(p, tb) + step_tip;
+  // The increment is the smaller of the load-factor step and the constraint's step; a retry
+  // after a failed increment keeps to the constraint (a load-factor step that failed usually met
+  // a local snap-back).
+  rep.tip_control = slope > 0 && (retry || step < slope * step_lambda);
+  if (rep.tip_control) step = std::min(step, slope * step_lambda);
+  const double target = rep.tip_control ? constraint() + step : 0.0;
+  const char* driver = !rep.tip_control ? "load-factor" : by_dissipation ? "dissipation" : "crack-tip";
+  if (by_dissipation)
+    spdlog::debug("lambda = {:.6g}: dissipation rate {:.3e} J per unit load factor, step {:.3e} J -> {} control", lambda_,
+                  slope, step, driver);
+  else if (tip)
     spdlog::debug("lambda = {:.6g}: crack-tip link {} (D = {:.3f}, Ue / Ume = {:.3f}), dUe/dlambda {:.3e} m, tip step {:.3e} m "
                   "-> {} control",
-                  lambda_, tb, tip->damage(tb), closest, slope, step_tip, rep.tip_control ? "crack-tip" : "load-factor");
-  }
+                  lambda_, tb, tip->damage(tb), closest, slope, step, driver);
   const double lambda0 = lambda_;
   const std::vector<double> previous_reaction = reaction_;
   std::vector<double> moved(nc, 0.0), load_motion(boundary_.loads.size(), 0.0), loads(6 * n), zero(nc, 0.0);
@@ -304,7 +334,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
     if (it > 1) {
       measure(r, reaction_, loads, p, boundary_, rep);
       rep.iterations = it - 1;
-      const double miss = rep.tip_control ? std::fabs(tip->effective_opening(p, tb) - target) / step_tip : 0.0;
+      const double miss = rep.tip_control ? std::fabs(constraint() - target) / step : 0.0;
       spdlog::debug("lambda = {:.6g}, Newton iteration {}: out-of-balance {:.3e}, reaction balance {:.3e}, tip {:.2e}",
                     lambda_, it - 1, rep.residual, rep.balance, miss);
       // Diverging (an out-of-balance force above the reactions, past the first iterations): give
@@ -338,10 +368,9 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
     last_linear_ = a.report;
     double dl = it == 1 ? step_lambda : 0.0;
     if (rep.tip_control) {
-      const double ga = tip->effective_opening_change(p, tb, a.u.data(), a.theta.data());
-      const double gb = tip->effective_opening_change(p, tb, unit.u.data(), unit.theta.data());
-      if (!(std::fabs(gb) > 0)) throw Error("the crack-tip link does not open with the load factor");
-      dl = (target - tip->effective_opening(p, tb) - ga) / gb;
+      const double ga = constraint_change(a), gb = constraint_change(unit);
+      if (!(std::fabs(gb) > 0)) throw Error("the path-following constraint does not change with the load factor");
+      dl = (target - constraint() - ga) / gb;
     }
     for (std::size_t k = 0; k < 3 * n; ++k) {
       u[k] = a.u[k] + dl * unit.u[k];
@@ -364,6 +393,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
   }
   rep.load_factor = lambda_;
   rep.tip_opening = tip ? tip->effective_opening(p, tb) : 0.0;
+  rep.dissipation_control = by_dissipation && rep.tip_control;
   model_.commit();
   t_ = lambda_ * end;
   rep.time = t_;

@@ -603,7 +603,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
       Json incs = Json::array();
       int newton = 0, tip_increments = 0;
       const QuasiStaticSettings& qss = scene.quasi_static;
-      const bool tip = qss.control == QuasiStaticSettings::Control::crack_tip;
+      const bool tip = qss.control != QuasiStaticSettings::Control::displacement;
       // Displacement control: `increments` equal steps in time. Crack-tip control: increments of
       // the load factor until it reaches 1 (the final displacement), each recorded.
       for (int k = 1; tip ? qs.load_factor() < 1.0 - 1e-12 : k <= qss.increments; ++k) {
@@ -625,14 +625,14 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
         j["reaction_balance"] = ir.balance;
         if (tip) {
           j["load_factor"] = ir.load_factor;
-          j["control"] = ir.tip_control ? "crack-tip" : "load-factor";
+          j["control"] = !ir.tip_control ? "load-factor" : ir.dissipation_control ? "dissipation" : "crack-tip";
           j["tip_opening_m"] = ir.tip_opening;
           j["cutbacks"] = ir.cutbacks;
           j["tangent_matrices"] = ir.tangent_matrices;
           j["secant_matrices"] = ir.secant_matrices;
           spdlog::info("increment {} ({}): load factor {:.4f}, {} Newton iterations ({} linear), out-of-balance {:.2e}, "
                        "reaction balance {:.2e}{}",
-                       k, ir.tip_control ? "crack tip" : "load factor", ir.load_factor, ir.iterations,
+                       k, !ir.tip_control ? "load factor" : ir.dissipation_control ? "dissipation" : "crack tip", ir.load_factor, ir.iterations,
                        ir.linear_iterations, ir.residual, ir.balance,
                        ir.cutbacks ? fmt::format(", step halved {} times", ir.cutbacks) : "");
         } else {
@@ -648,7 +648,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
         solver_json["crack_tip_increments"] = tip_increments;
         solver_json["factorisations"] = qs.factorisations();
         solver_json["column_solves"] = qs.column_solves();
-        spdlog::info("crack-tip control: {} increments, {} Newton iterations, {} factorisations, {} solves for updates",
+        spdlog::info("path following: {} increments, {} Newton iterations, {} factorisations, {} solves for updates",
                      incs.items().size(), newton, qs.factorisations(), qs.column_solves());
       }
       solver_json["method"] = qs.last_linear().method;

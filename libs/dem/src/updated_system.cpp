@@ -10,23 +10,6 @@ namespace sfrc::dem {
 
 namespace {
 
-// The links' Newton-matrix settings for the duration of a scope (restored after).
-struct LinkMode {
-  std::vector<InterfaceLinks*>& links;
-  LinkMode(std::vector<InterfaceLinks*>& l, bool tangent, double floor) : links(l) {
-    for (auto* x : links) {
-      x->set_tangent(tangent);
-      x->set_matrix_floor(floor);
-    }
-  }
-  ~LinkMode() {
-    for (auto* x : links) {
-      x->set_tangent(false);
-      x->set_matrix_floor(0.0);
-    }
-  }
-};
-
 // LU factorisation with partial pivoting of the dense n x n row-major a (in place); false when
 // a pivot is negligible against the largest entry (a singular matrix).
 bool lu_factorise(std::vector<double>& a, std::vector<int>& piv, std::size_t n) {
@@ -75,7 +58,7 @@ void UpdatedSystem::refactor(const Model& model, double floor) {
   w_.clear();
   c_.clear();
   n_ = model.size();
-  LinkMode mode(links_, false, floor);
+  const LinkMatrixScope scope(links_, false, floor);
   k0_ = std::make_unique<LinearSystem>(model, boundary_, settings_);
   ++factorisations_;
   k0_links_.assign(links_.size(), {});
@@ -92,7 +75,7 @@ void UpdatedSystem::refactor(const Model& model, double floor) {
 UpdatedSystem::Status UpdatedSystem::update(const Model& model, bool tangent, double floor, std::size_t max_changed) {
   if (!k0_) throw Error("UpdatedSystem::update before refactor");
   const Particles& p = model.particles;
-  LinkMode mode(links_, tangent, floor);
+  const LinkMatrixScope scope(links_, tangent, floor);
   // The links' stiffness now; those that differ from K0's join the changed set.
   std::vector<double> k_now;
   k_now.reserve(9 * members_.size());

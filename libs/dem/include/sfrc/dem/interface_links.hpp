@@ -73,6 +73,15 @@ class InterfaceLinks final : public BondSet {
   double effective_opening(const Particles& p, std::size_t b) const;
   double failure_opening(const Particles& p, std::size_t b) const;
   double effective_opening_change(const Particles& p, std::size_t b, const double* u, const double* theta) const;
+  // Path following by the dissipated energy (quasi_static.control: dissipation; Gutierrez 2004,
+  // Verhoosel et al. 2009): the energy the state of the last force evaluation would dissipate
+  // beyond the committed one (J), and its linearised change for small increments u, theta: the
+  // links on their damage surface (softening under further opening) dissipate w dUe with
+  // w = (1/2) k_eff Ume Uce / (Ume - Uce) (eq. 28 and the dissipation of cohesive_update; over
+  // the whole softening branch w (Ume - Uce) = A G_c). Brittle links (Ume = Uce) are left out.
+  double trial_dissipation() const;
+  double dissipation_change(const Particles& p, const double* u, const double* theta) const;
+  double link_energy(std::size_t b) const { return link(b).area * std::min(law_.cohesive.GIc, law_.cohesive.GIIc); }
   // Element stiffness of the links whose damage grows at the last force evaluation: the
   // secant (1 - D) K (default), or the tangent (1 - D) K - sym(K0 u (dD/du)^T), dD/dUe =
   // Ume Uce / (Ue^2 (Ume - Uce)) from eq. 28 at a fixed mode mix (negative in softening: the
@@ -110,6 +119,29 @@ class InterfaceLinks final : public BondSet {
   double dissipated_total_ = 0;
   bool tangent_ = false;
   double floor_ = 0;
+};
+
+// The Newton-matrix settings of link sets (set_tangent, set_matrix_floor) for the duration of a
+// scope, back to the secant without floor after (the forces never see them).
+class LinkMatrixScope {
+ public:
+  LinkMatrixScope(const std::vector<InterfaceLinks*>& links, bool tangent, double floor) : links_(links) {
+    for (auto* l : links_) {
+      l->set_tangent(tangent);
+      l->set_matrix_floor(floor);
+    }
+  }
+  ~LinkMatrixScope() {
+    for (auto* l : links_) {
+      l->set_tangent(false);
+      l->set_matrix_floor(0.0);
+    }
+  }
+  LinkMatrixScope(const LinkMatrixScope&) = delete;
+  LinkMatrixScope& operator=(const LinkMatrixScope&) = delete;
+
+ private:
+  const std::vector<InterfaceLinks*>& links_;
 };
 
 }  // namespace sfrc::dem

@@ -27,7 +27,8 @@ struct IncrementReport {
   // follow(): the load factor reached, whether the crack-tip opening drove the increment (else a
   // load-factor step), the tip link's effective opening at the end (m), halvings of the step.
   double load_factor = 0;
-  bool tip_control = false;
+  bool tip_control = false;          // the path-following constraint drove the increment
+  bool dissipation_control = false;  // ... and it was the dissipated energy
   double tip_opening = 0;
   int cutbacks = 0;
   int tangent_matrices = 0, secant_matrices = 0;  // follow(): Newton matrices with the links' tangent / secant

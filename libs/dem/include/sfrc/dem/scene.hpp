@@ -134,8 +134,11 @@ struct QuasiStaticSettings {
   // unbroken interface link closest to failure, Ue / Ume largest) grows by tip_step x its failure
   // opening Ume per increment; the load point may then move back (snap-back). It stops when
   // lambda reaches 1 (the scene's final displacement); `increments` sets the largest step 1/increments.
-  enum class Control { displacement, crack_tip } control = Control::displacement;
+  // `dissipation` (Gutierrez 2004, Verhoosel et al. 2009): the constraint is the energy the
+  // increment dissipates, dissipation_step x the mean link's A G_c, whichever links soften.
+  enum class Control { displacement, crack_tip, dissipation } control = Control::displacement;
   double tip_step = 0.25;        // crack-tip: growth of the tip link's Ue per increment / its Ume
+  double dissipation_step = 0.5; // dissipation: energy per increment / the mean link's A G_c
   int max_increments = 100000;   // crack-tip: increments before giving up
   int cutbacks = 6;              // crack-tip: halvings of the step after a failed increment
   // crack-tip (link_stiffness): the interface links' part of the Newton matrix, the tangent of
