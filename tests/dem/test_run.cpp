@@ -64,21 +64,27 @@ TEST(RunTensile, ExplicitAndQuasiStaticAgreeWithLinearStatic) {
   EXPECT_NEAR(number(ex, "solver_report", "loading_periods"), 10.0, 1e-9);
 }
 
-// Crack-tip control needs interface links, and its settings are range-checked; both errors name
-// the field.
+// Crack-tip and dissipation control need interface links, and their settings are range-checked;
+// the errors name the field.
 TEST(RunTensile, CrackTipControlWithoutInterfaceLinksIsRefused) {
   const std::string pk = packing_file(1500, 1);
-  try {
-    run(with(kTensile, "solver: quasi-static\nquasi_static: {control: crack-tip}\n"), {pk}, temp_path("tip_refused.h5"));
-    ADD_FAILURE() << "crack-tip control ran without interface links";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("quasi_static.control"), std::string::npos) << e.what();
+  for (const std::string control : {"crack-tip", "dissipation"}) {
+    try {
+      run(with(kTensile, "solver: quasi-static\nquasi_static: {control: " + control + "}\n"), {pk},
+          temp_path("tip_refused.h5"));
+      ADD_FAILURE() << control << " control ran without interface links";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("quasi_static.control"), std::string::npos) << e.what();
+    }
   }
-  try {
-    scene_from(with(kTensile, "solver: quasi-static\nquasi_static: {control: crack-tip, tip_step: 0}\n"));
-    ADD_FAILURE() << "tip_step 0 accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("tip_step"), std::string::npos) << e.what();
+  for (const std::string setting : {"tip_step: 0", "dissipation_step: -1", "matrix: cholesky", "max_updated_links: 0"}) {
+    try {
+      scene_from(with(kTensile, "solver: quasi-static\nquasi_static: {control: dissipation, " + setting + "}\n"));
+      ADD_FAILURE() << setting << " accepted";
+    } catch (const Error& e) {
+      const std::string key = setting.substr(0, setting.find(':'));
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -322,7 +322,8 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
   std::vector<double> moved(nc, 0.0), load_motion(boundary_.loads.size(), 0.0), loads(6 * n), zero(nc, 0.0);
   std::vector<double> u(3 * n), theta(3 * n);
   double previous_residual = 0;
-  bool refactor = false;
+  bool refactor = false, fresh = false;
+  int last_fresh = 1;
   for (int it = 1;; ++it) {
     for (std::size_t k = 0; k < loads.size(); ++k) loads[k] = lambda_ * unit_loads_[k];
     std::vector<double> r = residual(loads, &bond_energy_);
@@ -342,8 +343,13 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
       if (!std::isfinite(rep.residual) || !std::isfinite(lambda_) || (it > 3 && rep.residual > 1.0))
         throw Error(fmt::format("Newton diverged at lambda = {:.6g} (out-of-balance {:.3g})", lambda_, rep.residual));
       if (balanced(rep, settings_.tolerance) && miss <= 1e-4) break;
-      // An updated matrix costs little: every iteration has the links' current stiffness.
+      // An updated matrix costs little: every iteration has the links' current stiffness; K0 is
+      // factorised again at the current configuration when the out-of-balance force stagnates
+      // (reduced by less than a fifth; at most every fifth iteration): the beams have turned since
+      // the increment started (large rotations: the ELS arms).
       refactor = updated_ || refactor_due(settings_.stiffness, it, rep.residual, previous_residual);
+      fresh = updated_ && it > 6 && rep.residual > 0.8 * previous_residual && it - last_fresh >= 5;
+      if (fresh) last_fresh = it;
       if (tangent && it > 2 && rep.residual > previous_residual && ++rises >= settings_.tangent_rises) {
         tangent = false;
         refactor = true;
@@ -357,7 +363,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
                                 lambda_, rep.residual, settings_.tolerance, rep.balance));
     }
     if (refactor) {
-      build(tangent, false);
+      build(tangent, fresh);
       unit = solve(pattern_, unit_loads_);
     }
     // K a = r (prescribed DOFs held), then the load-factor correction: a fixed step at the first
