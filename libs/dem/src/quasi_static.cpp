@@ -303,10 +303,11 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
     if (tip) step = scale * settings_.tip_step * tip->failure_opening(p, tb);
   }
   const double step_lambda = scale * std::min(1.0 / settings_.increments, 1.0 - lambda_);
-  // The increment is the smaller of the load-factor step and the constraint's step; a retry
-  // after a failed increment keeps to the constraint (a load-factor step that failed usually met
-  // a local snap-back).
-  rep.tip_control = slope > 0 && (retry || step < slope * step_lambda);
+  // The increment is the smaller of the load-factor step and the constraint's step, taken under
+  // the constraint whenever the load factor changes it noticeably (then lambda is solved for and
+  // may decrease: a linearised load step would fail at a local snap-back); a retry after a failed
+  // increment always keeps to the constraint.
+  rep.tip_control = slope > 0 && (retry || slope * step_lambda > 1e-3 * step);
   if (rep.tip_control) step = std::min(step, slope * step_lambda);
   const double target = rep.tip_control ? constraint() + step : 0.0;
   const char* driver = !rep.tip_control ? "load-factor" : by_dissipation ? "dissipation" : "crack-tip";
