@@ -96,10 +96,12 @@ TEST(Delamination, SmallDcbFollowsBeamTheoryAndSpendsGIcPerCrackArea) {
   EXPECT_EQ(links->find("brittle_mode_I")->number(), 0.0);
 }
 
-// Path following (quasi_static.control: crack-tip) on a smaller DCB than the explicit test's
-// (12 x 2 x 2 mm, 600 particles, a0 = 4 mm; same material): the quasi-static solver follows the
-// crack through propagation by the opening of the crack-tip link, where displacement control in
-// the same increments does not converge (or needs several times the Newton iterations).
+// Path following (quasi_static.control: dissipation, the updated Newton matrix) on a smaller DCB
+// than the explicit test's (12 x 2 x 2 mm, 600 particles, a0 = 4 mm; same material): the
+// quasi-static solver follows the crack through propagation by the energy each increment
+// dissipates, where displacement control in the same increments does not converge (or needs
+// several times the Newton iterations). (The test's name keeps its first method: crack-tip
+// control stops on this specimen at lambda = 0.44, Newton stalling; docs/validation.md.)
 namespace {
 
 std::string qs_specimen() { return packed_box("dcb_qs_specimen.h5", {12e-3, 2e-3, 2e-3}, 600, 0.55, 5); }
