@@ -4,6 +4,7 @@
 // and checkpoints.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <functional>
 
@@ -295,4 +296,39 @@ TEST(InterfaceLinks, DissipationChangeIsTheDerivativeOfTheTrialDissipation) {
   std::vector<double> u(6, 0.0), th(6, 0.0);
   u[5] = 1.0;
   EXPECT_EQ(links->dissipation_change(m.particles, u.data(), th.data()), 0.0);
+}
+
+// A broken link's contact rounded over |un| < w (interface law contact_smoothing): the normal
+// force is K_n un below -w and nothing above w, continuous with its derivative (the Newton
+// matrix's stiffness, checked by finite differences), and the stored energy's derivative.
+TEST(InterfaceLinks, SmoothedContactIsContinuousAndConservative) {
+  InterfaceLaw law = test_law(true);
+  law.contact_smoothing = 0.5;
+  const double kn = 1e15 * law.cohesive.area, w = 0.5 * law.cohesive.N / kn;
+  Model m;
+  const double mass = sphere_mass(kR, 2000);
+  m.particles.add(0, 0, 0, kR, mass, 0.4 * mass * kR * kR);
+  m.particles.add(0, 0, 2 * kR, kR, mass, 0.4 * mass * kR * kR);
+  m.bonds.push_back(std::make_unique<InterfaceLinks>(std::vector<std::uint32_t>{0, 1}, std::vector<double>{kn},
+                                                     std::vector<double>{0.4 * kn}, V3{0, 0, 1}, law,
+                                                     std::vector<std::uint8_t>{1}));
+  auto* links = dynamic_cast<InterfaceLinks*>(m.bonds[0].get());
+  const double z0 = m.particles.x[5];
+  auto at = [&](double un) {  // normal force on particle 1 along z, stiffness kzz, energy
+    m.particles.x[5] = z0 + un;
+    std::vector<double> f(6), t(6);
+    BondEnergy e;
+    m.forces(f.data(), t.data(), &e);
+    double k = 0;
+    links->for_each_element(m.particles, [&](std::uint32_t, std::uint32_t, const double* k144) { k = k144[12 * 8 + 8]; });
+    return std::array<double, 3>{f[5], k, e.total()};
+  };
+  EXPECT_NEAR(at(-2 * w)[0], 2 * w * kn, 1e-9 * w * kn);  // K_n |un| pushing apart below -w
+  EXPECT_EQ(at(2 * w)[0], 0.0);                          // nothing open beyond w
+  for (const double un : {-1.5 * w, -w, -0.3 * w, 0.0, 0.4 * w, w}) {
+    const double h = 1e-6 * w;
+    const auto lo = at(un - h), mid = at(un), hi = at(un + h);
+    EXPECT_NEAR(-(hi[0] - lo[0]) / (2 * h), mid[1], 1e-5 * kn) << "un / w = " << un / w;       // K = -df/du
+    EXPECT_NEAR(-(hi[2] - lo[2]) / (2 * h), mid[0], 1e-5 * kn * w) << "un / w = " << un / w;  // f = -dE/du
+  }
 }

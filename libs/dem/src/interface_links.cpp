@@ -90,10 +90,31 @@ CohesiveParameters InterfaceLinks::link(std::size_t b) const {
   return c;
 }
 
+bool InterfaceLinks::smoothed_contact(std::size_t b, double un, double& fn, double& energy) const {
+  if (!(law_.contact && law_.contact_smoothing > 0 && trial_[b] >= 1.0)) return false;
+  const double w = law_.contact_smoothing * law_.cohesive.N / kn_[b], k = kn_[b];
+  if (un <= -w) {
+    fn = k * un;
+    energy = k * (0.5 * un * un + w * w / 6);
+  } else if (un < w) {
+    fn = -k * (un - w) * (un - w) / (4 * w);
+    energy = k * (w - un) * (w - un) * (w - un) / (12 * w);
+  } else {
+    fn = energy = 0;
+  }
+  return true;
+}
+
 void InterfaceLinks::secant(std::size_t b, double un, double& kn, double& ks) const {
   const double d = trial_[b];
   if (d >= 1.0 && !law_.contact) {
     kn = ks = 0;
+    return;
+  }
+  if (d >= 1.0 && law_.contact_smoothing > 0) {  // the tangent K_n g'(un) of the smoothed contact
+    const double w = law_.contact_smoothing * law_.cohesive.N / kn_[b];
+    kn = un <= -w ? kn_[b] : un < w ? kn_[b] * (w - un) / (2 * w) : 0.0;
+    ks = 0;
     return;
   }
   kn = un > 0 ? (1 - d) * kn_[b] : kn_[b];  // compression: contact, never damaged
@@ -112,10 +133,16 @@ void InterfaceLinks::add_forces(const Particles& p, double* f, double* m, BondEn
       trial_[b] = r.damage;
       trial_dissipation_[b] = r.dissipated;
     }
-    double kn = 0, ks = 0;
-    secant(b, o.un, kn, ks);
-    if (kn == 0 && ks == 0) continue;
-    const V3 fj = -((kn * o.un) * n_ + ks * o.us);
+    double kn = 0, ks = 0, fn = 0, contact_energy = 0;
+    const bool smoothed = smoothed_contact(b, o.un, fn, contact_energy);
+    if (!smoothed) {
+      secant(b, o.un, kn, ks);
+      if (kn == 0 && ks == 0) continue;
+      fn = kn * o.un;
+    } else if (fn == 0) {
+      continue;
+    }
+    const V3 fj = -(fn * n_ + ks * o.us);
     const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
     add3(&f[3 * j], fj);
     sub3(&f[3 * i], fj);
@@ -123,7 +150,7 @@ void InterfaceLinks::add_forces(const Particles& p, double* f, double* m, BondEn
     add3(&m[3 * i], mm);
     add3(&m[3 * j], mm);
     if (energy) {
-      energy->axial += 0.5 * kn * o.un * o.un;
+      energy->axial += smoothed ? contact_energy : 0.5 * kn * o.un * o.un;
       energy->shear += 0.5 * ks * o.s * o.s;
     }
   }

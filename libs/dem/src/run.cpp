@@ -295,6 +295,7 @@ Json add_interface_links(const Scene& scene, const std::vector<BeamLaw>& laws, c
   c.benzeggagh_kenane = f.benzeggagh_kenane;
   c.eta_bk = f.eta_bk;
   law.contact = f.contact;
+  law.contact_smoothing = f.contact_smoothing;
   std::vector<std::uint32_t> pairs;
   std::vector<double> kn, ks;
   std::vector<std::uint8_t> broken;

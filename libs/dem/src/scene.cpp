@@ -223,6 +223,7 @@ Scene read_scene(const Config& c) {
       f.precrack_length = pc->quantity("length", dim::length, Range::non_negative());
     }
     f.contact = i.boolean("contact", true);
+    f.contact_smoothing = i.number("contact_smoothing", 0.0, Range::closed(0.0, 100.0));
   } else if (c.has("interface_links")) {
     c.fail("interface_links", "interface link settings without the physics", "physics: [beams, interface_links]");
   }

@@ -31,6 +31,10 @@ namespace sfrc::dem {
 struct InterfaceLaw {
   CohesiveParameters cohesive;  // Kn, Ks ignored: per link below
   bool contact = true;          // broken links keep their compression (crack faces do not interpenetrate)
+  // Broken links' contact: K_n un for un < 0, nothing open: a kink at un = 0 that Newton can
+  // cycle on. With w = contact_smoothing x N / K_n > 0 the force is rounded over |un| < w:
+  // K_n g(un), g = un below -w, -(un - w)^2 / (4 w) between, 0 above (C1, conservative).
+  double contact_smoothing = 0;
 };
 
 // B (3 x 12) maps small increments [ui ti uj tj] of a link's two particles to the change of its
@@ -106,8 +110,12 @@ class InterfaceLinks final : public BondSet {
   // Ri d0 / 2: the half link vector d0 turned with particle i.
   static V3 lever(const Particles& p, std::uint32_t i, V3 d0) { return 0.5 * rotate(load4(&p.q[4 * i]), d0); }
   CohesiveParameters link(std::size_t b) const;
-  // Secant normal and tangential stiffness of link b at normal opening un, trial damage.
+  // Secant normal and tangential stiffness of link b at normal opening un, trial damage (a
+  // broken link with smoothed contact: the tangent K_n g'(un)).
   void secant(std::size_t b, double un, double& kn, double& ks) const;
+  // Smoothed contact of broken link b: true when it applies, with the normal force K_n g(un)
+  // (the force along n is minus it) and the stored energy.
+  bool smoothed_contact(std::size_t b, double un, double& fn, double& energy) const;
 
   std::vector<std::uint32_t> ij_;  // [m][2]
   std::vector<double> kn_, ks_;    // [m] initial stiffnesses, N/m

@@ -89,6 +89,7 @@ struct InterfaceSpec {
   int precrack_axis = 0;             // pre-crack along this axis, from the specimen's min face
   double precrack_length = 0;        // a0, m
   bool contact = true;               // broken and pre-crack links resist closing
+  double contact_smoothing = 0;      // their contact law rounded over +-this x the onset opening N / K_n
 };
 
 // A delamination test (scene `delamination`): groups, supports and the imposed displacements of
