@@ -56,23 +56,40 @@ const char* kExplicit = "solver: explicit\nexplicit: {Ct: 0.9}\nloading: {period
 
 std::string dcb_specimen() { return packed_box("dcb_specimen.h5", {16e-3, 3e-3, 2e-3}, 1500, 0.57, 3); }
 
+// The series and the specimen's record of a DCB run file.
+struct DcbRun {
+  std::vector<double> d, F, a, diss, work, balance;
+  double w = 0, h = 0, a0 = 0;  // width, half thickness (arm), initial crack length
+  std::string test;
+};
+
+DcbRun read_dcb(const std::string& path) {
+  const io::File f = io::File::open_read(path);
+  const io::Group s = f.group("series");
+  DcbRun r;
+  r.d = s.read<double>("displacement");
+  r.F = s.read<double>("force");
+  r.a = s.read<double>("crack_length");
+  r.diss = s.read<double>("dissipated");
+  r.work = s.read<double>("external_work");
+  r.balance = s.read<double>("energy_balance_error");
+  const io::Group g = f.group("delamination");
+  r.w = g.attribute_number("width");
+  r.h = 0.5 * g.attribute_number("thickness");
+  r.a0 = g.attribute_number("crack_length");
+  r.test = g.attribute_string("test");
+  return r;
+}
+
 }  // namespace
 
 TEST(Delamination, SmallDcbFollowsBeamTheoryAndSpendsGIcPerCrackArea) {
   const std::string out = temp_path("dcb_run.h5");
   const Json j = run(dcb_scene("5 mm", "1.0 mm", kExplicit), {dcb_specimen()}, out);
-  const io::File f = io::File::open_read(out);
-  const auto d = f.group("series").read<double>("displacement");
-  const auto F = f.group("series").read<double>("force");
-  const auto a = f.group("series").read<double>("crack_length");
-  const auto diss = f.group("series").read<double>("dissipated");
-  const auto work = f.group("series").read<double>("external_work");
-  const auto balance = f.group("series").read<double>("energy_balance_error");
+  const DcbRun r = read_dcb(out);
+  const auto& [d, F, a, diss, work, balance, w, h, a0, test] = r;
   ASSERT_GT(d.size(), 50u);
-  const io::Group g = f.group("delamination");
-  EXPECT_EQ(g.attribute_string("test"), "DCB");
-  const double w = g.attribute_number("width"), h = 0.5 * g.attribute_number("thickness");
-  const double a0 = g.attribute_number("crack_length");
+  EXPECT_EQ(test, "DCB");
   EXPECT_NEAR(a0, kCrack, 1e-12);
 
   // Elastic compliance of one arm from the first points (beam theory: Delta = 4 P a^3 / (E w h^3)),
@@ -123,16 +140,8 @@ TEST(Delamination, CrackTipControlFollowsPropagationWhereDisplacementControlStal
   const double tip_iterations = report->find("newton_iterations")->number();
   EXPECT_GT(report->find("crack_tip_increments")->number(), 0.0);
 
-  const io::File f = io::File::open_read(out);
-  const auto d = f.group("series").read<double>("displacement");
-  const auto F = f.group("series").read<double>("force");
-  const auto a = f.group("series").read<double>("crack_length");
-  const auto diss = f.group("series").read<double>("dissipated");
-  const auto work = f.group("series").read<double>("external_work");
-  const auto balance = f.group("series").read<double>("energy_balance_error");
-  const io::Group g = f.group("delamination");
-  const double w = g.attribute_number("width"), h = 0.5 * g.attribute_number("thickness");
-  const double a0 = g.attribute_number("crack_length");
+  const DcbRun r = read_dcb(out);
+  const auto& [d, F, a, diss, work, balance, w, h, a0, test] = r;
   // The run reaches the final displacement, and the crack grows by several links (the mean
   // particle diameter here is about 0.45 mm).
   EXPECT_NEAR(d.back(), 0.4e-3, 1e-9);
@@ -156,13 +165,10 @@ TEST(Delamination, CrackTipControlFollowsPropagationWhereDisplacementControlStal
   // curve oscillates), dissipated energy within 10 %.
   const std::string out_x = temp_path("dcb_qs_explicit.h5");
   run(qs_scene(kExplicit), {qs_specimen()}, out_x);
-  const io::File fx = io::File::open_read(out_x);
-  const auto Fx = fx.group("series").read<double>("force");
-  const auto ax = fx.group("series").read<double>("crack_length");
-  const auto dx = fx.group("series").read<double>("dissipated");
-  EXPECT_NEAR(a.back(), ax.back(), 0.45e-3);
-  EXPECT_NEAR(F.back(), Fx.back(), 0.25 * Fx.back());
-  EXPECT_NEAR(diss.back(), dx.back(), 0.1 * dx.back());
+  const DcbRun x = read_dcb(out_x);
+  EXPECT_NEAR(a.back(), x.a.back(), 0.45e-3);
+  EXPECT_NEAR(F.back(), x.F.back(), 0.25 * x.F.back());
+  EXPECT_NEAR(diss.back(), x.diss.back(), 0.1 * x.diss.back());
 
   // Displacement control in the same increments and iteration limit: no convergence through
   // the propagation, or several times the iterations.

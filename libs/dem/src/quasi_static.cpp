@@ -37,6 +37,21 @@ bool balanced(const IncrementReport& rep, double tolerance) {
   return rep.residual <= tolerance && rep.balance <= std::max(tolerance, 1e3 * 2.2e-16);
 }
 
+// Whether the linear solves are direct (CHOLMOD) for a model of n particles.
+bool direct_solver(const LinearSettings& linear, std::size_t n) {
+  return linear.method == LinearSettings::Method::direct ||
+         (linear.method == LinearSettings::Method::automatic && n <= linear.direct_limit);
+}
+
+// Newton did not converge within max_iterations at `where` ("t = ..." or "lambda = ...").
+Error not_converged(const std::string& where, const IncrementReport& rep, const QuasiStaticSettings& s,
+                    const std::string& allowed) {
+  return Error(ErrorContext{"", "quasi_static.max_iterations", std::to_string(s.max_iterations), allowed},
+               fmt::format("Newton did not converge at {}: out-of-balance force {:.3g} of the reactions (tolerance "
+                           "{:.3g}), reaction balance {:.3g}",
+                           where, rep.residual, s.tolerance, rep.balance));
+}
+
 // Whether iteration `it` rebuilds the Newton matrix: always, or (adaptive) when the last
 // iteration reduced the out-of-balance force by less than half.
 bool refactor_due(QuasiStaticSettings::Stiffness stiffness, int it, double residual, double previous_residual) {
@@ -69,9 +84,7 @@ QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const Quas
       if (mo.kind == Motion::Kind::velocity)
         throw Error(ErrorContext{"", "quasi_static.control", name, "displacement, or prescribed displacements"},
                     name + " control scales prescribed displacements, and a motion is an imposed velocity");
-    const bool direct = linear_.method == LinearSettings::Method::direct ||
-                        (linear_.method == LinearSettings::Method::automatic && model_.size() <= linear_.direct_limit);
-    if (s.matrix_updates && direct) updated_ = std::make_unique<UpdatedSystem>(boundary_, linear_, links_);
+    if (s.matrix_updates && direct_solver(linear_, model_.size())) updated_ = std::make_unique<UpdatedSystem>(boundary_, linear_, links_);
   }
 }
 
@@ -125,11 +138,8 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
       refactor = refactor_due(settings_.stiffness, it, rep.residual, previous_residual);
       previous_residual = rep.residual;
       if (it > settings_.max_iterations)
-        throw Error(ErrorContext{"", "quasi_static.max_iterations", std::to_string(settings_.max_iterations),
-                                 "more iterations, smaller increments (quasi_static.increments) or a looser tolerance"},
-                    fmt::format("Newton did not converge at t = {:.6g}: out-of-balance force {:.3g} of the reactions "
-                                "(tolerance {:.3g}), reaction balance {:.3g}",
-                                t, rep.residual, settings_.tolerance, rep.balance));
+        throw not_converged(fmt::format("t = {:.6g}", t), rep, settings_,
+                            "more iterations, smaller increments (quasi_static.increments) or a looser tolerance");
     }
     // Solve K du = r with the prescribed increments (first iteration only).
     const std::vector<double> prescribed = it == 1 ? delta : std::vector<double>(delta.size(), 0.0);
@@ -195,9 +205,7 @@ IncrementReport QuasiStaticSolver::follow(double end) {
 // factorisable (LDL', the tangent may be indefinite; with CG always the secant), else the secant.
 std::unique_ptr<LinearSystem> QuasiStaticSolver::newton_matrix(IncrementReport& rep, bool tangent) {
   ++factorisations_;
-  const bool direct = linear_.method == LinearSettings::Method::direct ||
-                      (linear_.method == LinearSettings::Method::automatic && model_.size() <= linear_.direct_limit);
-  if (tangent && direct) {
+  if (tangent && direct_solver(linear_, model_.size())) {
     std::unique_ptr<LinearSystem> system;
     LinearSettings ldl = linear_;
     ldl.indefinite = true;  // softening makes the tangent indefinite past a local snap-back
@@ -236,13 +244,12 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
       system = newton_matrix(rep, with_tangent);
       return;
     }
-    constexpr double floor = kMatrixFloor;
-    if (fresh || !updated_->ready()) updated_->refactor(model_, floor);
+    if (fresh || !updated_->ready()) updated_->refactor(model_, kMatrixFloor);
     auto update = [&](bool t) {
-      auto status = updated_->update(model_, t, floor, settings_.max_updated_links);
+      auto status = updated_->update(model_, t, kMatrixFloor, settings_.max_updated_links);
       if (status == UpdatedSystem::Status::full) {
-        updated_->refactor(model_, floor);
-        status = updated_->update(model_, t, floor, settings_.max_updated_links);
+        updated_->refactor(model_, kMatrixFloor);
+        status = updated_->update(model_, t, kMatrixFloor, settings_.max_updated_links);
       }
       return status == UpdatedSystem::Status::ok;
     };
@@ -357,11 +364,8 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
       }
       previous_residual = rep.residual;
       if (it > settings_.max_iterations)
-        throw Error(ErrorContext{"", "quasi_static.max_iterations", std::to_string(settings_.max_iterations),
-                                 "more iterations, a smaller quasi_static.tip_step, or a looser tolerance"},
-                    fmt::format("Newton did not converge at lambda = {:.6g}: out-of-balance force {:.3g} of the "
-                                "reactions (tolerance {:.3g}), reaction balance {:.3g}",
-                                lambda_, rep.residual, settings_.tolerance, rep.balance));
+        throw not_converged(fmt::format("lambda = {:.6g}", lambda_), rep, settings_,
+                            "more iterations, a smaller quasi_static.tip_step, or a looser tolerance");
     }
     if (refactor) {
       build(tangent, fresh);

@@ -82,11 +82,10 @@ UpdatedSystem::Status UpdatedSystem::update(const Model& model, bool tangent, do
   for (const Member& m : members_) {
     V3 hi, hj;
     double k[9];
-    m.set->link_matrix(p, m.link, k, hi, hj);
+    links_[m.set]->link_matrix(p, m.link, k, hi, hj);
     k_now.insert(k_now.end(), k, k + 9);
   }
   const std::size_t before = members_.size();
-  std::vector<std::uint8_t> joined_before;
   for (std::size_t s = 0; s < links_.size(); ++s) {
     const InterfaceLinks& set = *links_[s];
     for (std::size_t b = 0; b < set.size(); ++b) {
@@ -102,16 +101,12 @@ UpdatedSystem::Status UpdatedSystem::update(const Model& model, bool tangent, do
       }
       if (!(diff > 1e-12 * scale)) continue;
       if (members_.size() >= max_changed) {  // more changes than pay as an update: undo, refactorise
-        for (std::size_t a = before; a < members_.size(); ++a) {
-          const Member& mb = members_[a];
-          for (std::size_t t = 0; t < links_.size(); ++t)
-            if (links_[t] == mb.set) joined_[t][mb.link] = 0;
-        }
+        for (std::size_t a = before; a < members_.size(); ++a) joined_[members_[a].set][members_[a].link] = 0;
         members_.resize(before);
         return Status::full;
       }
       joined_[s][b] = 1;
-      Member m{&set, b, set.pairs()[2 * b], set.pairs()[2 * b + 1], {}, {}};
+      Member m{s, b, set.pairs()[2 * b], set.pairs()[2 * b + 1], {}, {}};
       link_kinematics(hi, hj, m.B);
       std::copy(k0, k0 + 9, m.k0);
       members_.push_back(m);

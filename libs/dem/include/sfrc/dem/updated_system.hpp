@@ -43,8 +43,7 @@ class UpdatedSystem {
 
  private:
   struct Member {
-    const InterfaceLinks* set;
-    std::size_t link;
+    std::size_t set, link;  // index into links_, link in that set
     std::uint32_t i, j;
     double B[3][12];   // columns of U: B^T (lever when the link joined)
     double k0[9];      // its stiffness in K0
@@ -57,11 +56,11 @@ class UpdatedSystem {
   std::vector<std::vector<std::uint8_t>> joined_;
   std::vector<Member> members_;
   std::vector<double> z_;      // [3 members][6 n] columns of Z (scaled back to u, theta per particle)
-  std::vector<double> w_;      // [3m][3m] W = U^T Z, leading dimension `lead_`
+  std::vector<double> w_;      // [3m][3m] W = U^T Z
   std::vector<double> c_;      // [m][9] C blocks
   std::vector<double> lu_;     // LU of M = I + C W, row pivots in piv_
   std::vector<int> piv_;
-  std::size_t lead_ = 0, n_ = 0;
+  std::size_t n_ = 0;
   int factorisations_ = 0, column_solves_ = 0;
 };
 
