@@ -11,6 +11,7 @@
 
 #include "dem_run_util.hpp"
 #include "sfrc/io/h5.hpp"
+#include "sfrc/io/schema.hpp"
 
 using namespace sfrc;
 using namespace sfrc::dem;
@@ -179,4 +180,38 @@ TEST(Delamination, CrackTipControlFollowsPropagationWhereDisplacementControlStal
   } catch (const Error& e) {
     SUCCEED() << e.what();
   }
+}
+
+// A quasi-static run interrupted between increments (twice) and resumed gives the same bits as
+// the uninterrupted run: the series, the links' damage and the final state (the path following
+// starts every increment from a fresh Newton matrix, so the checkpoint holds all it needs).
+TEST(Delamination, QuasiStaticResumeGivesTheSameBitsAsAnUninterruptedRun) {
+  const std::string yaml = dcb_scene("4 mm", "0.25 mm", quasi_static("{control: dissipation, increments: 10, max_iterations: 60}"));
+  const std::string full = temp_path("dcb_qs_resume_full.h5"), part = temp_path("dcb_qs_resume_part.h5");
+  const Json jf = run(yaml, {qs_specimen()}, full);
+  std::filesystem::remove(part);
+  for (const std::uint64_t after : {4u, 3u}) {
+    try {
+      run(yaml, {qs_specimen()}, part, after == 3u, after);
+      FAIL() << "not interrupted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("--resume"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(part));
+    EXPECT_TRUE(std::filesystem::exists(work_folder(part) + "/checkpoint.h5"));
+  }
+  const Json jp = run(yaml, {qs_specimen()}, part, true);
+  EXPECT_FALSE(std::filesystem::exists(work_folder(part)));
+  const io::File a = io::open_kind(full, "run"), b = io::open_kind(part, "run");
+  for (const char* name : {"series/displacement", "series/force", "series/crack_length", "series/dissipated",
+                           "series/external_work", "state/particles/position", "state/particles/orientation",
+                           "state/bond_sets/1/damage"})
+    EXPECT_EQ(a.read<double>(name), b.read<double>(name)) << name;
+  const std::size_t increments = jf.find("solver_report")->find("increments")->items().size();
+  EXPECT_GT(increments, 7u);  // interrupted twice before the end
+  EXPECT_EQ(jp.find("solver_report")->find("increments")->items().size(), increments);
+  EXPECT_EQ(number(jp, "solver_report", "resumed_after_increment"), 7.0);
+  EXPECT_EQ(number(jf, "solver_report", "resumed_after_increment"), 0.0);
+  EXPECT_EQ(number(jp, "solver_report", "newton_iterations"), number(jf, "solver_report", "newton_iterations"));
+  EXPECT_EQ(number(jp, "solver_report", "factorisations"), number(jf, "solver_report", "factorisations"));
 }

@@ -2,7 +2,7 @@
 // damping, the energy balance with boundary work and damping), the stability limit with and
 // without damping (1 % below runs, 1 % above blows up and is refused), the exact rotation
 // update, a weak bond broken at its first loading acting as no bond, determinism, and the
-// static limit of a slowly loaded cantilever.
+// static limit of a slowly loaded cantilever; the MMB lever, explicit and quasi-static.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +11,7 @@
 #include "dem_test_util.hpp"
 #include "sfrc/dem/explicit.hpp"
 #include "sfrc/dem/linear_static.hpp"
+#include "sfrc/dem/quasi_static.hpp"
 
 using namespace sfrc;
 using namespace sfrc::dem;
@@ -336,48 +337,95 @@ TEST(Explicit, LocalDampingDoesNotDragASteadyMotionButDampsVibration) {
   EXPECT_NEAR(e.damped, e0 - mechanical_energy(solver), 1e-3 * e0);
 }
 
-TEST(Explicit, LeverLoadsDoTheirWorkAndBalanceTheSpecimen) {
-  // A block clamped at the bottom, its top layer (a) pulled up and a side particle (b) pushed
-  // through a lever (wa = 1, wb = 2): the lever's work enters the energy balance, and once the
-  // motion has settled F = stiffness (u - delta) balances the block's reactions.
+namespace {
+
+// A block clamped at the bottom, its top layer (a) pulled up and a side particle (b) pushed
+// through a lever (wa = 1, wb = 2, stiffness 1e6 N/m) whose load point moves by 5e-7 m.
+struct LeverBlock {
   Model m = lattice(3, 3, 6, kR, kLaw, 0.2, 3, true, 1000, 0.2);
-  Boundary b = pull(m, 0.0, 1e-5);  // bottom clamped, top held only along z at 0 motion
   Boundary c;
-  c.motions = b.motions;
-  double zmax = 0;
-  for (std::size_t i = 0; i < m.size(); ++i) zmax = std::max(zmax, m.particles.x[3 * i + 2]);
   Lever l;
-  l.axis = 2;
-  l.wa = 1;
-  l.wb = 2;
-  for (const auto& k : b.constraints)
-    if (m.particles.x[3 * k.particle + 2] < 0.5 * kR) c.constraints.push_back(k);  // the clamp only
-  for (std::size_t i = 0; i < m.size(); ++i) {
-    const double z = m.particles.x[3 * i + 2];
-    if (z > zmax - 0.5 * kR) l.a.push_back(static_cast<std::uint32_t>(i));
-    else if (z > 3 * kR && z < 5 * kR && l.b.empty()) l.b.push_back(static_cast<std::uint32_t>(i));
+  LeverBlock() {
+    const Boundary b = pull(m, 0.0, 1e-5);  // bottom clamped, top held only along z at 0 motion
+    c.motions = b.motions;
+    double zmax = 0;
+    for (std::size_t i = 0; i < m.size(); ++i) zmax = std::max(zmax, m.particles.x[3 * i + 2]);
+    l.axis = 2;
+    l.wa = 1;
+    l.wb = 2;
+    for (const auto& k : b.constraints)
+      if (m.particles.x[3 * k.particle + 2] < 0.5 * kR) c.constraints.push_back(k);  // the clamp only
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      const double z = m.particles.x[3 * i + 2];
+      if (z > zmax - 0.5 * kR) l.a.push_back(static_cast<std::uint32_t>(i));
+      else if (z > 3 * kR && z < 5 * kR && l.b.empty()) l.b.push_back(static_cast<std::uint32_t>(i));
+    }
+    Motion mo;
+    mo.kind = Motion::Kind::displacement;
+    mo.value = 1e-4 * 10 * kR;
+    mo.duration = 4e-5;
+    mo.profile = Motion::Profile::smooth;
+    l.motion = c.add_motion(mo);
+    l.stiffness = 1e6;
+    c.levers.push_back(l);
   }
-  Motion mo;
-  mo.kind = Motion::Kind::displacement;
-  mo.value = 1e-4 * 10 * kR;
-  mo.duration = 4e-5;
-  mo.profile = Motion::Profile::smooth;
-  l.motion = c.add_motion(mo);
-  l.stiffness = 1e6;
-  c.levers.push_back(l);
+  // The clamp's vertical reaction.
+  double clamp_reaction(const std::vector<double>& reactions) const {
+    double Rz = 0;
+    for (std::size_t k = 0; k < reactions.size(); ++k)
+      if (c.constraints[k].dof == 2) Rz += reactions[k];
+    return Rz;
+  }
+};
+
+}  // namespace
+
+TEST(Explicit, LeverLoadsDoTheirWorkAndBalanceTheSpecimen) {
+  // The lever's work enters the energy balance, and once the motion has settled
+  // F = stiffness (u - delta) balances the block's reactions.
+  LeverBlock t;
   ExplicitSettings s;
   s.alpha = 2e4;
-  ASSERT_EQ(l.b.size(), 1u);
-  ExplicitSolver solver(m, c, s);
+  ASSERT_EQ(t.l.b.size(), 1u);
+  ExplicitSolver solver(t.m, t.c, s);
   solver.run(static_cast<std::uint64_t>(1.2e-4 / solver.dt()));
   const Energies e = solver.energies();
   ASSERT_GT(e.external, 0);
   EXPECT_LT(std::fabs(e.balance_error()), 2e-3 * e.external);
-  const double F = l.force(solver.time(), c.motions, m.particles.x, m.particles.x0);
+  const double F = t.l.force(solver.time(), t.c.motions, t.m.particles.x, t.m.particles.x0);
   ASSERT_GT(F, 0);
   // The clamp carries the lever's net load: F wa up on a, F wb down on b.
-  double Rz = 0;
-  for (std::size_t k = 0; k < solver.reactions().size(); ++k)
-    if (c.constraints[k].dof == 2) Rz += solver.reactions()[k];
-  EXPECT_NEAR(Rz, -(F * l.wa - F * l.wb), 0.02 * F);
+  EXPECT_NEAR(t.clamp_reaction(solver.reactions()), -(F * t.l.wa - F * t.l.wb), 0.02 * F);
+}
+
+TEST(QuasiStatic, LeverLoadFollowsItsComplianceAndDoesItsWork) {
+  // The same block and lever, quasi-static in four increments (the lever's stiffness a rank-one
+  // correction of each solve): the lever's load is k u / (1 + k C), C the block's load-point
+  // compliance under the lever's unit loads (one linear solve); the clamp carries its net load;
+  // its work is the stored energy.
+  LeverBlock t;
+  Boundary held = t.c;
+  held.levers.clear();
+  std::vector<double> unit(6 * t.m.size(), 0.0);
+  for (auto i : t.l.a) unit[6 * i + 2] += t.l.wa / static_cast<double>(t.l.a.size());
+  for (auto i : t.l.b) unit[6 * i + 2] -= t.l.wb / static_cast<double>(t.l.b.size());
+  LinearSettings ls;
+  ls.method = LinearSettings::Method::direct;
+  held.finalise();
+  const LinearSolution st = solve_linear(t.m, held, std::vector<double>(held.constraints.size(), 0.0), unit, ls);
+  std::vector<double> x = t.m.particles.x0;
+  for (std::size_t k = 0; k < x.size(); ++k) x[k] += st.u[k];
+  const double C = t.l.displacement(x, t.m.particles.x0), k = t.l.stiffness, u = t.c.motions[t.l.motion].value;
+  ASSERT_GT(C, 0);
+  ASSERT_GT(k * C, 0.05);  // the lever's compliance matters
+  QuasiStaticSettings qs;
+  qs.increments = 4;
+  qs.tolerance = 1e-9;
+  QuasiStaticSolver solver(t.m, t.c, qs, ls);
+  for (int i = 1; i <= qs.increments; ++i) solver.advance_to(4e-5 * i / qs.increments);
+  const double F = t.l.force(4e-5, t.c.motions, t.m.particles.x, t.m.particles.x0);
+  EXPECT_NEAR(F, k * u / (1 + k * C), 1e-4 * F);
+  EXPECT_NEAR(t.clamp_reaction(solver.reactions()), -(F * t.l.wa - F * t.l.wb), 1e-6 * F);
+  const Energies e = solver.energies();
+  EXPECT_NEAR(e.external, e.elastic, 1e-4 * e.elastic);
 }

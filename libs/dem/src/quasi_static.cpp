@@ -9,6 +9,8 @@
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/dem/interface_links.hpp"
+#include "sfrc/dem/state.hpp"
+#include "sfrc/io/h5.hpp"
 #include "sfrc/dem/updated_system.hpp"
 
 namespace sfrc::dem {
@@ -65,6 +67,18 @@ QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const Quas
                                      const LinearSettings& linear)
     : model_(model), boundary_(std::move(boundary)), settings_(s), linear_(linear) {
   boundary_.finalise();
+  if (boundary_.levers.size() > 1)
+    throw Error(ErrorContext{"", "solver", "quasi-static", "a scene with at most one lever, or solver: explicit"},
+                "the quasi-static solver takes one lever");
+  if (!boundary_.levers.empty()) {
+    // The matrices are the bonds'; the lever enters each solve (lever_corrected).
+    lever_ = boundary_.levers[0];
+    boundary_.levers.clear();
+    if (!(lever_->stiffness > 0)) throw Error("the lever has no stiffness");
+    lever_g_.assign(6 * model_.size(), 0.0);
+    for (auto i : lever_->a) lever_g_[6 * i + lever_->axis] += lever_->wa / static_cast<double>(lever_->a.size());
+    for (auto i : lever_->b) lever_g_[6 * i + lever_->axis] -= lever_->wb / static_cast<double>(lever_->b.size());
+  }
   applied_.assign(boundary_.constraints.size(), 0.0);
   reaction_.assign(boundary_.constraints.size(), 0.0);
   // Constraints start where the particles are (translations: relative to their base).
@@ -90,8 +104,63 @@ QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const Quas
 
 QuasiStaticSolver::~QuasiStaticSolver() = default;
 
-int QuasiStaticSolver::factorisations() const { return updated_ ? updated_->factorisations() : factorisations_; }
-int QuasiStaticSolver::column_solves() const { return updated_ ? updated_->column_solves() : 0; }
+int QuasiStaticSolver::factorisations() const {
+  return factorisations_before_ + (updated_ ? updated_->factorisations() : factorisations_);
+}
+int QuasiStaticSolver::column_solves() const { return column_solves_before_ + (updated_ ? updated_->column_solves() : 0); }
+
+void QuasiStaticSolver::save(io::Group& g) const {
+  save_model_state(g, model_);
+  io::Group s = g.create_group("quasi_static");
+  s.set_attribute("time", t_);
+  s.set_attribute("load_factor", lambda_);
+  s.set_attribute("external_work", external_);
+  s.set_attribute("factorisations", static_cast<std::int64_t>(factorisations()));
+  s.set_attribute("column_solves", static_cast<std::int64_t>(column_solves()));
+  s.write("applied", applied_, {applied_.size()}, "m or rad");
+  s.write("reaction", reaction_, {reaction_.size()}, "N or N m");
+}
+
+void QuasiStaticSolver::load(const io::Group& g) {
+  load_model_state(g, model_);
+  const io::Group s = g.group("quasi_static");
+  t_ = s.attribute_number("time");
+  lambda_ = s.attribute_number("load_factor");
+  external_ = s.attribute_number("external_work");
+  factorisations_before_ = static_cast<int>(s.attribute_number("factorisations"));
+  column_solves_before_ = static_cast<int>(s.attribute_number("column_solves"));
+  applied_ = s.read<double>("applied", {applied_.size()});
+  reaction_ = s.read<double>("reaction", {reaction_.size()});
+  residual({}, &bond_energy_);  // the elastic energy (and the links' trial state) of the loaded state
+}
+
+double QuasiStaticSolver::lever_force(double u) const {
+  return lever_ ? lever_->stiffness * (u - lever_->displacement(model_.particles.x, model_.particles.x0)) : 0.0;
+}
+
+void QuasiStaticSolver::add_lever_force(std::vector<double>& loads, double u) const {
+  if (!lever_) return;
+  const double F = lever_force(u);
+  for (auto i : lever_->a) loads[6 * i + lever_->axis] += F * lever_g_[6 * i + lever_->axis];
+  for (auto i : lever_->b) loads[6 * i + lever_->axis] += F * lever_g_[6 * i + lever_->axis];
+}
+
+LinearSolution QuasiStaticSolver::lever_corrected(LinearSolution s) const {
+  if (!lever_) return s;
+  double gs = 0, gh = 0;
+  for (std::size_t i = 0; i < model_.size(); ++i)
+    for (int d = 0; d < 3; ++d) {
+      gs += lever_g_[6 * i + d] * s.u[3 * i + d];
+      gh += lever_g_[6 * i + d] * lever_h_.u[3 * i + d];
+    }
+  const double k = lever_->stiffness, alpha = k * gs / (1 + k * gh);
+  for (std::size_t j = 0; j < s.u.size(); ++j) {
+    s.u[j] -= alpha * lever_h_.u[j];
+    s.theta[j] -= alpha * lever_h_.theta[j];
+  }
+  for (std::size_t j = 0; j < s.reactions.size(); ++j) s.reactions[j] -= alpha * lever_h_.reactions[j];
+  return s;
+}
 
 std::vector<double> QuasiStaticSolver::residual(const std::vector<double>& loads, BondEnergy* energy) {
   const std::size_t n = model_.size();
@@ -111,8 +180,11 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
   IncrementReport rep;
   rep.time = t;
   const std::size_t n = model_.size();
-  const std::vector<double> loads = boundary_.load_vector(t, n);
-  std::vector<double> load_motion(boundary_.loads.size(), 0.0);
+  const std::vector<double> point_loads = boundary_.load_vector(t, n);
+  std::vector<double> loads = point_loads, load_motion(boundary_.loads.size(), 0.0);
+  const double lever_u0 = lever_ ? boundary_.motions[lever_->motion].u(t_) : 0.0;
+  const double lever_u = lever_ ? boundary_.motions[lever_->motion].u(t) : 0.0;
+  const double lever_F0 = lever_force(lever_u0), lever_d0 = lever_ ? lever_->displacement(model_.particles.x, model_.particles.x0) : 0.0;
   // Newton on the secant stiffness of the current configuration, rebuilt at every iteration
   // (the co-rotational frames turn with the structure; a stiffness kept from the start of the
   // increment diverges on slender bodies, where axial forces from the rotation are large).
@@ -123,6 +195,8 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
   double previous_residual = 0;
   bool refactor = true;
   for (int it = 1;; ++it) {
+    loads = point_loads;
+    add_lever_force(loads, lever_u);
     std::vector<double> r = residual(loads, &bond_energy_);
     for (std::size_t k = 0; k < boundary_.constraints.size(); ++k) {
       const auto& c = boundary_.constraints[k];
@@ -143,9 +217,12 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
     }
     // Solve K du = r with the prescribed increments (first iteration only).
     const std::vector<double> prescribed = it == 1 ? delta : std::vector<double>(delta.size(), 0.0);
-    if (!system || refactor) system = std::make_unique<LinearSystem>(model_, boundary_, linear_);
+    if (!system || refactor) {
+      system = std::make_unique<LinearSystem>(model_, boundary_, linear_);
+      if (lever_) lever_h_ = system->solve(std::vector<double>(delta.size(), 0.0), lever_g_);
+    }
     refactor = false;
-    const LinearSolution s = system->solve(prescribed, r);
+    const LinearSolution s = lever_corrected(system->solve(prescribed, r));
     rep.linear_iterations += s.report.iterations;
     last_linear_ = s.report;
     apply_increment(model_, s.u, s.theta);
@@ -161,6 +238,9 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
   for (std::size_t k = 0; k < reaction_.size(); ++k) external_ += 0.5 * (previous_reaction[k] + reaction_[k]) * moved[k];
   for (std::size_t k = 0; k < boundary_.loads.size(); ++k)
     external_ += 0.5 * (boundary_.loads[k].at(t_) + boundary_.loads[k].at(t)) * load_motion[k];
+  if (lever_)
+    external_ += 0.5 * (lever_F0 + lever_force(lever_u)) *
+                 (lever_->displacement(model_.particles.x, model_.particles.x0) - lever_d0);
   model_.commit();
   t_ = t;
   return rep;
@@ -175,7 +255,14 @@ IncrementReport QuasiStaticSolver::follow(double end) {
       pattern_[k] = mo.u(end) - mo.u(0.0);
     }
   }
-  if (unit_loads_.empty()) unit_loads_ = boundary_.load_vector(end, n);
+  if (unit_loads_.empty()) {
+    unit_loads_ = unit_rhs_ = boundary_.load_vector(end, n);
+    if (lever_) {
+      const Motion& mo = boundary_.motions[lever_->motion];
+      lever_end_ = mo.u(end) - mo.u(0.0);
+      for (std::size_t k = 0; k < unit_rhs_.size(); ++k) unit_rhs_[k] += lever_->stiffness * lever_end_ * lever_g_[k];
+    }
+  }
   // The state to go back to when an increment fails (damage is recomputed from the committed
   // history at the next force evaluation).
   const std::vector<double> x = model_.particles.x, q = model_.particles.q, applied = applied_, reaction = reaction_;
@@ -193,6 +280,7 @@ IncrementReport QuasiStaticSolver::follow(double end) {
       // The links' trial damage back to the committed state (the retry's first matrix uses it).
       std::vector<double> loads = unit_loads_;
       for (double& f : loads) f *= lambda;
+      add_lever_force(loads, lambda * lever_end_);
       residual(loads, &bond_energy_);
       applied_ = applied;
       reaction_ = reaction;
@@ -263,13 +351,18 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
     if (!update(false)) throw Error("the updated secant matrix is singular");
     ++rep.secant_matrices;
   };
+  const std::vector<double> zero(nc, 0.0);
   auto solve = [&](const std::vector<double>& prescribed, const std::vector<double>& f) {
-    return updated_ ? updated_->solve(prescribed, f) : system->solve(prescribed, f);
+    return lever_corrected(updated_ ? updated_->solve(prescribed, f) : system->solve(prescribed, f));
   };
-  build(tangent, true);  // K0 at the configuration the increment starts from
+  auto rebuild = [&](bool with_tangent, bool fresh) {
+    build(with_tangent, fresh);
+    if (lever_) lever_h_ = updated_ ? updated_->solve(zero, lever_g_) : system->solve(zero, lever_g_);
+  };
+  rebuild(tangent, true);  // K0 at the configuration the increment starts from
   // The unit solution (K b = f(end), prescribed increments = pattern) gives the tip opening per
   // unit load factor; the increment is the smaller of the load-factor step and the tip step.
-  LinearSolution unit = solve(pattern_, unit_loads_);
+  LinearSolution unit = solve(pattern_, unit_rhs_);
   // The path-following constraint g and its linearised change along an increment (u, theta):
   // the effective opening Ue of the crack-tip link (crack-tip control), or the energy the
   // increment dissipates (dissipation control).
@@ -327,21 +420,32 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
                   lambda_, tb, tip->damage(tb), closest, slope, step, driver);
   const double lambda0 = lambda_;
   const std::vector<double> previous_reaction = reaction_;
-  std::vector<double> moved(nc, 0.0), load_motion(boundary_.loads.size(), 0.0), loads(6 * n), zero(nc, 0.0);
+  std::vector<double> moved(nc, 0.0), load_motion(boundary_.loads.size(), 0.0), loads(6 * n);
+  const double lever_F0 = lever_force(lambda0 * lever_end_),
+               lever_d0 = lever_ ? lever_->displacement(p.x, p.x0) : 0.0;
   std::vector<double> u(3 * n), theta(3 * n);
   double previous_residual = 0;
   bool refactor = false, fresh = false;
   int last_fresh = 1;
-  for (int it = 1;; ++it) {
+  // The out-of-balance force at the current iterate (prescribed rows zeroed, their reactions
+  // kept) and its measures in rep.
+  auto evaluate = [&] {
     for (std::size_t k = 0; k < loads.size(); ++k) loads[k] = lambda_ * unit_loads_[k];
+    add_lever_force(loads, lambda_ * lever_end_);
     std::vector<double> r = residual(loads, &bond_energy_);
     for (std::size_t k = 0; k < nc; ++k) {
       const auto& c = boundary_.constraints[k];
       reaction_[k] = -r[6 * c.particle + c.dof];
       r[6 * c.particle + c.dof] = 0.0;
     }
+    measure(r, reaction_, loads, p, boundary_, rep);
+    return r;
+  };
+  // The iterate a Newton step starts from, for the line search.
+  std::vector<double> x_start, q_start, su(3 * n), stheta(3 * n);
+  for (int it = 1;; ++it) {
+    std::vector<double> r = evaluate();
     if (it > 1) {
-      measure(r, reaction_, loads, p, boundary_, rep);
       rep.iterations = it - 1;
       const double miss = rep.tip_control ? std::fabs(constraint() - target) / step : 0.0;
       spdlog::debug("lambda = {:.6g}, Newton iteration {}: out-of-balance {:.3e}, reaction balance {:.3e}, tip {:.2e}",
@@ -368,8 +472,8 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
                             "more iterations, a smaller quasi_static.tip_step, or a looser tolerance");
     }
     if (refactor) {
-      build(tangent, fresh);
-      unit = solve(pattern_, unit_loads_);
+      rebuild(tangent, fresh);
+      unit = solve(pattern_, unit_rhs_);
     }
     // K a = r (prescribed DOFs held), then the load-factor correction: a fixed step at the first
     // iteration (load-factor control), or the one that brings the linearised tip opening to its
@@ -387,12 +491,41 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
       u[k] = a.u[k] + dl * unit.u[k];
       theta[k] = a.theta[k] + dl * unit.theta[k];
     }
-    apply_increment(model_, u, theta);
-    lambda_ += dl;
-    for (std::size_t k = 0; k < nc; ++k) moved[k] += dl * pattern_[k];
+    // The step, or (line search, from the second iteration) the fraction alpha = 2^-h of it with
+    // the smallest out-of-balance force, once the full step has raised it.
+    const double lambda_start = lambda_, start_residual = rep.residual;
+    x_start = p.x;
+    q_start = p.q;
+    auto take = [&](double alpha) {
+      model_.particles.x = x_start;
+      model_.particles.q = q_start;
+      for (std::size_t k = 0; k < 3 * n; ++k) su[k] = alpha * u[k], stheta[k] = alpha * theta[k];
+      apply_increment(model_, su, stheta);
+      lambda_ = lambda_start + alpha * dl;
+    };
+    double alpha = 1;
+    take(alpha);
+    if (it > 1 && settings_.line_search > 0) {
+      evaluate();
+      double best = rep.residual, best_alpha = 1, tried = 1;
+      for (int h = 1; h <= settings_.line_search && rep.residual > start_residual; ++h) {
+        tried = std::ldexp(1.0, -h);
+        take(tried);
+        evaluate();
+        if (rep.residual < best) best = rep.residual, best_alpha = tried;
+      }
+      if (best_alpha != tried) take(best_alpha);
+      alpha = best_alpha;
+      if (alpha < 1) {
+        ++rep.line_searches;
+        spdlog::trace("lambda = {:.6g}: line search keeps {} of the step (out-of-balance {:.3e} from {:.3e})", lambda_,
+                      alpha, best, start_residual);
+      }
+    }
+    for (std::size_t k = 0; k < nc; ++k) moved[k] += alpha * dl * pattern_[k];
     for (std::size_t k = 0; k < boundary_.loads.size(); ++k) {
       const auto& l = boundary_.loads[k];
-      load_motion[k] += l.dof < 3 ? u[3 * l.particle + l.dof] : theta[3 * l.particle + l.dof - 3];
+      load_motion[k] += alpha * (l.dof < 3 ? u[3 * l.particle + l.dof] : theta[3 * l.particle + l.dof - 3]);
     }
   }
   for (std::size_t k = 0; k < nc; ++k) applied_[k] += moved[k];
@@ -402,6 +535,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
     const auto& l = boundary_.loads[k];
     external_ += 0.5 * (lambda0 + lambda_) * l.at(end) * load_motion[k];
   }
+  if (lever_) external_ += 0.5 * (lever_F0 + lever_force(lambda_ * lever_end_)) * (lever_->displacement(p.x, p.x0) - lever_d0);
   rep.load_factor = lambda_;
   rep.tip_opening = tip ? tip->effective_opening(p, tb) : 0.0;
   rep.dissipation_control = by_dissipation && rep.tip_control;

@@ -386,6 +386,24 @@ std::string state_hash(const RunOptions& o, const std::vector<std::string>& file
   return h.hex();
 }
 
+// The MMB lever's loads for F = 1 N ([n][6]): wa on `a` along +axis, wb on `b` along -axis.
+void add_unit_lever_loads(const Lever& l, std::vector<double>& loads) {
+  for (auto i : l.a) loads[6 * i + l.axis] += l.wa / static_cast<double>(l.a.size());
+  for (auto i : l.b) loads[6 * i + l.axis] -= l.wb / static_cast<double>(l.b.size());
+}
+
+// The lever's compliance C (load-point displacement per newton) from the linear response `st`
+// to its unit loads; an error when the lever's groups do not move.
+double lever_compliance(const Lever& l, const Model& model, const LinearSolution& st, const Scene& scene) {
+  std::vector<double> x = model.particles.x0;
+  for (std::size_t k = 0; k < x.size(); ++k) x[k] += st.u[k];
+  const double C = l.displacement(x, model.particles.x0);
+  if (!(C > 0))
+    throw Error(ErrorContext{scene.source, "delamination", "", "a lever with a positive compliance"},
+                "the lever's groups do not move under its load");
+  return C;
+}
+
 std::string frame_file(const std::string& work, std::uint64_t step) {
   return (fs::path(work) / fmt::format("frame_{:012d}.h5", step)).string();
 }
@@ -482,20 +500,12 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
     std::vector<double> loads = b.load_vector(1.0, model.size());
     const std::vector<Lever> levers = b.levers;
     b.levers.clear();
-    for (const Lever& l : levers) {
-      for (auto i : l.a) loads[6 * i + l.axis] += l.wa / static_cast<double>(l.a.size());
-      for (auto i : l.b) loads[6 * i + l.axis] -= l.wb / static_cast<double>(l.b.size());
-    }
+    for (const Lever& l : levers) add_unit_lever_loads(l, loads);
     try {
       const LinearSolution st = solve_linear(model, b, prescribed, loads, scene.linear);
       double shape_scale = 1.0;
       if (!levers.empty()) {
-        std::vector<double> x = model.particles.x0;
-        for (std::size_t k = 0; k < x.size(); ++k) x[k] += st.u[k];
-        const double C = levers[0].displacement(x, model.particles.x0);
-        if (!(C > 0))
-          throw Error(ErrorContext{scene.source, "delamination", "", "a lever with a positive compliance"},
-                      "the lever's groups do not move under its load");
+        const double C = lever_compliance(levers[0], model, st, scene);
         lever_stiffness = 20.0 / C;
         shape_scale = b.motions[levers[0].motion].value / C;
         spdlog::info("lever: compliance {:.4g} m/N at a0, penalty stiffness {:.4g} N/m (20x the specimen's)", C,
@@ -539,6 +549,20 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
                  T1 > 0 ? duration / T1 : 0.0);
   }
   ResolvedScene rs = resolve_scene(scene, model, duration);
+  if (!dynamic && !rs.boundary.levers.empty()) {
+    // The quasi-static lever: the same penalty as the explicit one's, from its linear compliance.
+    Boundary b = rs.boundary;
+    b.levers.clear();
+    std::vector<double> loads(6 * model.size(), 0.0);
+    add_unit_lever_loads(rs.boundary.levers[0], loads);
+    const LinearSolution st = solve_linear(model, b, std::vector<double>(b.constraints.size(), 0.0), loads, scene.linear);
+    lever_stiffness = 20.0 / lever_compliance(rs.boundary.levers[0], model, st, scene);
+    spdlog::info("lever: penalty stiffness {:.4g} N/m (20x the specimen's at a0)", lever_stiffness);
+  }
+  if (scene.solver == SolverKind::quasi_static && scene.quasi_static.control != QuasiStaticSettings::Control::displacement)
+    // Path following scales the motions by the load factor: u = lambda u(end). A linear profile
+    // makes the sensors' u(t) at t = lambda end the same (the lever's force).
+    for (auto& mo : rs.boundary.motions) mo.profile = Motion::Profile::linear;
   for (auto& l : rs.boundary.levers) {
     if (!(lever_stiffness > 0))
       throw Error(ErrorContext{scene.source, "delamination.lever", "true", "a lever whose compliance is known"},
@@ -557,14 +581,32 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
   double seconds_solve = 0;
 
   if (!dynamic) {
-    // Static solvers: the reference state, then the loaded state(s).
-    Energies e0;
-    rec.record(0.0, 0, model, reactions, &e0);
-    fs::remove_all(work);
+    // Static solvers: the reference state, then the loaded state(s). The quasi-static solver
+    // checkpoints between increments and resumes (the reference state is then in the work folder).
+    const std::string checkpoint = (fs::path(work) / "checkpoint.h5").string();
+    const std::string hash = state_hash(o, in.files);
+    std::optional<io::File> resume_from;
+    if (scene.solver == SolverKind::quasi_static && o.resume) {
+      if (fs::exists(checkpoint)) {
+        resume_from = io::File::open_read(checkpoint);
+        if (resume_from->attribute_string("state_hash") != hash)
+          throw Error(ErrorContext{checkpoint, "@state_hash", "", "the configuration and inputs of the interrupted run"},
+                      "the checkpoint belongs to another configuration or other inputs: run without --resume");
+      } else {
+        spdlog::warn("no checkpoint in {}: starting from the beginning", work);
+      }
+    }
+    if (!resume_from) {
+      Energies e0;
+      rec.record(0.0, 0, model, reactions, &e0);
+      fs::remove_all(work);
+      if (frames) {
+        fs::create_directories(work);
+        io::File ff = io::File::create(frame_file(work, 0));
+        write_frame(ff, model, 0.0, 0, false);
+      }
+    }
     if (frames) {
-      fs::create_directories(work);
-      io::File ff = io::File::create(frame_file(work, 0));
-      write_frame(ff, model, 0.0, 0, false);
       frame_files.push_back(frame_file(work, 0));
       frame_times.push_back(0.0);
     }
@@ -602,12 +644,40 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
     } else {
       QuasiStaticSolver qs(model, rs.boundary, scene.quasi_static, scene.linear);
       Json incs = Json::array();
-      int newton = 0, tip_increments = 0;
+      int newton = 0, tip_increments = 0, first = 1;
       const QuasiStaticSettings& qss = scene.quasi_static;
       const bool tip = qss.control != QuasiStaticSettings::Control::displacement;
+      if (resume_from) {
+        qs.load(resume_from->group("checkpoint"));
+        rec.load(resume_from->group("series"));
+        incs = Json::parse(resume_from->attribute_string("increments"));
+        first = static_cast<int>(resume_from->attribute_number("increment")) + 1;
+        newton = static_cast<int>(resume_from->attribute_number("newton_iterations"));
+        tip_increments = static_cast<int>(resume_from->attribute_number("constrained_increments"));
+        resume_from.reset();
+        spdlog::info("resumed from {} at increment {} (load factor {:.4g})", checkpoint, first - 1,
+                     tip ? qs.load_factor() : static_cast<double>(first - 1) / qss.increments);
+      }
+      auto save_checkpoint = [&](int k) {
+        fs::create_directories(work);
+        io::OutputFile cf(checkpoint);
+        cf.file().set_attribute("state_hash", hash);
+        cf.file().set_attribute("increment", static_cast<std::int64_t>(k));
+        cf.file().set_attribute("newton_iterations", static_cast<std::int64_t>(newton));
+        cf.file().set_attribute("constrained_increments", static_cast<std::int64_t>(tip_increments));
+        cf.file().set_attribute("increments", incs.dump());
+        io::Group g = cf.file().create_group("checkpoint");
+        qs.save(g);
+        io::Group series = cf.file().create_group("series");
+        rec.save(series);
+        cf.commit();
+      };
+      SignalGuard guard;
+      Progress progress("quasi-static", 1.0);
+      double last_checkpoint = t0, reached = 0;
       // Displacement control: `increments` equal steps in time. Crack-tip control: increments of
       // the load factor until it reaches 1 (the final displacement), each recorded.
-      for (int k = 1; tip ? qs.load_factor() < 1.0 - 1e-12 : k <= qss.increments; ++k) {
+      for (int k = first; tip ? qs.load_factor() < 1.0 - 1e-12 : k <= qss.increments; ++k) {
         if (tip && k > qss.max_increments)
           throw Error(ErrorContext{scene.source, "quasi_static.max_increments", std::to_string(qss.max_increments),
                                    "more increments or a larger quasi_static.tip_step"},
@@ -631,6 +701,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
           j["cutbacks"] = ir.cutbacks;
           j["tangent_matrices"] = ir.tangent_matrices;
           j["secant_matrices"] = ir.secant_matrices;
+          j["line_searches"] = ir.line_searches;
           spdlog::info("increment {} ({}): load factor {:.4f}, {} Newton iterations ({} linear), out-of-balance {:.2e}, "
                        "reaction balance {:.2e}{}",
                        k, !ir.tip_control ? "load factor" : ir.dissipation_control ? "dissipation" : "crack tip", ir.load_factor, ir.iterations,
@@ -641,8 +712,29 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
                        k, qss.increments, ir.iterations, ir.linear_iterations, ir.residual, ir.balance);
         }
         incs.push_back(j);
+        reached = std::max(reached, tip ? qs.load_factor() : static_cast<double>(k) / qss.increments);
+        std::string status = fmt::format("increment {}", k);
+        if (rs.delamination && rec.points())
+          status += fmt::format(", F = {:.4g} N, a = {:.4g} mm", rec.get("force").values.back(),
+                                1e3 * rec.get("crack_length").values.back());
+        progress.update(reached, status);
+        const bool finished = tip ? qs.load_factor() >= 1.0 - 1e-12 : k >= qss.increments;
+        const bool interrupted =
+            g_interrupted || (o.interrupt_after && static_cast<std::uint64_t>(k - first + 1) >= o.interrupt_after);
+        const bool by_steps = scene.output.checkpoint_steps && k % scene.output.checkpoint_steps == 0;
+        if ((interrupted || by_steps || now() - last_checkpoint > scene.output.checkpoint_seconds) && !finished) {
+          save_checkpoint(k);
+          last_checkpoint = now();
+          if (interrupted)
+            throw Error(ErrorContext{o.output, "", "", ""},
+                        fmt::format("interrupted after increment {} (load factor {:.6g}); checkpoint written to {}: "
+                                    "continue with --resume",
+                                    k, tip ? qs.load_factor() : static_cast<double>(k) / qss.increments, checkpoint));
+        }
       }
+      progress.finish();
       reactions = qs.reactions();
+      solver_json["resumed_after_increment"] = first - 1;
       solver_json["increments"] = incs;
       solver_json["newton_iterations"] = newton;
       if (tip) {

@@ -247,8 +247,9 @@ Scene read_scene(const Config& c) {
       t.lever_arm = d.quantity("lever_arm", dim::length, Range::positive());
       t.lever = d.boolean("lever", true);
       if (!t.lever) t.velocity_ratio = d.number("velocity_ratio", Range::open(0.0, 100.0));
-      if (t.lever && s.solver != SolverKind::explicit_dynamics)
-        d.fail("lever", "the MMB lever needs the explicit solver", "solver: explicit, or lever: false with velocity_ratio");
+      if (t.lever && s.solver == SolverKind::linear_static)
+        d.fail("lever", "the MMB lever needs the explicit or the quasi-static solver",
+               "solver: explicit or quasi-static, or lever: false with velocity_ratio");
     }
   } else if (c.has("delamination")) {
     c.fail("delamination", "delamination settings without the delamination scene", "scene: delamination");
@@ -370,6 +371,7 @@ Scene read_scene(const Config& c) {
     s.quasi_static.matrix_updates = q->choice("matrix", "updated", {"updated", "factorised"}) == "updated";
     s.quasi_static.max_updated_links =
         static_cast<std::size_t>(q->integer("max_updated_links", 100, Range::closed(1, 100000)));
+    s.quasi_static.line_search = static_cast<int>(q->integer("line_search", 4, Range::closed(0, 30)));
   }
   if (s.solver != SolverKind::quasi_static && c.has("quasi_static"))
     c.fail("quasi_static", "quasi-static settings with another solver", "solver: quasi-static");

@@ -8,6 +8,7 @@
 // crack-tip opening (follow, quasi_static.control: crack-tip) for softening interfaces; bond
 // sets commit their history after each converged increment.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "sfrc/dem/boundary.hpp"
@@ -32,6 +33,7 @@ struct IncrementReport {
   double tip_opening = 0;
   int cutbacks = 0;
   int tangent_matrices = 0, secant_matrices = 0;  // follow(): Newton matrices with the links' tangent / secant
+  int line_searches = 0;                          // follow(): Newton steps the line search shortened
 };
 
 class InterfaceLinks;
@@ -63,9 +65,21 @@ class QuasiStaticSolver {
   // columns (matrix: updated).
   int factorisations() const;
   int column_solves() const;
+  // Checkpoints between increments: the model state and the solver's (load factor, prescribed
+  // values reached, reactions, external work, counters); load() continues to the same bits
+  // (every increment starts from a fresh Newton matrix).
+  void save(io::Group& g) const;
+  void load(const io::Group& g);
 
  private:
   std::vector<double> residual(const std::vector<double>& loads, BondEnergy* energy);  // [n][6] f_ext + bond forces
+  // The MMB lever (boundary.levers, at most one): its force F = k (u - delta) on the loads, where
+  // u is the lever's motion and delta = g . (x - x0) its load-point displacement; its stiffness
+  // k g g^T enters every solve as a rank-one (Sherman-Morrison) correction of the bonds' matrix:
+  // x = s - alpha h, h = K^-1 g, alpha = k g . s / (1 + k g . h).
+  double lever_force(double u) const;
+  void add_lever_force(std::vector<double>& loads, double u) const;
+  LinearSolution lever_corrected(LinearSolution s) const;
   IncrementReport follow_once(double end, double scale, bool retry);
   std::unique_ptr<LinearSystem> newton_matrix(IncrementReport& rep, bool tangent);
   Model& model_;
@@ -83,6 +97,12 @@ class QuasiStaticSolver {
   double lambda_ = 0;
   std::unique_ptr<UpdatedSystem> updated_;  // crack-tip with a direct solver and matrix_updates
   int factorisations_ = 0;
+  int factorisations_before_ = 0, column_solves_before_ = 0;  // counted before a resume
+  std::optional<Lever> lever_;
+  std::vector<double> lever_g_;   // [n][6]: wa / |a| on a, -wb / |b| on b, along the lever's axis
+  LinearSolution lever_h_;        // K^-1 g with the current Newton matrix
+  double lever_end_ = 0;          // follow(): the lever's motion per unit load factor
+  std::vector<double> unit_rhs_;  // follow(): d(loads)/dlambda at fixed x, the lever's k lever_end g included
 };
 
 }  // namespace sfrc::dem

@@ -4,7 +4,7 @@
 // snapshots, checkpoints and resume, and the output file: kind `run` (docs/file-formats.md) with
 // an XDMF temporal collection for ParaView, or kind `effective` for the tensile result.
 //
-// Checkpoints (explicit solver) go to a work folder beside the output (.<name>.work/) with the
+// Checkpoints (explicit solver; quasi-static between increments) go to a work folder beside the output (.<name>.work/) with the
 // snapshots written so far; --resume continues from the last one to the same bits as an
 // uninterrupted run. SIGINT and SIGTERM write a checkpoint and stop with an error naming
 // --resume. The final file is written under a temporary name and renamed when complete.

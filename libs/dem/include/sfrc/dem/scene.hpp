@@ -153,14 +153,19 @@ struct QuasiStaticSettings {
   // links have changed, and after a failed increment.
   bool matrix_updates = true;
   std::size_t max_updated_links = 100;
+  // Path following: backtracking line search. A Newton step that raises the out-of-balance force
+  // is halved (from the iterate it started at) up to line_search times and the best fraction is
+  // kept: it breaks the two-cycles of a piecewise-linear law (a link or a contact switching state
+  // between two iterates). 0: full steps.
+  int line_search = 4;
 };
 
 struct OutputSpec {
   std::string kind = "run";         // run | effective (tensile result as kind effective)
   std::size_t series = 200;         // series points over the run (explicit)
   std::size_t frames = 5;           // snapshots over the run (0: none; static solvers: the final state)
-  double checkpoint_seconds = 300;  // wall time between checkpoints (explicit)
-  std::uint64_t checkpoint_steps = 0;  // or every so many steps (0: by wall time)
+  double checkpoint_seconds = 300;  // wall time between checkpoints (explicit; quasi-static: between increments)
+  std::uint64_t checkpoint_steps = 0;  // or every so many steps or increments (0: by wall time)
 };
 
 struct Scene {
