@@ -215,3 +215,36 @@ TEST(Delamination, QuasiStaticResumeGivesTheSameBitsAsAnUninterruptedRun) {
   EXPECT_EQ(number(jp, "solver_report", "newton_iterations"), number(jf, "solver_report", "newton_iterations"));
   EXPECT_EQ(number(jp, "solver_report", "factorisations"), number(jf, "solver_report", "factorisations"));
 }
+
+// The MMB with its lever, quasi-static: the lever a rank-one correction of each solve, contact in
+// the pre-crack, the energy line search finding the contact zone. A 1,000-particle specimen (21 x
+// 2 x 2 mm, half-span L = 10 mm, lever arm c = 10 mm, a0 = 6 mm) followed to the lever's final
+// displacement: the last increment lands on it, the crack grows, and the work of the lever's loads
+// equals the elastic plus the dissipated energy (a static solve has no kinetic energy: the lever's
+// work and the contact forces both enter this balance).
+TEST(Delamination, QuasiStaticMmbWithTheLeverReachesTheEndAndBalancesItsEnergy) {
+  const std::string spec = packed_box("mmb_qs_specimen.h5", {21e-3, 2e-3, 2e-3}, 1000, 0.55, 7);
+  const std::string yaml = R"(
+scene: delamination
+physics: [beams, interface_links]
+material: {E_mu: 50 GPa, r_mu: 0.5, density: 1500 kg/m^3}
+interface_links: {normal_strength: 60 MPa, shear_strength: 60 MPa, G_Ic: 300 J/m^2, G_IIc: 300 J/m^2,
+                  precrack: {length: 6 mm}, contact: true}
+delamination: {test: MMB, displacement: 1.5 mm, half_span: 10 mm, lever_arm: 10 mm, E: 20 GPa}
+output: {frames: 0, series: 200}
+)" + quasi_static("{control: dissipation, increments: 10, max_iterations: 60}");
+  const std::string out = temp_path("mmb_qs.h5");
+  const Json j = run(yaml, {spec}, out);
+  const DcbRun r = read_dcb(out);
+  EXPECT_EQ(r.test, "MMB");
+  const io::File f = io::File::open_read(out);
+  const auto t = f.read<double>("series/time");
+  EXPECT_DOUBLE_EQ(t.back(), 1.0);  // the final lever displacement, not past it
+  EXPECT_GT(number(j, "solver_report", "crack_tip_increments"), 10.0);
+  ASSERT_GT(r.a.back(), r.a0 + 0.5e-3);
+  EXPECT_GT(r.diss.back(), 0.0);
+  EXPECT_LT(std::fabs(r.balance.back()), 0.005 * r.work.back());  // trapezoid rule over the increments
+  // The force rises on the elastic branch: positive and growing over the first records.
+  EXPECT_GT(r.F[3], r.F[1]);
+  EXPECT_GT(r.F[1], 0.0);
+}

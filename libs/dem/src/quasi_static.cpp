@@ -267,24 +267,41 @@ IncrementReport QuasiStaticSolver::follow(double end) {
   // history at the next force evaluation).
   const std::vector<double> x = model_.particles.x, q = model_.particles.q, applied = applied_, reaction = reaction_;
   const double lambda = lambda_;
+  auto restore = [&] {
+    model_.particles.x = x;
+    model_.particles.q = q;
+    // The links' trial damage back to the committed state (the retry's first matrix uses it).
+    std::vector<double> loads = unit_loads_;
+    for (double& f : loads) f *= lambda;
+    add_lever_force(loads, lambda * lever_end_);
+    residual(loads, &bond_energy_);
+    applied_ = applied;
+    reaction_ = reaction;
+    lambda_ = lambda;
+  };
+  FollowStep step = FollowStep::normal;
   for (int cut = 0;; ++cut) {
     try {
-      IncrementReport rep = follow_once(end, std::ldexp(1.0, -cut), cut > 0);
+      IncrementReport rep = follow_once(end, std::ldexp(1.0, -cut), cut > 0 ? FollowStep::retry : step);
       rep.cutbacks = cut;
       return rep;
+    } catch (const PastTheEnd&) {
+      // The constraint's increment ends past lambda = 1: the last one goes to lambda = 1 by the
+      // load factor, or (when that fails: a snap-back at the end) ends past it after all.
+      restore();
+      spdlog::debug("lambda = {:.6g}: the increment ends past the final displacement; to it by the load factor", lambda);
+      try {
+        return follow_once(end, 1.0, FollowStep::to_end);
+      } catch (const Error& e) {
+        spdlog::debug("lambda = {:.6g}: no load-factor step to the end ({})", lambda, e.what());
+        restore();
+        step = FollowStep::past_the_end;
+        --cut;
+      }
     } catch (const Error& e) {
       if (cut >= settings_.cutbacks) throw;
       spdlog::debug("lambda = {:.6g}: increment failed ({}); again with step x {}", lambda, e.what(), std::ldexp(1.0, -cut - 1));
-      model_.particles.x = x;
-      model_.particles.q = q;
-      // The links' trial damage back to the committed state (the retry's first matrix uses it).
-      std::vector<double> loads = unit_loads_;
-      for (double& f : loads) f *= lambda;
-      add_lever_force(loads, lambda * lever_end_);
-      residual(loads, &bond_energy_);
-      applied_ = applied;
-      reaction_ = reaction;
-      lambda_ = lambda;
+      restore();
     }
   }
 }
@@ -313,7 +330,8 @@ std::unique_ptr<LinearSystem> QuasiStaticSolver::newton_matrix(IncrementReport& 
   return std::make_unique<LinearSystem>(model_, boundary_, linear_);
 }
 
-IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool retry) {
+IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowStep kind) {
+  const bool retry = kind == FollowStep::retry, to_end = kind == FollowStep::to_end;
   IncrementReport rep;
   const Particles& p = model_.particles;
   const std::size_t n = model_.size(), nc = boundary_.constraints.size();
@@ -402,12 +420,12 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
       }
     if (tip) step = scale * settings_.tip_step * tip->failure_opening(p, tb);
   }
-  const double step_lambda = scale * std::min(1.0 / settings_.increments, 1.0 - lambda_);
+  const double step_lambda = to_end ? 1.0 - lambda_ : scale * std::min(1.0 / settings_.increments, 1.0 - lambda_);
   // The increment is the smaller of the load-factor step and the constraint's step, taken under
   // the constraint whenever the load factor changes it noticeably (then lambda is solved for and
   // may decrease: a linearised load step would fail at a local snap-back); a retry after a failed
   // increment always keeps to the constraint.
-  rep.tip_control = slope > 0 && (retry || slope * step_lambda > 1e-3 * step);
+  rep.tip_control = !to_end && slope > 0 && (retry || slope * step_lambda > 1e-3 * step);
   if (rep.tip_control) step = std::min(step, slope * step_lambda);
   const double target = rep.tip_control ? constraint() + step : 0.0;
   const char* driver = !rep.tip_control ? "load-factor" : by_dissipation ? "dissipation" : "crack-tip";
@@ -450,17 +468,19 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
       const double miss = rep.tip_control ? std::fabs(constraint() - target) / step : 0.0;
       spdlog::debug("lambda = {:.6g}, Newton iteration {}: out-of-balance {:.3e}, reaction balance {:.3e}, tip {:.2e}",
                     lambda_, it - 1, rep.residual, rep.balance, miss);
-      // Diverging (an out-of-balance force above the reactions, past the first iterations): give
-      // up at once, follow() retries with half the step.
-      if (!std::isfinite(rep.residual) || !std::isfinite(lambda_) || (it > 3 && rep.residual > 1.0))
+      // Diverging (an out-of-balance force ten times the reactions past the first iterations, or
+      // still above them after fifteen; a contact zone being found takes several at about 1):
+      // give up at once, follow() retries with half the step.
+      if (!std::isfinite(rep.residual) || !std::isfinite(lambda_) || (it > 3 && rep.residual > 10.0) ||
+          (it > 15 && rep.residual > 1.0))
         throw Error(fmt::format("Newton diverged at lambda = {:.6g} (out-of-balance {:.3g})", lambda_, rep.residual));
       if (balanced(rep, settings_.tolerance) && miss <= 1e-4) break;
       // An updated matrix costs little: every iteration has the links' current stiffness; K0 is
-      // factorised again at the current configuration when the out-of-balance force stagnates
-      // (reduced by less than a fifth; at most every fifth iteration): the beams have turned since
-      // the increment started (large rotations: the ELS arms).
+      // factorised again at the current configuration when Newton slows down (the out-of-balance
+      // force reduced by less than half; at most every third iteration): the beams have turned
+      // since the increment started (large rotations: the ELS arms, the MMB's lifted arm).
       refactor = updated_ || refactor_due(settings_.stiffness, it, rep.residual, previous_residual);
-      fresh = updated_ && it > 6 && rep.residual > 0.8 * previous_residual && it - last_fresh >= 5;
+      fresh = updated_ && it > 2 && rep.residual > 0.5 * previous_residual && it - last_fresh >= 3;
       if (fresh) last_fresh = it;
       if (tangent && it > 2 && rep.residual > previous_residual && ++rises >= settings_.tangent_rises) {
         tangent = false;
@@ -491,8 +511,12 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
       u[k] = a.u[k] + dl * unit.u[k];
       theta[k] = a.theta[k] + dl * unit.theta[k];
     }
-    // The step, or (line search, from the second iteration) the fraction alpha = 2^-h of it with
-    // the smallest out-of-balance force, once the full step has raised it.
+    // The step, or (line search, from the second iteration) a fraction alpha of it. When the step
+    // is a descent direction of the potential energy (s(0) > 0, s(alpha) = d . r(x + alpha d) its
+    // slope, the work of the out-of-balance force along the step), alpha brings the slope down to
+    // 0.8 s(0) by regula falsi (Crisfield 1991, sec. 9.5): it finds the active set of contacts and
+    // softening links that a full step overshoots. Otherwise the step is halved while it raises
+    // the out-of-balance force, and the best fraction kept (a two-cycle of a link switching state).
     const double lambda_start = lambda_, start_residual = rep.residual;
     x_start = p.x;
     q_start = p.q;
@@ -503,23 +527,42 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
       apply_increment(model_, su, stheta);
       lambda_ = lambda_start + alpha * dl;
     };
+    auto slope = [&](const std::vector<double>& f) {
+      double w = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        for (int d = 0; d < 3; ++d) w += u[3 * i + d] * f[6 * i + d] + theta[3 * i + d] * f[6 * i + 3 + d];
+      return w;
+    };
     double alpha = 1;
+    const double s0 = slope(r);
     take(alpha);
     if (it > 1 && settings_.line_search > 0) {
-      evaluate();
-      double best = rep.residual, best_alpha = 1, tried = 1;
-      for (int h = 1; h <= settings_.line_search && rep.residual > start_residual; ++h) {
-        tried = std::ldexp(1.0, -h);
-        take(tried);
-        evaluate();
-        if (rep.residual < best) best = rep.residual, best_alpha = tried;
+      double s1 = slope(evaluate());
+      if (s0 > 0 && s1 < -0.8 * s0) {
+        double lo = 0, s_lo = s0, hi = 1, s_hi = s1;
+        for (int h = 1; h <= settings_.line_search; ++h) {
+          alpha = std::clamp(lo - s_lo * (hi - lo) / (s_hi - s_lo), lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo));
+          take(alpha);
+          s1 = slope(evaluate());
+          if (std::fabs(s1) <= 0.8 * s0) break;
+          if (s1 > 0) lo = alpha, s_lo = s1;
+          else hi = alpha, s_hi = s1;
+        }
+      } else if (s0 <= 0) {
+        double best = rep.residual, best_alpha = 1, tried = 1;
+        for (int h = 1; h <= settings_.line_search && rep.residual > start_residual; ++h) {
+          tried = std::ldexp(1.0, -h);
+          take(tried);
+          evaluate();
+          if (rep.residual < best) best = rep.residual, best_alpha = tried;
+        }
+        if (best_alpha != tried) take(best_alpha);
+        alpha = best_alpha;
       }
-      if (best_alpha != tried) take(best_alpha);
-      alpha = best_alpha;
       if (alpha < 1) {
         ++rep.line_searches;
-        spdlog::trace("lambda = {:.6g}: line search keeps {} of the step (out-of-balance {:.3e} from {:.3e})", lambda_,
-                      alpha, best, start_residual);
+        spdlog::trace("lambda = {:.6g}: line search keeps {:.3g} of the step (slope {:.3e} from {:.3e})", lambda_, alpha,
+                      s1, s0);
       }
     }
     for (std::size_t k = 0; k < nc; ++k) moved[k] += alpha * dl * pattern_[k];
@@ -528,6 +571,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, bool re
       load_motion[k] += alpha * (l.dof < 3 ? u[3 * l.particle + l.dof] : theta[3 * l.particle + l.dof - 3]);
     }
   }
+  if (rep.tip_control && kind != FollowStep::past_the_end && lambda_ > 1.0 + 1e-12) throw PastTheEnd{};
   for (std::size_t k = 0; k < nc; ++k) applied_[k] += moved[k];
   // External work (trapezoid): supports, and the loads lambda f(end).
   for (std::size_t k = 0; k < nc; ++k) external_ += 0.5 * (previous_reaction[k] + reaction_[k]) * moved[k];

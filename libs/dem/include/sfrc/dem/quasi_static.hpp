@@ -80,7 +80,12 @@ class QuasiStaticSolver {
   double lever_force(double u) const;
   void add_lever_force(std::vector<double>& loads, double u) const;
   LinearSolution lever_corrected(LinearSolution s) const;
-  IncrementReport follow_once(double end, double scale, bool retry);
+  // One increment of follow(): normal, a retry after a failure (always under the constraint),
+  // the load-factor step to lambda = 1, or one allowed to end past it (no load-factor step got
+  // there). An increment under the constraint that ends past lambda = 1 throws PastTheEnd.
+  enum class FollowStep { normal, retry, to_end, past_the_end };
+  struct PastTheEnd {};
+  IncrementReport follow_once(double end, double scale, FollowStep kind);
   std::unique_ptr<LinearSystem> newton_matrix(IncrementReport& rep, bool tangent);
   Model& model_;
   Boundary boundary_;
