@@ -442,8 +442,8 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
   const double lever_F0 = lever_force(lambda0 * lever_end_),
                lever_d0 = lever_ ? lever_->displacement(p.x, p.x0) : 0.0;
   std::vector<double> u(3 * n), theta(3 * n);
-  double previous_residual = 0;
-  bool refactor = false, fresh = false;
+  double previous_residual = 0, residual_two_back = -1;
+  bool refactor = false, fresh = false, cycling = false;
   int last_fresh = 1;
   // The out-of-balance force at the current iterate (prescribed rows zeroed, their reactions
   // kept) and its measures in rep.
@@ -486,6 +486,10 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
         tangent = false;
         refactor = true;
       }
+      // A two-cycle: the out-of-balance force of two iterations ago again (links switching between
+      // loading and unloading, and back); the line search then halves the step.
+      cycling = it > 3 && std::fabs(rep.residual - residual_two_back) <= 1e-3 * rep.residual;
+      residual_two_back = previous_residual;
       previous_residual = rep.residual;
       if (it > settings_.max_iterations)
         throw not_converged(fmt::format("lambda = {:.6g}", lambda_), rep, settings_,
@@ -504,8 +508,17 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
     double dl = it == 1 ? step_lambda : 0.0;
     if (rep.tip_control) {
       const double ga = constraint_change(a), gb = constraint_change(unit);
-      if (!(std::fabs(gb) > 0)) throw Error("the path-following constraint does not change with the load factor");
-      dl = (target - constraint() - ga) / gb;
+      if (std::fabs(gb) > 0) {
+        dl = (target - constraint() - ga) / gb;
+      } else if (by_dissipation) {
+        // No link on its damage surface any more (the bottom of a snap-back: the model reloads
+        // elastically): the rest of the increment is the load-factor step.
+        spdlog::debug("lambda = {:.6g}: nothing dissipates; the increment goes on by the load factor", lambda_);
+        rep.tip_control = false;
+        dl = lambda0 + step_lambda - lambda_;
+      } else {
+        throw Error("the path-following constraint does not change with the load factor");
+      }
     }
     for (std::size_t k = 0; k < 3 * n; ++k) {
       u[k] = a.u[k] + dl * unit.u[k];
@@ -515,8 +528,8 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
     // is a descent direction of the potential energy (s(0) > 0, s(alpha) = d . r(x + alpha d) its
     // slope, the work of the out-of-balance force along the step), alpha brings the slope down to
     // 0.8 s(0) by regula falsi (Crisfield 1991, sec. 9.5): it finds the active set of contacts and
-    // softening links that a full step overshoots. Otherwise the step is halved while it raises
-    // the out-of-balance force, and the best fraction kept (a two-cycle of a link switching state).
+    // softening links that a full step overshoots. Otherwise, and in a two-cycle, the step is
+    // halved while it raises the out-of-balance force, and the best fraction kept.
     const double lambda_start = lambda_, start_residual = rep.residual;
     x_start = p.x;
     q_start = p.q;
@@ -538,7 +551,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
     take(alpha);
     if (it > 1 && settings_.line_search > 0) {
       double s1 = slope(evaluate());
-      if (s0 > 0 && s1 < -0.8 * s0) {
+      if (s0 > 0 && s1 < -0.8 * s0 && !cycling) {
         double lo = 0, s_lo = s0, hi = 1, s_hi = s1;
         for (int h = 1; h <= settings_.line_search; ++h) {
           alpha = std::clamp(lo - s_lo * (hi - lo) / (s_hi - s_lo), lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo));
@@ -548,7 +561,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
           if (s1 > 0) lo = alpha, s_lo = s1;
           else hi = alpha, s_hi = s1;
         }
-      } else if (s0 <= 0) {
+      } else if (s0 <= 0 || cycling) {
         double best = rep.residual, best_alpha = 1, tried = 1;
         for (int h = 1; h <= settings_.line_search && rep.residual > start_residual; ++h) {
           tried = std::ldexp(1.0, -h);
