@@ -114,12 +114,11 @@ TEST(Delamination, SmallDcbFollowsBeamTheoryAndSpendsGIcPerCrackArea) {
   EXPECT_EQ(links->find("brittle_mode_I")->number(), 0.0);
 }
 
-// Path following (quasi_static.control: dissipation, the updated Newton matrix) on a smaller DCB
-// than the explicit test's (12 x 2 x 2 mm, 600 particles, a0 = 4 mm; same material): the
-// quasi-static solver follows the crack through propagation by the energy each increment
-// dissipates, where displacement control in the same increments does not converge (or needs
-// several times the Newton iterations). (The test's name keeps its first method: crack-tip
-// control stops on this specimen at lambda = 0.44, Newton stalling; docs/validation.md.)
+// Path following (quasi_static.control: crack-tip, the updated Newton matrix, the line search)
+// on a smaller DCB than the explicit test's (12 x 2 x 2 mm, 600 particles, a0 = 4 mm; same
+// material): the quasi-static solver follows the crack through propagation by the opening of the
+// crack-tip link, where displacement control in the same increments does not converge (or needs
+// several times the Newton iterations). Dissipation control runs in the resume and MMB tests.
 namespace {
 
 std::string qs_specimen() { return packed_box("dcb_qs_specimen.h5", {12e-3, 2e-3, 2e-3}, 600, 0.55, 5); }
@@ -134,7 +133,7 @@ std::string quasi_static(const std::string& settings) {
 
 TEST(Delamination, CrackTipControlFollowsPropagationWhereDisplacementControlStalls) {
   const std::string out = temp_path("dcb_qs_tip.h5");
-  const Json j = run(qs_scene(quasi_static("{control: dissipation, increments: 10, max_iterations: 60}")),
+  const Json j = run(qs_scene(quasi_static("{control: crack-tip, increments: 10, max_iterations: 60}")),
                      {qs_specimen()}, out);
   const Json* report = j.find("solver_report");
   ASSERT_TRUE(report);
