@@ -5,8 +5,10 @@
 // configuration; damage laws give (1 - D) K), solved with the linear-static solvers
 // (CHOLMOD or multigrid-preconditioned CG). Each increment stops on the out-of-balance force AND
 // on the balance of reactions. Displacement control (advance_to), or path following by the
-// crack-tip opening (follow, quasi_static.control: crack-tip) for softening interfaces; bond
-// sets commit their history after each converged increment.
+// crack-tip opening or the dissipated energy (follow, quasi_static.control: crack-tip,
+// dissipation) for softening interfaces, each Newton step through a line search; bond sets
+// commit their history after each converged increment. An MMB lever (Boundary::levers) is a
+// rank-one correction of every solve. save() / load() checkpoint between increments.
 #include <memory>
 #include <optional>
 #include <vector>
