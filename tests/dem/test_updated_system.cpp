@@ -171,72 +171,39 @@ TEST(UpdatedSystem, GrowsWithTheChangesAndAsksForRefactorisationPastItsLimit) {
   expect_same_solutions(updated, *sp.factorised(false), sp);
 }
 
-namespace {
-
-// The stiffness of a free lattice made definite (a diagonal shift) and scaled: matrices of one
-// pattern with other values.
-BlockMatrix regularised_stiffness(const Model& m, double scale) {
-  BlockMatrix a = assemble_stiffness(m);
-  for (std::size_t i = 0; i < a.rows; ++i) {
-    double* d = a.block(a.find(i, i));
-    for (int r = 0; r < 6; ++r) d[7 * r] += 1e-3 * (std::fabs(d[7 * r]) + 1.0);
-  }
-  for (double& v : a.val) v *= scale;
-  return a;
-}
-
-std::vector<double> solve_with(const SparseCholesky& f, const std::vector<double>& b) {
-  std::vector<double> x(b.size());
-  f.solve(b.data(), x.data());
-  return x;
-}
-
-std::vector<double> wave(std::size_t n) {
-  std::vector<double> b(n);
-  for (std::size_t k = 0; k < n; ++k) b[k] = std::sin(0.37 * static_cast<double>(k));
-  return b;
-}
-
-}  // namespace
-
 // CHOLMOD keeps the fill-reducing ordering of the patterns it factorised (cholesky.cpp): a
 // matrix of a pattern seen before is factorised with that ordering, to the same bits as with a
 // fresh one; the values may differ (the quasi-static solver's case).
 TEST(SparseCholesky, ReusedOrderingGivesTheSameFactorBitForBit) {
-  // A pattern of its own (no other test uses a 7 x 5 x 3 lattice).
-  const Model m = lattice(7, 5, 3, kR, BeamLaw{5e9, 0.5, 0.3}, 0.2, 11);
-  const std::vector<double> b = wave(6 * m.size());
-  const BlockMatrix a = regularised_stiffness(m, 1.0);
-  const SparseCholesky first(a);  // orders the pattern (METIS)
-  const SparseCholesky again(a);  // the same pattern: the kept ordering
-  const std::vector<double> x1 = solve_with(first, b);
-  EXPECT_EQ(x1, solve_with(again, b));
+  // A pattern of its own (no other test uses a 7 x 5 x 3 lattice), regularised to be definite.
+  Model m = lattice(7, 5, 3, kR, BeamLaw{5e9, 0.5, 0.3}, 0.2, 11);
+  auto matrix = [&](double scale) {
+    BlockMatrix a = assemble_stiffness(m);
+    for (std::size_t i = 0; i < a.rows; ++i) {
+      double* d = a.block(a.find(i, i));
+      for (int r = 0; r < 6; ++r) d[7 * r] += 1e-3 * scale * (std::fabs(d[7 * r]) + 1.0);
+    }
+    for (double& v : a.val) v *= scale;
+    return a;
+  };
+  std::vector<double> b(6 * m.size());
+  for (std::size_t k = 0; k < b.size(); ++k) b[k] = std::sin(0.37 * static_cast<double>(k));
+  std::vector<double> x1(b.size()), x2(b.size()), x3(b.size());
+  const BlockMatrix a = matrix(1.0);
+  SparseCholesky first(a);  // orders the pattern (METIS)
+  first.solve(b.data(), x1.data());
+  SparseCholesky again(a);  // the same pattern: the kept ordering
+  again.solve(b.data(), x2.data());
+  EXPECT_EQ(x1, x2);
   EXPECT_LT(again.analyse_seconds(), first.analyse_seconds());
   // Other values on the same pattern: a solution of that matrix (residual), not the first one's.
-  const BlockMatrix c = regularised_stiffness(m, 2.0);
-  const std::vector<double> x3 = solve_with(SparseCholesky(c), b);
+  const BlockMatrix c = matrix(2.0);
+  SparseCholesky other(c);
+  other.solve(b.data(), x3.data());
   std::vector<double> r(b.size());
   c.multiply(x3.data(), r.data());
   double err = 0, norm = 0;
   for (std::size_t k = 0; k < b.size(); ++k) err += (r[k] - b[k]) * (r[k] - b[k]), norm += b[k] * b[k];
   EXPECT_LT(std::sqrt(err / norm), 1e-8);
   EXPECT_NE(x3, x1);
-}
-
-// A numeric refactorisation (the analysis kept) equals a fresh factorisation of the new values
-// bit for bit; a matrix of another pattern or kind is refused and leaves the factor as it was.
-TEST(SparseCholesky, RefactorisationEqualsAFreshFactorisation) {
-  const Model m = lattice(6, 5, 3, kR, BeamLaw{5e9, 0.5, 0.3}, 0.2, 12);
-  const std::vector<double> b = wave(6 * m.size());
-  SparseCholesky f(regularised_stiffness(m, 1.0));
-  const std::vector<double> before = solve_with(f, b);
-  ASSERT_TRUE(f.refactor(regularised_stiffness(m, 3.0), false));
-  EXPECT_EQ(f.analyse_seconds(), 0.0);
-  EXPECT_EQ(solve_with(f, b), solve_with(SparseCholesky(regularised_stiffness(m, 3.0)), b));
-  // Another pattern (one more layer), another kind (LDL'): refused, the factor unchanged.
-  const Model other = lattice(6, 5, 4, kR, BeamLaw{5e9, 0.5, 0.3}, 0.2, 12);
-  EXPECT_FALSE(f.refactor(regularised_stiffness(other, 1.0), false));
-  EXPECT_FALSE(f.refactor(regularised_stiffness(m, 1.0), true));
-  ASSERT_TRUE(f.refactor(regularised_stiffness(m, 1.0), false));
-  EXPECT_EQ(solve_with(f, b), before);
 }

@@ -73,8 +73,6 @@ struct SparseCholesky::Impl {
   cholmod_common common;
   cholmod_factor* factor = nullptr;
   std::size_t n = 0;
-  bool indefinite = false;
-  std::vector<SuiteSparse_long> p, i;  // the pattern factorised (refactor() checks it)
   double t_analyse = 0, t_factor = 0;
   Impl() {
     single_threaded_blas();
@@ -88,21 +86,30 @@ struct SparseCholesky::Impl {
 
 SparseCholesky::SparseCholesky(const BlockMatrix& a) : SparseCholesky(a, false) {}
 
-namespace {
-
-// The upper triangle of a symmetric BSR-6 matrix in CHOLMOD's compressed columns.
-cholmod_sparse* upper_triangle(const BlockMatrix& a, cholmod_common* common) {
+SparseCholesky::SparseCholesky(const BlockMatrix& a, bool indefinite) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.common.print = 0;
+  m.common.supernodal = indefinite ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
+  m.common.final_ll = indefinite ? 0 : 1;
+  // One ordering (CHOLMOD's default tries several): nested dissection by METIS, the best of
+  // them on 3D lattices here.
+  m.common.nmethods = 1;
+  m.common.method[0].ordering = CHOLMOD_METIS;
+  m.common.postorder = 1;
   const std::size_t n = 6 * a.rows;
-  // Column c holds rows r <= c. Scalar column c of block column J gets, from every block (I, J)
-  // with I <= J, the entries of that block's column. A symmetric matrix: the upper part of block
-  // column J equals the transpose of block row J's lower part, so walk block rows.
+  m.n = n;
+  // Upper triangle in compressed columns: column c holds rows r <= c. Scalar column c of block
+  // column J gets, from every block (I, J) with I <= J, the entries of that block's column.
+  // A symmetric matrix: the upper part of block column J equals the transpose of block row J's
+  // lower part, so walk block rows: row r of block row I, columns c >= r.
   std::size_t nnz = 0;
   for (std::size_t i = 0; i < a.rows; ++i)
     for (std::size_t k = a.ptr[i]; k < a.ptr[i + 1]; ++k) {
       if (a.col[k] > i) nnz += 36;
       else if (a.col[k] == i) nnz += 21;
     }
-  cholmod_sparse* s = cholmod_l_allocate_sparse(n, n, nnz, 1, 1, 1, CHOLMOD_REAL, common);
+  // Build the transpose view: upper triangle of column c = lower triangle of row c (symmetry).
+  cholmod_sparse* s = cholmod_l_allocate_sparse(n, n, nnz, 1, 1, 1, CHOLMOD_REAL, &m.common);
   auto* cp = static_cast<SuiteSparse_long*>(s->p);
   auto* ri = static_cast<SuiteSparse_long*>(s->i);
   auto* vx = static_cast<double*>(s->x);
@@ -127,46 +134,6 @@ cholmod_sparse* upper_triangle(const BlockMatrix& a, cholmod_common* common) {
   }
   cp[n] = static_cast<SuiteSparse_long>(pos);
   s->nzmax = pos;
-  return s;
-}
-
-}  // namespace
-
-// After a numeric factorisation: an error when the matrix is not what the factorisation needs.
-void SparseCholesky::check(bool ok) const {
-  Impl& m = *impl_;
-  if (m.indefinite && m.factor && ok && m.common.status == CHOLMOD_OK) {
-    // LDL': no pivot may vanish (CHOLMOD reports only what it cannot factorise).
-    const double r = cholmod_l_rcond(m.factor, &m.common);
-    if (!(r > 1e-14))
-      throw Error("the tangent stiffness matrix is singular (LDL' reciprocal condition " + std::to_string(r) + ")");
-    return;
-  }
-  if (!m.factor || !ok || m.common.status == CHOLMOD_NOT_POSDEF || m.common.status < 0)
-    throw Error(ErrorContext{"", "boundary", "",
-                             "enough prescribed degrees of freedom to hold the structure (no rigid-body motion)"},
-                "the stiffness matrix is not positive definite (CHOLMOD status " + std::to_string(m.common.status) +
-                    "): part of the structure is free to move");
-}
-
-SparseCholesky::SparseCholesky(const BlockMatrix& a, bool indefinite) : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
-  m.common.print = 0;
-  m.common.supernodal = indefinite ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
-  m.common.final_ll = indefinite ? 0 : 1;
-  // One ordering (CHOLMOD's default tries several): nested dissection by METIS, the best of
-  // them on 3D lattices here.
-  m.common.nmethods = 1;
-  m.common.method[0].ordering = CHOLMOD_METIS;
-  m.common.postorder = 1;
-  const std::size_t n = 6 * a.rows;
-  m.n = n;
-  m.indefinite = indefinite;
-  cholmod_sparse* s = upper_triangle(a, &m.common);
-  const auto* cp = static_cast<const SuiteSparse_long*>(s->p);
-  const auto* ri = static_cast<const SuiteSparse_long*>(s->i);
-  m.p.assign(cp, cp + n + 1);
-  m.i.assign(ri, ri + cp[n]);
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<SuiteSparse_long> perm = ordering_cache().find(indefinite, cp, ri, n);
   if (!perm.empty()) {  // the ordering as given, postorder included
@@ -184,27 +151,18 @@ SparseCholesky::SparseCholesky(const BlockMatrix& a, bool indefinite) : impl_(st
   m.t_factor = std::chrono::duration<double>(t2 - t1).count();
   spdlog::debug("CHOLMOD: {} rows, analyse {:.3f} s, factorise {:.3f} s", n, m.t_analyse, m.t_factor);
   cholmod_l_free_sparse(&s, &m.common);
-  check(ok);
-}
-
-bool SparseCholesky::refactor(const BlockMatrix& a, bool indefinite) {
-  Impl& m = *impl_;
-  if (indefinite != m.indefinite || 6 * a.rows != m.n) return false;
-  cholmod_sparse* s = upper_triangle(a, &m.common);
-  const auto* cp = static_cast<const SuiteSparse_long*>(s->p);
-  const auto* ri = static_cast<const SuiteSparse_long*>(s->i);
-  if (!std::equal(m.p.begin(), m.p.end(), cp) || !std::equal(m.i.begin(), m.i.end(), ri, ri + cp[m.n])) {
-    cholmod_l_free_sparse(&s, &m.common);
-    return false;
+  if (indefinite && m.factor && ok && m.common.status == CHOLMOD_OK) {
+    // LDL': no pivot may vanish (CHOLMOD reports only what it cannot factorise).
+    const double r = cholmod_l_rcond(m.factor, &m.common);
+    if (!(r > 1e-14))
+      throw Error("the tangent stiffness matrix is singular (LDL' reciprocal condition " + std::to_string(r) + ")");
+    return;
   }
-  const auto t0 = std::chrono::steady_clock::now();
-  const int ok = cholmod_l_factorize(s, m.factor, &m.common);  // numeric only: the analysis is kept
-  m.t_analyse = 0;
-  m.t_factor = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  spdlog::debug("CHOLMOD: {} rows, refactorise {:.3f} s", m.n, m.t_factor);
-  cholmod_l_free_sparse(&s, &m.common);
-  check(ok);
-  return true;
+  if (!m.factor || !ok || m.common.status == CHOLMOD_NOT_POSDEF || m.common.status < 0)
+    throw Error(ErrorContext{"", "boundary", "",
+                             "enough prescribed degrees of freedom to hold the structure (no rigid-body motion)"},
+                "the stiffness matrix is not positive definite (CHOLMOD status " + std::to_string(m.common.status) +
+                    "): part of the structure is free to move");
 }
 
 SparseCholesky::~SparseCholesky() = default;

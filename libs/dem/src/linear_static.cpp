@@ -67,13 +67,6 @@ struct LinearSystem::Impl {
 };
 
 LinearSystem::LinearSystem(const Model& model, const Boundary& boundary_in, const LinearSettings& s)
-    : LinearSystem(model, boundary_in, s, nullptr) {}
-
-LinearSystem::LinearSystem(const Model& model, const Boundary& boundary_in, const LinearSettings& s, LinearSystem&& previous)
-    : LinearSystem(model, boundary_in, s, previous.impl_ ? std::move(previous.impl_->chol) : nullptr) {}
-
-LinearSystem::LinearSystem(const Model& model, const Boundary& boundary_in, const LinearSettings& s,
-                           std::unique_ptr<SparseCholesky> recycled)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   const auto t0 = std::chrono::steady_clock::now();
@@ -144,8 +137,7 @@ LinearSystem::LinearSystem(const Model& model, const Boundary& boundary_in, cons
   m.setup.method = method_name(m.method);
   const auto t1 = std::chrono::steady_clock::now();
   if (m.method == LinearSettings::Method::direct) {
-    if (recycled && recycled->refactor(K, s.indefinite)) m.chol = std::move(recycled);
-    else m.chol = std::make_unique<SparseCholesky>(K, s.indefinite);
+    m.chol = std::make_unique<SparseCholesky>(K, s.indefinite);
     m.setup.solver_bytes = m.chol->factor_bytes();
   } else if (m.method == LinearSettings::Method::amg) {
     // Near-null space: the six rigid-body modes, in the scaled unknowns (B' = S^-1 B).

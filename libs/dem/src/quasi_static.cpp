@@ -218,8 +218,7 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
     // Solve K du = r with the prescribed increments (first iteration only).
     const std::vector<double> prescribed = it == 1 ? delta : std::vector<double>(delta.size(), 0.0);
     if (!system || refactor) {
-      system = system ? std::make_unique<LinearSystem>(model_, boundary_, linear_, std::move(*system))  // same pattern
-                      : std::make_unique<LinearSystem>(model_, boundary_, linear_);
+      system = std::make_unique<LinearSystem>(model_, boundary_, linear_);
       if (lever_) lever_h_ = system->solve(std::vector<double>(delta.size(), 0.0), lever_g_);
     }
     refactor = false;

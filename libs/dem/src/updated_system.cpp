@@ -52,16 +52,14 @@ UpdatedSystem::UpdatedSystem(const Boundary& boundary, const LinearSettings& set
 }
 
 void UpdatedSystem::refactor(const Model& model, double floor) {
-  std::unique_ptr<LinearSystem> previous = std::move(k0_);  // its factorisation's analysis is reused
+  k0_.reset();
   members_.clear();
   z_.clear();
   w_.clear();
   c_.clear();
   n_ = model.size();
   const LinkMatrixScope scope(links_, false, floor);
-  k0_ = previous ? std::make_unique<LinearSystem>(model, boundary_, settings_, std::move(*previous))
-                 : std::make_unique<LinearSystem>(model, boundary_, settings_);
-  previous.reset();
+  k0_ = std::make_unique<LinearSystem>(model, boundary_, settings_);
   ++factorisations_;
   k0_links_.assign(links_.size(), {});
   joined_.assign(links_.size(), {});

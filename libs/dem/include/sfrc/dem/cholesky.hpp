@@ -19,9 +19,6 @@ class SparseCholesky {
   // vanishes).
   SparseCholesky(const BlockMatrix& a, bool indefinite);
   ~SparseCholesky();
-  // Factorises A again with this factorisation's analysis (ordering, supernodes) when A has the
-  // same pattern and kind; false, and nothing changed, otherwise. Throws as the constructor.
-  bool refactor(const BlockMatrix& a, bool indefinite);
   SparseCholesky(const SparseCholesky&) = delete;
   SparseCholesky& operator=(const SparseCholesky&) = delete;
   // x = A^-1 b for `columns` right-hand sides (column-major, one column after the other; x and
@@ -32,7 +29,6 @@ class SparseCholesky {
   double factor_seconds() const;
 
  private:
-  void check(bool factorised) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

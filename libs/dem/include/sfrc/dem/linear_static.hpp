@@ -15,10 +15,6 @@
 #include "sfrc/dem/sparse.hpp"
 
 namespace sfrc::dem {
-class SparseCholesky;
-}
-
-namespace sfrc::dem {
 
 struct LinearSettings {
   enum class Method { automatic, direct, amg, jacobi };
@@ -60,9 +56,6 @@ class LinearSystem {
  public:
   // Throws sfrc::Error when the structure is free to move (direct) or a DOF has no stiffness.
   LinearSystem(const Model& model, const Boundary& boundary, const LinearSettings& settings);
-  // The same, reusing `previous`'s factorisation (direct) when the new matrix has its pattern:
-  // a numeric factorisation without the analysis (the Newton matrices of one model).
-  LinearSystem(const Model& model, const Boundary& boundary, const LinearSettings& settings, LinearSystem&& previous);
   ~LinearSystem();
   LinearSystem(const LinearSystem&) = delete;
   LinearSystem& operator=(const LinearSystem&) = delete;
@@ -77,8 +70,6 @@ class LinearSystem {
   const LinearReport& setup_report() const;
 
  private:
-  LinearSystem(const Model& model, const Boundary& boundary, const LinearSettings& settings,
-               std::unique_ptr<SparseCholesky> recycled);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
