@@ -1,15 +1,12 @@
 // The factorised Newton matrix with low-rank link updates (updated_system.hpp): its solves equal
 // those of the matrix factorised afresh, for the secant and the softening tangent of the links,
-// with prescribed displacements and loads; a set grown past its limit asks for refactorisation;
-// a kept fill-reducing ordering gives the same factor.
+// with prescribed displacements and loads; a set grown past its limit asks for refactorisation.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "dem_test_util.hpp"
-#include "sfrc/dem/cholesky.hpp"
 #include "sfrc/dem/interface_links.hpp"
-#include "sfrc/dem/linear_static.hpp"
 #include "sfrc/dem/updated_system.hpp"
 
 using namespace sfrc;
@@ -169,41 +166,4 @@ TEST(UpdatedSystem, GrowsWithTheChangesAndAsksForRefactorisationPastItsLimit) {
   EXPECT_EQ(updated.update(sp.model, false, 1e-9, before), UpdatedSystem::Status::ok);
   EXPECT_EQ(updated.changed(), 0u);
   expect_same_solutions(updated, *sp.factorised(false), sp);
-}
-
-// CHOLMOD keeps the fill-reducing ordering of the patterns it factorised (cholesky.cpp): a
-// matrix of a pattern seen before is factorised with that ordering, to the same bits as with a
-// fresh one; the values may differ (the quasi-static solver's case).
-TEST(SparseCholesky, ReusedOrderingGivesTheSameFactorBitForBit) {
-  // A pattern of its own (no other test uses a 7 x 5 x 3 lattice), regularised to be definite.
-  Model m = lattice(7, 5, 3, kR, BeamLaw{5e9, 0.5, 0.3}, 0.2, 11);
-  auto matrix = [&](double scale) {
-    BlockMatrix a = assemble_stiffness(m);
-    for (std::size_t i = 0; i < a.rows; ++i) {
-      double* d = a.block(a.find(i, i));
-      for (int r = 0; r < 6; ++r) d[7 * r] += 1e-3 * scale * (std::fabs(d[7 * r]) + 1.0);
-    }
-    for (double& v : a.val) v *= scale;
-    return a;
-  };
-  std::vector<double> b(6 * m.size());
-  for (std::size_t k = 0; k < b.size(); ++k) b[k] = std::sin(0.37 * static_cast<double>(k));
-  std::vector<double> x1(b.size()), x2(b.size()), x3(b.size());
-  const BlockMatrix a = matrix(1.0);
-  SparseCholesky first(a);  // orders the pattern (METIS)
-  first.solve(b.data(), x1.data());
-  SparseCholesky again(a);  // the same pattern: the kept ordering
-  again.solve(b.data(), x2.data());
-  EXPECT_EQ(x1, x2);
-  EXPECT_LT(again.analyse_seconds(), first.analyse_seconds());
-  // Other values on the same pattern: a solution of that matrix (residual), not the first one's.
-  const BlockMatrix c = matrix(2.0);
-  SparseCholesky other(c);
-  other.solve(b.data(), x3.data());
-  std::vector<double> r(b.size());
-  c.multiply(x3.data(), r.data());
-  double err = 0, norm = 0;
-  for (std::size_t k = 0; k < b.size(); ++k) err += (r[k] - b[k]) * (r[k] - b[k]), norm += b[k] * b[k];
-  EXPECT_LT(std::sqrt(err / norm), 1e-8);
-  EXPECT_NE(x3, x1);
 }

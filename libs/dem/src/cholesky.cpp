@@ -3,12 +3,9 @@
 #include <cholmod.h>
 #include <dlfcn.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cstring>
-#include <mutex>
 #include <string>
-#include <vector>
 
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/log.hpp"
@@ -28,43 +25,6 @@ void single_threaded_blas() {
     return true;
   }();
   (void)once;
-}
-
-// The fill-reducing orderings of the last few sparsity patterns factorised: the quasi-static
-// solver factorises matrices of one pattern again and again (the values change, the bonds do
-// not), and METIS was a fifth of each factorisation. The ordering is the one METIS gave (with
-// CHOLMOD's postorder), so the factor is the same, bit for bit.
-struct Ordering {
-  bool indefinite = false;
-  std::vector<SuiteSparse_long> p, i, perm;  // the pattern (column pointers, row indices) and its ordering
-};
-
-class OrderingCache {
- public:
-  // The ordering of this pattern, or empty.
-  std::vector<SuiteSparse_long> find(bool indefinite, const SuiteSparse_long* p, const SuiteSparse_long* i, std::size_t n) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    for (const Ordering& o : entries_)
-      if (o.indefinite == indefinite && o.p.size() == n + 1 && std::equal(o.p.begin(), o.p.end(), p) &&
-          std::equal(o.i.begin(), o.i.end(), i, i + p[n]))
-        return o.perm;
-    return {};
-  }
-  void add(bool indefinite, const SuiteSparse_long* p, const SuiteSparse_long* i, std::size_t n, const SuiteSparse_long* perm) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (entries_.size() == kEntries) entries_.erase(entries_.begin());
-    entries_.push_back({indefinite, {p, p + n + 1}, {i, i + p[n]}, {perm, perm + n}});
-  }
-
- private:
-  static constexpr std::size_t kEntries = 4;
-  std::mutex mutex_;
-  std::vector<Ordering> entries_;
-};
-
-OrderingCache& ordering_cache() {
-  static OrderingCache cache;
-  return cache;
 }
 
 }  // namespace
@@ -135,15 +95,7 @@ SparseCholesky::SparseCholesky(const BlockMatrix& a, bool indefinite) : impl_(st
   cp[n] = static_cast<SuiteSparse_long>(pos);
   s->nzmax = pos;
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<SuiteSparse_long> perm = ordering_cache().find(indefinite, cp, ri, n);
-  if (!perm.empty()) {  // the ordering as given, postorder included
-    m.common.method[0].ordering = CHOLMOD_GIVEN;
-    m.common.postorder = 0;
-    m.factor = cholmod_l_analyze_p(s, perm.data(), nullptr, 0, &m.common);
-  } else {
-    m.factor = cholmod_l_analyze(s, &m.common);
-    if (m.factor && m.factor->Perm) ordering_cache().add(indefinite, cp, ri, n, static_cast<SuiteSparse_long*>(m.factor->Perm));
-  }
+  m.factor = cholmod_l_analyze(s, &m.common);
   const auto t1 = std::chrono::steady_clock::now();
   const int ok = m.factor ? cholmod_l_factorize(s, m.factor, &m.common) : 0;
   const auto t2 = std::chrono::steady_clock::now();
