@@ -77,7 +77,8 @@ TEST(RunTensile, CrackTipControlWithoutInterfaceLinksIsRefused) {
       EXPECT_NE(std::string(e.what()).find("quasi_static.control"), std::string::npos) << e.what();
     }
   }
-  for (const std::string setting : {"tip_step: 0", "dissipation_step: -1", "matrix: cholesky", "max_updated_links: 0"}) {
+  for (const std::string setting :
+       {"tip_step: 0", "dissipation_step: -1", "matrix: cholesky", "max_updated_links: 0", "line_search: -1", "line_search: 31"}) {
     try {
       scene_from(with(kTensile, "solver: quasi-static\nquasi_static: {control: dissipation, " + setting + "}\n"));
       ADD_FAILURE() << setting << " accepted";
