@@ -115,6 +115,11 @@ double Lever::displacement(const std::vector<double>& x, const std::vector<doubl
   return wa * mean_displacement(x, x0, a, axis) - wb * mean_displacement(x, x0, b, axis);
 }
 
+void Lever::add_unit_loads(std::vector<double>& loads) const {
+  for (auto i : a) loads[6 * i + axis] += wa / static_cast<double>(a.size());
+  for (auto i : b) loads[6 * i + axis] -= wb / static_cast<double>(b.size());
+}
+
 double Lever::force(double t, const std::vector<Motion>& motions, const std::vector<double>& x,
                     const std::vector<double>& x0) const {
   return stiffness * (motions[motion].u(t) - displacement(x, x0));

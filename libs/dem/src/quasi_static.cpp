@@ -76,8 +76,7 @@ QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const Quas
     boundary_.levers.clear();
     if (!(lever_->stiffness > 0)) throw Error("the lever has no stiffness");
     lever_g_.assign(6 * model_.size(), 0.0);
-    for (auto i : lever_->a) lever_g_[6 * i + lever_->axis] += lever_->wa / static_cast<double>(lever_->a.size());
-    for (auto i : lever_->b) lever_g_[6 * i + lever_->axis] -= lever_->wb / static_cast<double>(lever_->b.size());
+    lever_->add_unit_loads(lever_g_);
   }
   applied_.assign(boundary_.constraints.size(), 0.0);
   reaction_.assign(boundary_.constraints.size(), 0.0);

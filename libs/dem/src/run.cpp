@@ -386,12 +386,6 @@ std::string state_hash(const RunOptions& o, const std::vector<std::string>& file
   return h.hex();
 }
 
-// The MMB lever's loads for F = 1 N ([n][6]): wa on `a` along +axis, wb on `b` along -axis.
-void add_unit_lever_loads(const Lever& l, std::vector<double>& loads) {
-  for (auto i : l.a) loads[6 * i + l.axis] += l.wa / static_cast<double>(l.a.size());
-  for (auto i : l.b) loads[6 * i + l.axis] -= l.wb / static_cast<double>(l.b.size());
-}
-
 // The lever's compliance C (load-point displacement per newton) from the linear response `st`
 // to its unit loads; an error when the lever's groups do not move.
 double lever_compliance(const Lever& l, const Model& model, const LinearSolution& st, const Scene& scene) {
@@ -402,6 +396,42 @@ double lever_compliance(const Lever& l, const Model& model, const LinearSolution
     throw Error(ErrorContext{scene.source, "delamination", "", "a lever with a positive compliance"},
                 "the lever's groups do not move under its load");
   return C;
+}
+
+// The checkpoint to resume from (--resume), checked against this run's configuration and inputs;
+// none, with a warning, when the work folder has none.
+std::optional<io::File> checkpoint_to_resume(const std::string& checkpoint, const std::string& hash,
+                                             const std::string& work) {
+  if (!fs::exists(checkpoint)) {
+    spdlog::warn("no checkpoint in {}: starting from the beginning", work);
+    return std::nullopt;
+  }
+  io::File cf = io::File::open_read(checkpoint);
+  if (cf.attribute_string("state_hash") != hash)
+    throw Error(ErrorContext{checkpoint, "@state_hash", "", "the configuration and inputs of the interrupted run"},
+                "the checkpoint belongs to another configuration or other inputs: run without --resume");
+  return cf;
+}
+
+// Writes a checkpoint (complete or not at all): the run's state hash, the solver's own
+// attributes (`attributes(file)`), its state and the series recorded so far.
+template <class Solver, class Attributes>
+void write_checkpoint(const std::string& path, const std::string& hash, const Solver& solver, const Recorder& rec,
+                      Attributes attributes) {
+  io::OutputFile cf(path);
+  cf.file().set_attribute("state_hash", hash);
+  attributes(cf.file());
+  io::Group g = cf.file().create_group("checkpoint");
+  solver.save(g);
+  io::Group series = cf.file().create_group("series");
+  rec.save(series);
+  cf.commit();
+}
+
+// The delamination part of a progress line: the last force and crack length.
+std::string delamination_status(const Recorder& rec) {
+  return fmt::format(", F = {:.4g} N, a = {:.4g} mm", rec.get("force").values.back(),
+                     1e3 * rec.get("crack_length").values.back());
 }
 
 std::string frame_file(const std::string& work, std::uint64_t step) {
@@ -500,7 +530,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
     std::vector<double> loads = b.load_vector(1.0, model.size());
     const std::vector<Lever> levers = b.levers;
     b.levers.clear();
-    for (const Lever& l : levers) add_unit_lever_loads(l, loads);
+    for (const Lever& l : levers) l.add_unit_loads(loads);
     try {
       const LinearSolution st = solve_linear(model, b, prescribed, loads, scene.linear);
       double shape_scale = 1.0;
@@ -554,7 +584,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
     Boundary b = rs.boundary;
     b.levers.clear();
     std::vector<double> loads(6 * model.size(), 0.0);
-    add_unit_lever_loads(rs.boundary.levers[0], loads);
+    rs.boundary.levers[0].add_unit_loads(loads);
     const LinearSolution st = solve_linear(model, b, std::vector<double>(b.constraints.size(), 0.0), loads, scene.linear);
     lever_stiffness = 20.0 / lever_compliance(rs.boundary.levers[0], model, st, scene);
     spdlog::info("lever: penalty stiffness {:.4g} N/m (20x the specimen's at a0)", lever_stiffness);
@@ -586,16 +616,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
     const std::string checkpoint = (fs::path(work) / "checkpoint.h5").string();
     const std::string hash = state_hash(o, in.files);
     std::optional<io::File> resume_from;
-    if (scene.solver == SolverKind::quasi_static && o.resume) {
-      if (fs::exists(checkpoint)) {
-        resume_from = io::File::open_read(checkpoint);
-        if (resume_from->attribute_string("state_hash") != hash)
-          throw Error(ErrorContext{checkpoint, "@state_hash", "", "the configuration and inputs of the interrupted run"},
-                      "the checkpoint belongs to another configuration or other inputs: run without --resume");
-      } else {
-        spdlog::warn("no checkpoint in {}: starting from the beginning", work);
-      }
-    }
+    if (scene.solver == SolverKind::quasi_static && o.resume) resume_from = checkpoint_to_resume(checkpoint, hash, work);
     if (!resume_from) {
       Energies e0;
       rec.record(0.0, 0, model, reactions, &e0);
@@ -660,17 +681,12 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
       }
       auto save_checkpoint = [&](int k) {
         fs::create_directories(work);
-        io::OutputFile cf(checkpoint);
-        cf.file().set_attribute("state_hash", hash);
-        cf.file().set_attribute("increment", static_cast<std::int64_t>(k));
-        cf.file().set_attribute("newton_iterations", static_cast<std::int64_t>(newton));
-        cf.file().set_attribute("constrained_increments", static_cast<std::int64_t>(tip_increments));
-        cf.file().set_attribute("increments", incs.dump());
-        io::Group g = cf.file().create_group("checkpoint");
-        qs.save(g);
-        io::Group series = cf.file().create_group("series");
-        rec.save(series);
-        cf.commit();
+        write_checkpoint(checkpoint, hash, qs, rec, [&](io::File& f) {
+          f.set_attribute("increment", static_cast<std::int64_t>(k));
+          f.set_attribute("newton_iterations", static_cast<std::int64_t>(newton));
+          f.set_attribute("constrained_increments", static_cast<std::int64_t>(tip_increments));
+          f.set_attribute("increments", incs.dump());
+        });
       };
       SignalGuard guard;
       Progress progress("quasi-static", 1.0);
@@ -714,9 +730,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
         incs.push_back(j);
         reached = std::max(reached, tip ? qs.load_factor() : static_cast<double>(k) / qss.increments);
         std::string status = fmt::format("increment {}", k);
-        if (rs.delamination && rec.points())
-          status += fmt::format(", F = {:.4g} N, a = {:.4g} mm", rec.get("force").values.back(),
-                                1e3 * rec.get("crack_length").values.back());
+        if (rs.delamination && rec.points()) status += delamination_status(rec);
         progress.update(reached, status);
         const bool finished = tip ? qs.load_factor() >= 1.0 - 1e-12 : k >= qss.increments;
         const bool interrupted =
@@ -803,13 +817,11 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
     const std::string checkpoint = (fs::path(work) / "checkpoint.h5").string();
     const std::string hash = state_hash(o, in.files);
     bool resumed = false;
-    if (o.resume && fs::exists(checkpoint)) {
-      const io::File cf = io::File::open_read(checkpoint);
-      if (cf.attribute_string("state_hash") != hash)
-        throw Error(ErrorContext{checkpoint, "@state_hash", "", "the configuration and inputs of the interrupted run"},
-                    "the checkpoint belongs to another configuration or other inputs: run without --resume");
-      solver.load(cf.group("checkpoint"));
-      rec.load(cf.group("series"));
+    std::optional<io::File> resume_from = o.resume ? checkpoint_to_resume(checkpoint, hash, work) : std::nullopt;
+    if (resume_from) {
+      solver.load(resume_from->group("checkpoint"));
+      rec.load(resume_from->group("series"));
+      resume_from.reset();  // closed before the next checkpoint replaces it
       resumed = true;
       // Snapshots after the checkpoint will be written again.
       for (const auto& e : fs::directory_iterator(work)) {
@@ -818,7 +830,6 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
       }
       spdlog::info("resumed from {} at step {} (t = {:.4g} s)", checkpoint, solver.steps(), solver.time());
     } else {
-      if (o.resume) spdlog::warn("no checkpoint in {}: starting from the beginning", work);
       fs::remove_all(work);
     }
     fs::create_directories(work);
@@ -835,14 +846,8 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
       }
     }
     auto save_checkpoint = [&]() {
-      io::OutputFile cf(checkpoint);
-      cf.file().set_attribute("state_hash", hash);
-      cf.file().set_attribute("step", static_cast<std::int64_t>(solver.steps()));
-      io::Group g = cf.file().create_group("checkpoint");
-      solver.save(g);
-      io::Group s = cf.file().create_group("series");
-      rec.save(s);
-      cf.commit();
+      write_checkpoint(checkpoint, hash, solver, rec,
+                       [&](io::File& f) { f.set_attribute("step", static_cast<std::int64_t>(solver.steps())); });
     };
     SignalGuard guard;
     Progress progress("explicit", static_cast<double>(steps_total));
@@ -879,9 +884,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
           const V3 F = rec.last(tensile_force);
           status += fmt::format(", F = {:.4g} N", (&F.x)[rs.tensile->axis]);
         }
-        if (rs.delamination && rec.points())
-          status += fmt::format(", F = {:.4g} N, a = {:.4g} mm", rec.get("force").values.back(),
-                                1e3 * rec.get("crack_length").values.back());
+        if (rs.delamination && rec.points()) status += delamination_status(rec);
         progress.update(static_cast<double>(s), status);
       }
     }

@@ -58,6 +58,9 @@ struct Lever {
   std::uint16_t motion = 0;
   double stiffness = 0;  // N/m
   double displacement(const std::vector<double>& x, const std::vector<double>& x0) const;  // delta
+  // Adds its loads for F = 1 N to `loads` ([n][6]): wa / |a| on each of a along +axis, wb / |b|
+  // on each of b along -axis; also the gradient of delta in the positions.
+  void add_unit_loads(std::vector<double>& loads) const;
   double force(double t, const std::vector<Motion>& motions, const std::vector<double>& x,
                const std::vector<double>& x0) const;
 };
