@@ -79,6 +79,16 @@ TEST(PipelinePlan, OverridesSetParametersAndPaths) {
   EXPECT_EQ(count(p, "grid"), 2u);
   EXPECT_NE(job(p, "mf").config_yaml.find("0.2"), std::string::npos);
   EXPECT_NE(message_of([&] { load_plan(file, {"voxles=[8]"}, version); }).find("unknown parameter"), std::string::npos);
+  // ~ removes a step's key (the settings of a solver not chosen); a key that is not there is an error.
+  const Plan q = load_plan(file, {"steps.fft.with.note=~"}, version);
+  EXPECT_EQ(job(q, "fft[seed=1 voxels=8]").config_yaml.find("note"), std::string::npos);
+  EXPECT_NE(job(q, "fft[seed=1 voxels=8]").config_yaml.find("tolerance"), std::string::npos);
+  EXPECT_NE(job(p, "fft[seed=3 voxels=32]").config_yaml.find("note"), std::string::npos);
+  EXPECT_NE(message_of([&] { load_plan(file, {"steps.fft.with.notes=~"}, version); }).find("nothing to remove"),
+            std::string::npos);
+  const Plan r = load_plan(file, {"sweep=~", "seed=1", "voxels=8"}, version);  // no sweep: one job per step
+  EXPECT_EQ(count(r, "grid"), 1u);
+  EXPECT_NE(message_of([&] { load_plan(file, {"tol=~"}, version); }).find("only the keys of a step or the sweep"), std::string::npos);
 }
 
 TEST(PipelinePlan, ZippedSweeps) {

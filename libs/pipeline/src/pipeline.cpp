@@ -121,7 +121,9 @@ Plan load_plan(const std::string& path, const std::vector<std::string>& override
     if (!known.count(k)) fail(path, k, "", "unknown key", "name, description, parameters, sweep, steps, cost");
   }
   if (!doc["parameters"]) doc["parameters"] = YAML::Node(YAML::NodeType::Map);
-  // Overrides: "voxels=[32,64]" sets a parameter; a dotted path with a structure key sets that.
+  // Overrides: "voxels=[32,64]" sets a parameter; a dotted path with a structure key sets that,
+  // and a null value (~) removes it (steps.dem.with.explicit=~ when another solver is chosen,
+  // sweep=~ when the swept parameter is no longer used).
   for (const auto& o : overrides) {
     const auto eq = o.find('=');
     if (eq == std::string::npos || eq == 0) fail("--set", "", o, "malformed override", "key=value");
@@ -147,12 +149,26 @@ Plan load_plan(const std::string& path, const std::vector<std::string>& override
              for (const auto& p : doc["parameters"]) k += (k.empty() ? "" : ", ") + p.first.as<std::string>();
              return k;
            }());
+    if (value.IsNull() && !(key == "sweep" || (parts[0] == "steps" && parts.size() >= 3)))
+      fail("--set", key, o.substr(eq + 1), "only the keys of a step or the sweep can be removed",
+           "steps.NAME.with.KEY=~, sweep=~");
+    if (value.IsNull() && key == "sweep") {
+      if (!doc["sweep"]) fail("--set", key, o.substr(eq + 1), "nothing to remove", "the pipeline has no sweep");
+      doc.remove("sweep");
+      continue;
+    }
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
       if (!cursor[parts[i]] || !cursor[parts[i]].IsMap()) cursor[parts[i]] = YAML::Node(YAML::NodeType::Map);
       YAML::Node next = cursor[parts[i]];
       cursor.reset(next);
     }
-    cursor[parts.back()] = value;
+    if (value.IsNull()) {
+      if (!cursor[parts.back()])
+        fail("--set", key, o.substr(eq + 1), "nothing to remove", "an existing key of the step");
+      cursor.remove(parts.back());
+    } else {
+      cursor[parts.back()] = value;
+    }
   }
 
   Plan plan;

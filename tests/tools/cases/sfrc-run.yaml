@@ -12,3 +12,15 @@
   run: sfrc-run {data}/../pipelines/quickstart.yaml --dry-run --set voxles=[8]
   exit: 1
   stderr: [voxles, unknown parameter, voxels]
+
+- name: run_dry_run_els_quasi_static
+  # The els.yaml header's quasi-static variant: keys removed with ~, the sweep dropped.
+  run: >-
+    sfrc-run {data}/../pipelines/els.yaml --dry-run --workdir w --set sweep=~ --set steps.dem.with.solver=quasi-static
+    --set steps.dem.with.explicit=~ --set steps.dem.with.loading=~ --set 'steps.dem.with.linear={solver: direct}'
+    --set 'steps.dem.with.quasi_static={control: dissipation, increments: 5}' > plan.txt && grep -q "5 jobs" plan.txt
+
+- name: run_remove_a_parameter
+  run: sfrc-run {data}/../pipelines/els.yaml --dry-run --set periods=~
+  exit: 1
+  stderr: [periods, only the keys of a step or the sweep can be removed]
