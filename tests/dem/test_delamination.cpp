@@ -35,22 +35,19 @@ std::string packed_box(const std::string& name, const std::array<double, 3>& siz
   return path;
 }
 
+// A delamination scene of these tests' material (strengths 60 MPa): the rest of the interface
+// links' settings, the test and the solver block.
+std::string delamination_scene(const std::string& links, const std::string& test, const std::string& solver) {
+  return "scene: delamination\nphysics: [beams, interface_links]\n"
+         "material: {E_mu: 50 GPa, r_mu: 0.5, density: 1500 kg/m^3}\n"
+         "interface_links: {normal_strength: 60 MPa, shear_strength: 60 MPa, " +
+         links + "}\ndelamination: " + test + "\noutput: {frames: 0, series: 200}\n" + solver + "\n";
+}
+
 // The DCB scene of these tests (one material and interface): pre-crack, opening, solver block.
 std::string dcb_scene(const std::string& precrack, const std::string& displacement, const std::string& solver) {
-  return R"(
-scene: delamination
-physics: [beams, interface_links]
-material: {E_mu: 50 GPa, r_mu: 0.5, density: 1500 kg/m^3}
-interface_links:
-  normal_strength: 60 MPa
-  shear_strength: 60 MPa
-  G_Ic: 300 J/m^2
-  G_IIc: 300 J/m^2
-  precrack: {length: )" + precrack + R"(}
-  contact: false
-delamination: {test: DCB, displacement: )" + displacement + R"(, E: 20 GPa}
-output: {frames: 0, series: 200}
-)" + solver + "\n";
+  return delamination_scene("G_Ic: 300 J/m^2, G_IIc: 300 J/m^2, precrack: {length: " + precrack + "}, contact: false",
+                            "{test: DCB, displacement: " + displacement + ", E: 20 GPa}", solver);
 }
 
 const char* kExplicit = "solver: explicit\nexplicit: {Ct: 0.9}\nloading: {periods: 2.5, damping_ratio: 1, profile: linear}";
@@ -223,15 +220,10 @@ TEST(Delamination, QuasiStaticResumeGivesTheSameBitsAsAnUninterruptedRun) {
 // work and the contact forces both enter this balance).
 TEST(Delamination, QuasiStaticMmbWithTheLeverReachesTheEndAndBalancesItsEnergy) {
   const std::string spec = packed_box("mmb_qs_specimen.h5", {21e-3, 2e-3, 2e-3}, 1000, 0.55, 7);
-  const std::string yaml = R"(
-scene: delamination
-physics: [beams, interface_links]
-material: {E_mu: 50 GPa, r_mu: 0.5, density: 1500 kg/m^3}
-interface_links: {normal_strength: 60 MPa, shear_strength: 60 MPa, G_Ic: 300 J/m^2, G_IIc: 300 J/m^2,
-                  precrack: {length: 6 mm}, contact: true}
-delamination: {test: MMB, displacement: 1.5 mm, half_span: 10 mm, lever_arm: 10 mm, E: 20 GPa}
-output: {frames: 0, series: 200}
-)" + quasi_static("{control: dissipation, increments: 10, max_iterations: 60}");
+  const std::string yaml =
+      delamination_scene("G_Ic: 300 J/m^2, G_IIc: 300 J/m^2, precrack: {length: 6 mm}, contact: true",
+                         "{test: MMB, displacement: 1.5 mm, half_span: 10 mm, lever_arm: 10 mm, E: 20 GPa}",
+                         quasi_static("{control: dissipation, increments: 10, max_iterations: 60}"));
   const std::string out = temp_path("mmb_qs.h5");
   const Json j = run(yaml, {spec}, out);
   const DcbRun r = read_dcb(out);
@@ -246,4 +238,37 @@ output: {frames: 0, series: 200}
   // The force rises on the elastic branch: positive and growing over the first records.
   EXPECT_GT(r.F[3], r.F[1]);
   EXPECT_GT(r.F[1], 0.0);
+}
+
+// The ELS (mode II with contact in the pre-crack), quasi-static with the settings that took the
+// pipeline's ELS to the end (dissipation control, 4 link energies per increment, increments 5;
+// tolerance 1e-5): a 1,000-particle cantilever (23 x 2 x 2 mm, free length L = 21 mm, a0 = 12 mm,
+// 2 mm clamped) with G_Ic = 150 and G_IIc = 300 J/m^2, so that the energy per crack area tells the
+// mode. Beam theory with the DEM's own elastic compliance C0 = (3 a0^3 + L^3) / (2 E w h^3):
+// in propagation P = (2 w / 3 a) sqrt(G_IIc E h^3) at the DEM's crack length.
+TEST(Delamination, QuasiStaticElsReachesTheEndAndSpendsGIIcPerCrackArea) {
+  const std::string spec = packed_box("els_qs_specimen.h5", {23e-3, 2e-3, 2e-3}, 1000, 0.55, 11);
+  const std::string yaml =
+      delamination_scene("G_Ic: 150 J/m^2, G_IIc: 300 J/m^2, precrack: {length: 12 mm}, contact: true",
+                         "{test: ELS, displacement: 3 mm, free_length: 21 mm, E: 20 GPa}",
+                         quasi_static("{control: dissipation, tolerance: 1e-5, max_iterations: 60}"));
+  const std::string out = temp_path("els_qs.h5");
+  run(yaml, {spec}, out);
+  const DcbRun r = read_dcb(out);
+  const auto& [d, F, a, diss, work, balance, w, h, a0, test] = r;
+  EXPECT_EQ(test, "ELS");
+  const io::File f = io::File::open_read(out);
+  EXPECT_DOUBLE_EQ(f.read<double>("series/time").back(), 1.0);  // the final deflection reached
+  ASSERT_GT(a.back(), a0 + 1.5e-3);                                // the crack grows by several links
+  EXPECT_LT(std::fabs(balance.back()), 0.01 * work.back());        // work = U + D (trapezoid rule)
+  // Mode II: the energy per crack area is G_IIc (25 %, as the DCB's G_Ic), far from G_Ic.
+  const double spent = diss.back() / (w * (a.back() - a[0]));
+  EXPECT_NEAR(spent, 300.0, 75.0);
+  EXPECT_GT(spent, 1.4 * 150.0);
+  // The propagation force against beam theory with the DEM's compliance (30 %, as the DCB).
+  std::size_t k = 1;
+  while (k + 1 < d.size() && d[k] < 0.05 * d.back()) ++k;
+  const double L = 21e-3, E_eff = (3 * a0 * a0 * a0 + L * L * L) * F[k] / (2 * d[k] * w * h * h * h);
+  const double P_end = (2 * w / (3 * a.back())) * std::sqrt(300.0 * E_eff * h * h * h);
+  EXPECT_NEAR(F.back(), P_end, 0.3 * P_end) << "E_eff " << E_eff;
 }

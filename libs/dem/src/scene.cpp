@@ -363,7 +363,7 @@ Scene read_scene(const Config& c) {
                              : ctl == "dissipation" ? QuasiStaticSettings::Control::dissipation
                                                 : QuasiStaticSettings::Control::displacement;
     s.quasi_static.tip_step = q->number("tip_step", 0.25, Range::closed(1e-6, 10.0));
-    s.quasi_static.dissipation_step = q->number("dissipation_step", 0.5, Range::closed(1e-6, 1e4));
+    s.quasi_static.dissipation_step = q->number("dissipation_step", 4.0, Range::closed(1e-6, 1e4));
     s.quasi_static.max_increments = static_cast<int>(q->integer("max_increments", 100000, Range::closed(1, 1e8)));
     s.quasi_static.cutbacks = static_cast<int>(q->integer("cutbacks", 6, Range::closed(0, 30)));
     s.quasi_static.tangent = q->choice("link_stiffness", "tangent", {"tangent", "secant"}) == "tangent";

@@ -139,7 +139,7 @@ struct QuasiStaticSettings {
   // increment dissipates, dissipation_step x the mean link's A G_c, whichever links soften.
   enum class Control { displacement, crack_tip, dissipation } control = Control::displacement;
   double tip_step = 0.25;        // crack-tip: growth of the tip link's Ue per increment / its Ume
-  double dissipation_step = 0.5; // dissipation: energy per increment / the mean link's A G_c
+  double dissipation_step = 4;   // dissipation: energy per increment / the mean link's A G_c (validation: 4 beat 0.5 on DCB, ELS, MMB)
   int max_increments = 100000;   // crack-tip: increments before giving up
   int cutbacks = 6;              // crack-tip: halvings of the step after a failed increment
   // crack-tip (link_stiffness): the interface links' part of the Newton matrix, the tangent of
