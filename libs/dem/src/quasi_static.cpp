@@ -492,7 +492,8 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
       previous_residual = rep.residual;
       if (it > settings_.max_iterations)
         throw not_converged(fmt::format("lambda = {:.6g}", lambda_), rep, settings_,
-                            "more iterations, a smaller quasi_static.tip_step, or a looser tolerance");
+                            by_dissipation ? "more iterations, a smaller quasi_static.dissipation_step, or a looser tolerance"
+                                           : "more iterations, a smaller quasi_static.tip_step, or a looser tolerance");
     }
     if (refactor) {
       rebuild(tangent, fresh);
