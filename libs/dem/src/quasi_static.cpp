@@ -492,8 +492,8 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
       previous_residual = rep.residual;
       if (it > settings_.max_iterations)
         throw not_converged(fmt::format("lambda = {:.6g}", lambda_), rep, settings_,
-                            by_dissipation ? "more iterations, a smaller quasi_static.dissipation_step, or a looser tolerance"
-                                           : "more iterations, a smaller quasi_static.tip_step, or a looser tolerance");
+                            fmt::format("more iterations, a smaller quasi_static.{}, or a looser tolerance",
+                                        by_dissipation ? "dissipation_step" : "tip_step"));
     }
     if (refactor) {
       rebuild(tangent, fresh);
@@ -540,23 +540,23 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
       apply_increment(model_, su, stheta);
       lambda_ = lambda_start + alpha * dl;
     };
-    auto slope = [&](const std::vector<double>& f) {
+    auto work_along_step = [&](const std::vector<double>& f) {
       double w = 0;
       for (std::size_t i = 0; i < n; ++i)
         for (int d = 0; d < 3; ++d) w += u[3 * i + d] * f[6 * i + d] + theta[3 * i + d] * f[6 * i + 3 + d];
       return w;
     };
     double alpha = 1;
-    const double s0 = slope(r);
+    const double s0 = work_along_step(r);
     take(alpha);
     if (it > 1 && settings_.line_search > 0) {
-      double s1 = slope(evaluate());
+      double s1 = work_along_step(evaluate());
       if (s0 > 0 && s1 < -0.8 * s0 && !cycling) {
         double lo = 0, s_lo = s0, hi = 1, s_hi = s1;
         for (int h = 1; h <= settings_.line_search; ++h) {
           alpha = std::clamp(lo - s_lo * (hi - lo) / (s_hi - s_lo), lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo));
           take(alpha);
-          s1 = slope(evaluate());
+          s1 = work_along_step(evaluate());
           if (std::fabs(s1) <= 0.8 * s0) break;
           if (s1 > 0) lo = alpha, s_lo = s1;
           else hi = alpha, s_hi = s1;

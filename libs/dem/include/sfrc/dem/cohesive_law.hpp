@@ -78,30 +78,21 @@ inline CohesiveOpenings cohesive_openings(const CohesiveParameters& p, double un
   return o;
 }
 
-// One update of a link at normal opening un (m, positive = opening) and tangential opening
-// magnitude us (m, >= 0), from damage `d_old`. The energy dissipated is that of the softening
-// path from d_old to d_new at the current mode mix: the integral of 1/2 k_eff Ue(D)^2 dD with
-// Ue(D) = Ume Uce / (Ume - D (Ume - Uce)) the inverse of eq. 28 and k_eff Ue^2 = K0n un^2 + K0s us^2,
-//   = 1/2 k_eff (Ume Uce)^2 / (Ume - Uce) [1 / (Ume - d_new b) - 1 / (Ume - d_old b)],  b = Ume - Uce,
-// so that a link dissipates exactly 1/2 k_eff Uce Ume (A G_c) however large the steps are (a
-// step that jumps past Ume would count 1/2 dD K0 u^2 at an opening the link never carried).
-// The damage of eq. 28 at openings (un, us) without history: 0 below onset, 1 past failure.
-inline double cohesive_damage(const CohesiveParameters& p, double un, double us) {
-  const double unp = std::max(un, 0.0), ue2 = unp * unp + us * us;
-  if (!(ue2 > 0)) return 0.0;
-  const double ue = std::sqrt(ue2);
-  const CohesiveOpenings o = cohesive_openings(p, un, us);
+// The damage of eq. 28 at effective opening ue (eq. 21) for the openings o of its mode mix,
+// without history: 0 below onset, 1 past failure.
+inline double cohesive_damage(double ue, const CohesiveOpenings& o) {
   if (ue >= o.failure) return 1.0;
   if (ue > o.onset) return std::min(1.0, o.failure * (ue - o.onset) / (ue * (o.failure - o.onset)));  // eq. 28
   return 0.0;
 }
 
-// The energy dissipated from d_old to d_new >= d_old at the mode mix of (un, us).
-inline double cohesive_dissipation(const CohesiveParameters& p, double un, double us, double d_old, double d_new) {
-  const double unp = std::max(un, 0.0), ue2 = unp * unp + us * us;
-  if (!(d_new > d_old) || !(ue2 > 0)) return 0.0;
-  const CohesiveOpenings o = cohesive_openings(p, un, us);
-  const double k_eff = (p.Kn * unp * unp + p.Ks * us * us) / ue2;
+// The energy dissipated from d_old to d_new > d_old at a mode mix of openings o, k_eff Ue^2 =
+// K0n un^2 + K0s us^2: that of the softening path, the integral of 1/2 k_eff Ue(D)^2 dD with
+// Ue(D) = Ume Uce / (Ume - D (Ume - Uce)) the inverse of eq. 28,
+//   = 1/2 k_eff (Ume Uce)^2 / (Ume - Uce) [1 / (Ume - d_new b) - 1 / (Ume - d_old b)],  b = Ume - Uce,
+// so that a link dissipates exactly 1/2 k_eff Uce Ume (A G_c) however large the steps are (a
+// step that jumps past Ume would count 1/2 dD K0 u^2 at an opening the link never carried).
+inline double cohesive_dissipation(double k_eff, const CohesiveOpenings& o, double d_old, double d_new) {
   const double b = o.failure - o.onset;
   if (b <= 1e-12 * o.failure) return 0.5 * k_eff * o.onset * o.onset * (d_new - d_old);  // brittle: the onset energy
   const double a = o.failure * o.onset;
@@ -109,16 +100,17 @@ inline double cohesive_dissipation(const CohesiveParameters& p, double un, doubl
 }
 
 // One update of a link at normal opening un (m, positive = opening) and tangential opening
-// magnitude us (m, >= 0), from damage `d_old`. The energy dissipated is that of the softening
-// path from d_old to d_new at the current mode mix: the integral of 1/2 k_eff Ue(D)^2 dD with
-// Ue(D) = Ume Uce / (Ume - D (Ume - Uce)) the inverse of eq. 28 and k_eff Ue^2 = K0n un^2 + K0s us^2,
-//   = 1/2 k_eff (Ume Uce)^2 / (Ume - Uce) [1 / (Ume - d_new b) - 1 / (Ume - d_old b)],  b = Ume - Uce,
-// so that a link dissipates exactly 1/2 k_eff Uce Ume (A G_c) however large the steps are (a
-// step that jumps past Ume would count 1/2 dD K0 u^2 at an opening the link never carried).
+// magnitude us (m, >= 0), from damage `d_old`: the damage never decreases, and the energy the
+// step dissipates is cohesive_dissipation's.
 inline CohesiveResponse cohesive_update(const CohesiveParameters& p, double un, double us, double d_old) {
   CohesiveResponse r;
-  r.damage = std::max(d_old, cohesive_damage(p, un, us));
-  r.dissipated = cohesive_dissipation(p, un, us, d_old, r.damage);
+  const double unp = std::max(un, 0.0), ue2 = unp * unp + us * us;
+  r.damage = d_old;
+  if (ue2 > 0) {
+    const CohesiveOpenings o = cohesive_openings(p, un, us);
+    r.damage = std::max(d_old, cohesive_damage(std::sqrt(ue2), o));
+    if (r.damage > d_old) r.dissipated = cohesive_dissipation((p.Kn * unp * unp + p.Ks * us * us) / ue2, o, d_old, r.damage);
+  }
   const double d = r.damage;
   r.kn = un > 0 ? (1 - d) * p.Kn : p.Kn;  // compression is not damaged
   r.ks = (1 - d) * p.Ks;
