@@ -15,10 +15,10 @@
 #include "bench_common.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/core/progress.hpp"
-#include "sfrc/dem/build.hpp"
-#include "sfrc/dem/explicit.hpp"
-#include "sfrc/dem/linear_static.hpp"
-#include "sfrc/dem/scene.hpp"
+#include "sfrc/dem/model/build.hpp"
+#include "sfrc/dem/solvers/explicit.hpp"
+#include "sfrc/dem/solvers/linear_static.hpp"
+#include "sfrc/dem/scenes/scene.hpp"
 #include "sfrc/pack/packing.hpp"
 
 using namespace sfrc;

@@ -6,12 +6,20 @@ target_compile_options(sfrc_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
                        $<$<BOOL:${SFRC_WERROR}>:-Werror>)
 
-# sfrc_add_library(<name> SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
+# sfrc_add_library(<name> [WHOLE] SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
 # Builds libs/<name> as sfrc_<name> (alias sfrc::<name>), headers in libs/<name>/include.
+# WHOLE: a library of self-registering plugins (sfrc/core/registry.hpp); sfrc::<name> links every
+# object file of it, also those that no other file calls.
 function(sfrc_add_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "WHOLE" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(sfrc_${name} STATIC ${ARG_SOURCES})
-  add_library(sfrc::${name} ALIAS sfrc_${name})
+  if(ARG_WHOLE)
+    add_library(sfrc_${name}_whole INTERFACE)
+    target_link_libraries(sfrc_${name}_whole INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,sfrc_${name}>")
+    add_library(sfrc::${name} ALIAS sfrc_${name}_whole)
+  else()
+    add_library(sfrc::${name} ALIAS sfrc_${name})
+  endif()
   target_include_directories(sfrc_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(sfrc_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE sfrc_warnings ${ARG_PRIVATE_DEPS})
   set_target_properties(sfrc_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,13 +1,18 @@
-# libs/dem: particles, bond laws (cohesive beams), boundary conditions, the explicit,
-# linear-static and quasi-static solvers, scenes, sensors and run files (issue 7).
+# libs/dem: the cohesive-beam DEM. One folder per layer (docs/architecture.md):
+#   model/ particles, materials and the model built from a specimen; bonds/ the bond physics
+#   (each a BondSet, registered by name); boundary/ prescribed motions and loads; linalg/ sparse
+#   matrices, multigrid, CHOLMOD; solvers/ explicit, linear-static, quasi-static; scenes/ what a
+#   run does (registered by name); measure/ sensors and recorded series; run/ the run driver.
+# Every .cpp under src/ is compiled: a new bond physics or scene is one file, no list to edit.
+# Plugins register themselves at static initialisation, so the library is linked whole
+# (sfrc::dem), or the linker would drop the files nothing calls by name.
 # CHOLMOD (Debian libsuitesparse-dev) is found here and stays private to this library.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_library(SUITESPARSE_CONFIG_LIBRARY suitesparseconfig REQUIRED)
-sfrc_add_library(dem
-  SOURCES src/particles.cpp src/beam.cpp src/model.cpp src/boundary.cpp src/explicit.cpp src/state.cpp
-          src/sparse.cpp src/amg.cpp src/cholesky.cpp src/linear_static.cpp src/material.cpp src/build.cpp
-          src/scene.cpp src/sensors.cpp src/interface_links.cpp src/quasi_static.cpp src/updated_system.cpp src/run.cpp
+file(GLOB_RECURSE SFRC_DEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+sfrc_add_library(dem WHOLE
+  SOURCES ${SFRC_DEM_SOURCES}
   PUBLIC_DEPS sfrc::core sfrc::io sfrc::pack
   PRIVATE_DEPS sfrc::geom ${CHOLMOD_LIBRARY} ${SUITESPARSE_CONFIG_LIBRARY})
 target_include_directories(sfrc_dem SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})

@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "sfrc/calib/calibration.hpp"
-#include "sfrc/dem/build.hpp"
+#include "sfrc/dem/model/build.hpp"
 #include "sfrc/pack/packing.hpp"
 
 using namespace sfrc;

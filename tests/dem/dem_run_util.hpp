@@ -8,7 +8,7 @@
 #include "sfrc/core/config.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/core/progress.hpp"
-#include "sfrc/dem/run.hpp"
+#include "sfrc/dem/run/run.hpp"
 #include "sfrc/pack/packing.hpp"
 #include "sfrc/pack/packing_file.hpp"
 

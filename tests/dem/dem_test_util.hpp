@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "sfrc/core/rng.hpp"
-#include "sfrc/dem/beam.hpp"
-#include "sfrc/dem/model.hpp"
+#include "sfrc/dem/bonds/beam.hpp"
+#include "sfrc/dem/model/model.hpp"
 
 namespace sfrc::dem::test {
 

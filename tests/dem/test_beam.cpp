@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "dem_test_util.hpp"
-#include "sfrc/dem/linear_static.hpp"
+#include "sfrc/dem/solvers/linear_static.hpp"
 
 using namespace sfrc;
 using namespace sfrc::dem;

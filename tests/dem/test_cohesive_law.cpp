@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "sfrc/dem/cohesive_law.hpp"
+#include "sfrc/dem/bonds/cohesive_law.hpp"
 
 using namespace sfrc::dem;
 

@@ -6,10 +6,10 @@
 #include <numbers>
 
 #include "dem_test_util.hpp"
-#include "sfrc/dem/build.hpp"
-#include "sfrc/dem/explicit.hpp"
-#include "sfrc/dem/linear_static.hpp"
-#include "sfrc/dem/quasi_static.hpp"
+#include "sfrc/dem/model/build.hpp"
+#include "sfrc/dem/solvers/explicit.hpp"
+#include "sfrc/dem/solvers/linear_static.hpp"
+#include "sfrc/dem/solvers/quasi_static.hpp"
 
 using namespace sfrc;
 using namespace sfrc::dem;

@@ -9,7 +9,7 @@
 #include <functional>
 
 #include "dem_test_util.hpp"
-#include "sfrc/dem/interface_links.hpp"
+#include "sfrc/dem/bonds/interface_links.hpp"
 #include "sfrc/io/h5.hpp"
 
 using namespace sfrc;

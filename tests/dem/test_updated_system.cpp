@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "dem_test_util.hpp"
-#include "sfrc/dem/interface_links.hpp"
-#include "sfrc/dem/updated_system.hpp"
+#include "sfrc/dem/bonds/interface_links.hpp"
+#include "sfrc/dem/solvers/updated_system.hpp"
 
 using namespace sfrc;
 using namespace sfrc::dem;

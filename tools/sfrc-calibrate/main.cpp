@@ -5,7 +5,7 @@
 #include "sfrc/calib/calibration.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/core/progress.hpp"
-#include "sfrc/dem/build.hpp"
+#include "sfrc/dem/model/build.hpp"
 
 using namespace sfrc;
 

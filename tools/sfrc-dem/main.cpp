@@ -6,8 +6,8 @@
 
 #include "sfrc/app/tool.hpp"
 #include "sfrc/core/log.hpp"
-#include "sfrc/dem/run.hpp"
-#include "sfrc/dem/scene.hpp"
+#include "sfrc/dem/run/run.hpp"
+#include "sfrc/dem/scenes/scene.hpp"
 
 using namespace sfrc;
 

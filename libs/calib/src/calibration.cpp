@@ -11,7 +11,7 @@
 #include "sfrc/core/elasticity.hpp"
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/materials.hpp"
-#include "sfrc/dem/sensors.hpp"
+#include "sfrc/dem/measure/sensors.hpp"
 #include "sfrc/io/h5.hpp"
 #include "sfrc/io/schema.hpp"
 

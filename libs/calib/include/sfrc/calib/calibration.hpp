@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "sfrc/core/config.hpp"
-#include "sfrc/dem/build.hpp"
-#include "sfrc/dem/material.hpp"
-#include "sfrc/dem/scene.hpp"
+#include "sfrc/dem/model/build.hpp"
+#include "sfrc/dem/model/material.hpp"
+#include "sfrc/dem/scenes/scene.hpp"
 
 namespace sfrc::calib {
 

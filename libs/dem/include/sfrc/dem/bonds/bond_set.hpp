@@ -1,0 +1,85 @@
+#pragma once
+// The interface between the solvers and a family of bonds (one bond law). A bond law keeps its
+// bonds in its own structure of arrays and implements each operation as one loop over all of
+// them: the solvers make one virtual call per bond set and per operation, never one per bond.
+// Cohesive beams (beam.hpp) are one such set; interface links with damage (interface_links.hpp)
+// are another. A bond physics (physics.hpp) adds its set to the model.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sfrc/dem/model/particles.hpp"
+
+namespace sfrc::io {
+class Group;
+}
+
+namespace sfrc::dem {
+
+// Bond kinds in files: the phases' beams (sfrc-phases' codes 0-2), then the other bond laws.
+enum BondKind : std::uint8_t { matrix_beam = 0, fibre_beam = 1, interface_beam = 2, interface_link = 3 };
+
+// Elastic energy stored in bonds, by mode (J).
+struct BondEnergy {
+  double axial = 0, bending = 0, torsion = 0, shear = 0;
+  double total() const { return axial + bending + torsion + shear; }
+  BondEnergy& operator+=(const BondEnergy& o) {
+    axial += o.axial;
+    bending += o.bending;
+    torsion += o.torsion;
+    shear += o.shear;
+    return *this;
+  }
+};
+
+// A 12 x 12 element stiffness (row-major) coupling the 6 DOFs (ux uy uz rx ry rz) of particle
+// i then those of particle j, in global axes.
+using ElementSink = std::function<void(std::uint32_t i, std::uint32_t j, const double* k144)>;
+
+// A named per-bond array for outputs (frames) and checkpoints.
+struct BondArray {
+  std::string name;
+  std::string units;
+  std::vector<double> values;  // [m] or [m][components]
+  int components = 1;
+};
+
+class BondSet {
+ public:
+  virtual ~BondSet() = default;
+  virtual std::size_t size() const = 0;          // bonds, broken ones included
+  virtual std::size_t intact() const = 0;        // bonds still carrying load
+  virtual const std::vector<std::uint32_t>& pairs() const = 0;  // [m][2] particle indices
+  // The kind of bond b as the run file's /model/bonds/kind records it (BondKind).
+  virtual std::uint8_t kind(std::size_t b) const = 0;
+
+  // f, m ([n][3]) += the bond forces and moments at the current configuration. Adds the stored
+  // elastic energy to `energy` when it is not null. A bond law with a strength may break bonds
+  // here (before they contribute), so a bond broken at its first loading acts as no bond.
+  virtual void add_forces(const Particles& p, double* f, double* m, BondEnergy* energy) = 0;
+  // f, m += -scale K [u; theta]: the linearised (secant) stiffness at the current configuration
+  // applied to a field of small displacements u and rotations theta ([n][3] each).
+  virtual void add_stiffness_product(const Particles& p, const double* u, const double* theta, double scale,
+                                     double* f, double* m) const = 0;
+  // lt, lr ([n]) += the bonds' contribution to a bound on the squared angular frequencies of
+  // the particle's translational and rotational rows: the block-Gershgorin sums of the
+  // mass-scaled stiffness M^-1/2 K M^-1/2 (the time step of eq. 9 sums over all bonds of a
+  // particle; max over particles of max(lt, lr) >= omega_max^2).
+  virtual void add_frequency_bounds(const Particles& p, double* lt, double* lr) const = 0;
+  // The element stiffness of every intact bond (same matrix as add_stiffness_product).
+  virtual void for_each_element(const Particles& p, const ElementSink& sink) const = 0;
+  // Called after an accepted step or increment (damage laws update their history here).
+  virtual void commit(const Particles&) {}
+  // Energy dissipated by damage so far (J; committed steps only).
+  virtual double dissipated() const { return 0.0; }
+
+  // Per-bond state for frames (force, state) and the full state for checkpoints.
+  virtual std::vector<BondArray> outputs(const Particles& p) const = 0;
+  virtual void save(io::Group& g) const = 0;
+  virtual void load(const io::Group& g) = 0;
+  virtual std::size_t bytes() const = 0;
+};
+
+}  // namespace sfrc::dem

@@ -1,0 +1,96 @@
+#pragma once
+// The linear-static solver: the bonded lattice linearised at the model's current configuration
+// (6 DOFs per particle, every bond set's element stiffness), Dirichlet conditions from the
+// boundary, solved directly (CHOLMOD) or by conjugate gradients preconditioned by
+// smoothed-aggregation multigrid with the six rigid-body modes (or by block Jacobi, for
+// comparison). Iterative solves stop on the residual AND on the balance of reactions: a small
+// residual alone can hide large errors in bending (../shared/notes/dem.md).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sfrc/dem/linalg/amg.hpp"
+#include "sfrc/dem/boundary/boundary.hpp"
+#include "sfrc/dem/model/model.hpp"
+#include "sfrc/dem/linalg/sparse.hpp"
+
+namespace sfrc::dem {
+
+struct LinearSettings {
+  enum class Method { automatic, direct, amg, jacobi };
+  Method method = Method::automatic;
+  std::size_t direct_limit = 2000;   // automatic: direct up to this many particles (AMG is faster beyond)
+  double tolerance = 1e-8;           // ||r|| / ||b|| (diagonally scaled system)
+  double balance_tolerance = 1e-6;   // |sum of reactions and loads| / their scale, forces and moments
+  int max_iterations = 1000;
+  AmgSettings amg;
+  std::string field_prefix = "linear";
+  bool indefinite = false;  // direct: LDL' (symmetric indefinite, e.g. a softening tangent) instead of Cholesky
+};
+const char* method_name(LinearSettings::Method m);
+
+struct LinearReport {
+  std::string method;
+  int iterations = 0;
+  double residual = 0;  // final relative residual (direct: of the solution)
+  double balance = 0;   // final reaction balance
+  bool converged = false;
+  double seconds_assemble = 0, seconds_setup = 0, seconds_solve = 0;
+  std::size_t matrix_bytes = 0, solver_bytes = 0;
+  std::vector<AmgLevelInfo> levels;
+  std::vector<double> history;
+};
+
+struct LinearSolution {
+  std::vector<double> u, theta;   // [n][3] displacement and rotation increments
+  std::vector<double> reactions;  // per boundary constraint (N or N m)
+  LinearReport report;
+};
+
+// The assembled stiffness K (BSR-6, both triangles) at the current configuration.
+BlockMatrix assemble_stiffness(const Model& model);
+
+// The stiffness of a model at its current configuration with the boundary's Dirichlet DOFs,
+// factorised (direct) or with its multigrid hierarchy built (amg), ready for several solves.
+class LinearSystem {
+ public:
+  // Throws sfrc::Error when the structure is free to move (direct) or a DOF has no stiffness.
+  LinearSystem(const Model& model, const Boundary& boundary, const LinearSettings& settings);
+  ~LinearSystem();
+  LinearSystem(const LinearSystem&) = delete;
+  LinearSystem& operator=(const LinearSystem&) = delete;
+  // Solves K [u; theta] = f with u = prescribed[k] on constraint k (an increment from the
+  // configuration the system was built at) and f = loads ([n][6]: forces then moments per
+  // particle; empty for none). Throws sfrc::Error when the iterative solver does not converge.
+  LinearSolution solve(const std::vector<double>& prescribed, const std::vector<double>& loads) const;
+  // K^-1 f for `columns` load vectors at once with the prescribed DOFs held (increments 0):
+  // loads and the result are [columns][n][6] (forces then moments per particle; the result's
+  // displacements then rotations). With the direct solver one multi-column solve.
+  std::vector<double> solve_held(const std::vector<double>& loads, std::size_t columns) const;
+  const LinearReport& setup_report() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// One solve (LinearSystem built and used once).
+LinearSolution solve_linear(const Model& model, const Boundary& boundary, const std::vector<double>& prescribed,
+                            const std::vector<double>& loads, const LinearSettings& settings);
+
+// Balance of reactions and loads ([n][6], may be empty): |sum F| / scale and |sum M| /
+// (scale x size) with forces and moments about the centre of the particles, scale = half the
+// sum of the absolute forces (moments over the size counted as forces). Zero at equilibrium.
+double reaction_balance(const Particles& p, const Boundary& b, const std::vector<double>& reactions,
+                        const std::vector<double>& loads);
+
+// The lowest angular frequency excited from `start` ([n][6]: a displacement field, e.g. the
+// static response to the loading) by inverse iteration K x_k+1 = M x_k with the boundary's
+// prescribed DOFs held (Rayleigh quotient after `iterations` steps), rad/s.
+double fundamental_frequency(const Model& model, const Boundary& boundary, const LinearSettings& settings,
+                             std::vector<double> start, int iterations = 12);
+
+// x += u, q = exp(theta) q (exact rotation), for every particle.
+void apply_increment(Model& model, const std::vector<double>& u, const std::vector<double>& theta);
+
+}  // namespace sfrc::dem

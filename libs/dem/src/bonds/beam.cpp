@@ -1,0 +1,245 @@
+#include "sfrc/dem/bonds/beam.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "sfrc/core/error.hpp"
+#include "sfrc/io/h5.hpp"
+
+namespace sfrc::dem {
+
+double beam_radius(const BeamLaw& law, double Ri, double Rj) { return law.r * 0.5 * (Ri + Rj); }  // eq. 3
+
+BeamStiffness beam_stiffness(const BeamLaw& law, double Ri, double Rj, double L0) {
+  const double a = beam_radius(law, Ri, Rj);
+  const double A = std::numbers::pi * a * a;
+  const double I = std::numbers::pi * a * a * a * a / 4.0;  // eq. 4
+  const double J = 2.0 * I;
+  const double G = law.E / (2.0 * (1.0 + law.nu));
+  return {law.E * A / L0, law.E * I / L0, G * J / L0};
+}
+
+BeamBonds::BeamBonds(const Particles& p, std::vector<std::uint32_t> pairs, std::vector<std::uint8_t> kind,
+                     const std::vector<BeamLaw>& law_of_kind)
+    : ij_(std::move(pairs)), kind_(std::move(kind)) {
+  const std::size_t m = ij_.size() / 2;
+  if (kind_.empty()) kind_.assign(m, 0);
+  if (kind_.size() != m) throw Error("BeamBonds: one kind per bond expected");
+  L0_.resize(m);
+  dir_.resize(6 * m);
+  c_.resize(4 * m);
+  k_.resize(m);
+  strength_.resize(m);
+  stress_scale_.resize(2 * m);
+  alive_.assign(m, 1);
+  intact_ = m;
+  for (std::size_t b = 0; b < m; ++b) {
+    const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
+    if (i >= p.size() || j >= p.size() || i == j)
+      throw Error(ErrorContext{"", "bonds", std::to_string(i) + "-" + std::to_string(j),
+                               "two different particles among " + std::to_string(p.size())},
+                  "bond refers to a missing particle");
+    if (kind_[b] >= law_of_kind.size())
+      throw Error(ErrorContext{"", "bonds.kind", std::to_string(kind_[b]),
+                               "0 to " + std::to_string(law_of_kind.size() - 1)},
+                  "no beam parameters for this bond kind");
+    const BeamLaw& law = law_of_kind[kind_[b]];
+    const V3 d = load3(&p.x[3 * j]) - load3(&p.x[3 * i]);
+    const double L = norm(d);
+    if (!(L > 0))
+      throw Error(ErrorContext{"", "bonds", std::to_string(i) + "-" + std::to_string(j), "distinct centres"},
+                  "bonded particles at the same position");
+    const V3 n0 = (1.0 / L) * d;
+    const Q4 qi = load4(&p.q[4 * i]), qj = load4(&p.q[4 * j]);
+    store3(&dir_[6 * b], rotate(conj(qi), n0));
+    store3(&dir_[6 * b + 3], rotate(conj(qj), n0));
+    store4(&c_[4 * b], conj(qj) * qi);
+    L0_[b] = L;
+    k_[b] = beam_stiffness(law, p.radius[i], p.radius[j], L);
+    const double a = beam_radius(law, p.radius[i], p.radius[j]);
+    stress_scale_[2 * b] = 1.0 / (std::numbers::pi * a * a);
+    stress_scale_[2 * b + 1] = a / (std::numbers::pi * a * a * a * a / 4.0);
+    strength_[b] = law.strength;
+    if (std::isfinite(law.strength)) breakable_ = true;
+  }
+}
+
+std::size_t BeamBonds::intact() const { return intact_; }
+
+// The hot loop: one pass over all beams, forces scattered onto both particles.
+template <bool Energy, bool Breakable>
+void BeamBonds::forces_loop(const Particles& p, double* f, double* m, BondEnergy* energy) {
+  const std::size_t nb = L0_.size();
+  const std::uint32_t* ij = ij_.data();
+  const double* x = p.x.data();
+  const double* q = p.q.data();
+  double ea = 0, eb = 0, et = 0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (!alive_[b]) continue;
+    const std::uint32_t i = ij[2 * b], j = ij[2 * b + 1];
+    const BeamResult r = beam_evaluate(load3(x + 3 * i), load3(x + 3 * j), load4(q + 4 * i), load4(q + 4 * j),
+                                       load3(&dir_[6 * b]), load3(&dir_[6 * b + 3]), load4(&c_[4 * b]), L0_[b], k_[b]);
+    if constexpr (Breakable) {
+      const double sigma = r.axial_force * stress_scale_[2 * b] + r.bending_moment * stress_scale_[2 * b + 1];
+      if (sigma > strength_[b]) {  // André et al. 2012: largest normal stress in the section
+        alive_[b] = 0;
+        --intact_;
+        continue;
+      }
+    }
+    sub3(f + 3 * i, r.fj);
+    add3(f + 3 * j, r.fj);
+    add3(m + 3 * i, r.mi);
+    add3(m + 3 * j, r.mj);
+    if constexpr (Energy) {
+      ea += r.e_axial;
+      eb += r.e_bending;
+      et += r.e_torsion;
+    }
+  }
+  if constexpr (Energy) {
+    energy->axial += ea;
+    energy->bending += eb;
+    energy->torsion += et;
+  }
+}
+
+void BeamBonds::add_forces(const Particles& p, double* f, double* m, BondEnergy* energy) {
+  if (energy) {
+    if (breakable_) forces_loop<true, true>(p, f, m, energy);
+    else forces_loop<true, false>(p, f, m, energy);
+  } else {
+    if (breakable_) forces_loop<false, true>(p, f, m, nullptr);
+    else forces_loop<false, false>(p, f, m, nullptr);
+  }
+}
+
+void BeamBonds::add_stiffness_product(const Particles& p, const double* u, const double* theta, double scale,
+                                      double* f, double* m) const {
+  const std::size_t nb = L0_.size();
+  const double* x = p.x.data();
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (!alive_[b]) continue;
+    const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
+    const V3 d = load3(x + 3 * j) - load3(x + 3 * i);
+    const double L = norm(d);
+    const BeamLinear r = beam_linear((1.0 / L) * d, L, load3(u + 3 * i), load3(u + 3 * j), load3(theta + 3 * i),
+                                     load3(theta + 3 * j), k_[b]);
+    // r holds -K u; f += -scale K u.
+    sub3(f + 3 * i, scale * r.fj);
+    add3(f + 3 * j, scale * r.fj);
+    add3(m + 3 * i, scale * r.mi);
+    add3(m + 3 * j, scale * r.mj);
+  }
+}
+
+void BeamBonds::add_frequency_bounds(const Particles& p, double* lt, double* lr) const {
+  // Block norms of the beam matrix in its own frame: translation-translation max(kn, 12EI/L^3),
+  // translation-rotation 6EI/L^2, rotation-rotation max(GJ/L, 4EI/L) (same end) and
+  // max(GJ/L, 2EI/L) (other end); each divided by sqrt(M_a M_b).
+  const std::size_t nb = L0_.size();
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (!alive_[b]) continue;
+    const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
+    const BeamStiffness& k = k_[b];
+    const double L = L0_[b];
+    const double ktt = std::fmax(k.kn, 12.0 * k.kb / (L * L));
+    const double ktr = 6.0 * k.kb / L;
+    const double krr_same = std::fmax(k.kt, 4.0 * k.kb), krr_other = std::fmax(k.kt, 2.0 * k.kb);
+    const double mi = p.mass[i], mj = p.mass[j], Ii = p.inertia[i], Ij = p.inertia[j];
+    const double smm = 1.0 / std::sqrt(mi * mj), sII = 1.0 / std::sqrt(Ii * Ij);
+    lt[i] += ktt / mi + ktt * smm + ktr / std::sqrt(mi * Ii) + ktr / std::sqrt(mi * Ij);
+    lt[j] += ktt / mj + ktt * smm + ktr / std::sqrt(mj * Ij) + ktr / std::sqrt(mj * Ii);
+    lr[i] += krr_same / Ii + krr_other * sII + ktr / std::sqrt(Ii * mi) + ktr / std::sqrt(Ii * mj);
+    lr[j] += krr_same / Ij + krr_other * sII + ktr / std::sqrt(Ij * mj) + ktr / std::sqrt(Ij * mi);
+  }
+}
+
+void BeamBonds::for_each_element(const Particles& p, const ElementSink& sink) const {
+  const std::size_t nb = L0_.size();
+  double k[144];
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (!alive_[b]) continue;
+    const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
+    const V3 d = load3(&p.x[3 * j]) - load3(&p.x[3 * i]);
+    const double L = norm(d);
+    const V3 n = (1.0 / L) * d;
+    for (int col = 0; col < 12; ++col) {
+      double e[12] = {0};
+      e[col] = 1.0;
+      const BeamLinear r = beam_linear(n, L, load3(e), load3(e + 6), load3(e + 3), load3(e + 9), k_[b]);
+      const V3 fi = -r.fj;
+      const double out[12] = {fi.x, fi.y, fi.z, r.mi.x, r.mi.y, r.mi.z, r.fj.x, r.fj.y, r.fj.z, r.mj.x, r.mj.y, r.mj.z};
+      for (int row = 0; row < 12; ++row) k[12 * row + col] = -out[row];
+    }
+    sink(i, j, k);
+  }
+}
+
+std::vector<BondArray> BeamBonds::outputs(const Particles& p) const {
+  const std::size_t nb = size();
+  BondArray normal{"normal_force", "N", std::vector<double>(nb, 0.0), 1};
+  BondArray moment{"bending_moment", "N m", std::vector<double>(nb, 0.0), 1};
+  BondArray strain{"axial_strain", "1", std::vector<double>(nb, 0.0), 1};
+  BondArray state{"broken", "1", std::vector<double>(nb, 0.0), 1};
+  for (std::size_t b = 0; b < nb; ++b) {
+    state.values[b] = alive_[b] ? 0.0 : 1.0;
+    if (!alive_[b]) continue;
+    const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
+    const BeamResult r = beam_evaluate(load3(&p.x[3 * i]), load3(&p.x[3 * j]), load4(&p.q[4 * i]), load4(&p.q[4 * j]),
+                                       load3(&dir_[6 * b]), load3(&dir_[6 * b + 3]), load4(&c_[4 * b]), L0_[b], k_[b]);
+    normal.values[b] = r.axial_force;
+    moment.values[b] = r.bending_moment;
+    strain.values[b] = r.axial_force / (k_[b].kn * L0_[b]);
+  }
+  return {normal, moment, strain, state};
+}
+
+void BeamBonds::save(io::Group& g) const {
+  const std::size_t m = size();
+  g.set_attribute("law", "beam");
+  g.write("pairs", ij_, {m, 2}, "1");
+  g.write("rest_length", L0_, {m}, "m");
+  g.write("reference_directions", dir_, {m, 6}, "1");
+  g.write("reference_relative_orientation", c_, {m, 4}, "1");
+  std::vector<double> k(3 * m);
+  for (std::size_t b = 0; b < m; ++b) {
+    k[3 * b] = k_[b].kn;
+    k[3 * b + 1] = k_[b].kb;
+    k[3 * b + 2] = k_[b].kt;
+  }
+  g.write("stiffness", k, {m, 3}, "N/m, N m, N m");
+  g.write("stress_scale", stress_scale_, {m, 2}, "1/m^2, 1/m^3");
+  g.write("strength", strength_, {m}, "Pa");
+  g.write("kind", kind_, {m}, "1");
+  g.write("intact", alive_, {m}, "1");
+}
+
+void BeamBonds::load(const io::Group& g) {
+  ij_ = g.read<std::uint32_t>("pairs", {0, 2}, "1");
+  const std::size_t m = ij_.size() / 2;
+  L0_ = g.read<double>("rest_length", {m}, "m");
+  dir_ = g.read<double>("reference_directions", {m, 6}, "1");
+  c_ = g.read<double>("reference_relative_orientation", {m, 4}, "1");
+  const auto k = g.read<double>("stiffness", {m, 3});
+  k_.resize(m);
+  for (std::size_t b = 0; b < m; ++b) k_[b] = {k[3 * b], k[3 * b + 1], k[3 * b + 2]};
+  stress_scale_ = g.read<double>("stress_scale", {m, 2});
+  strength_ = g.read<double>("strength", {m}, "Pa");
+  kind_ = g.read<std::uint8_t>("kind", {m}, "1");
+  alive_ = g.read<std::uint8_t>("intact", {m}, "1");
+  intact_ = 0;
+  breakable_ = false;
+  for (std::size_t b = 0; b < m; ++b) {
+    intact_ += alive_[b];
+    if (std::isfinite(strength_[b])) breakable_ = true;
+  }
+}
+
+std::size_t BeamBonds::bytes() const {
+  return ij_.size() * 4 + (L0_.size() + dir_.size() + c_.size() + stress_scale_.size() + strength_.size()) * 8 +
+         k_.size() * sizeof(BeamStiffness) + kind_.size() + alive_.size();
+}
+
+}  // namespace sfrc::dem

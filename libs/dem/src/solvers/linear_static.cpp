@@ -1,0 +1,394 @@
+#include "sfrc/dem/solvers/linear_static.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "sfrc/core/error.hpp"
+#include "sfrc/dem/linalg/cholesky.hpp"
+
+namespace sfrc::dem {
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+const char* method_name(LinearSettings::Method m) {
+  switch (m) {
+    case LinearSettings::Method::automatic: return "auto";
+    case LinearSettings::Method::direct: return "direct";
+    case LinearSettings::Method::amg: return "amg";
+    case LinearSettings::Method::jacobi: return "jacobi";
+  }
+  return "?";
+}
+
+BlockMatrix assemble_stiffness(const Model& model) {
+  std::vector<std::uint32_t> pairs;
+  for (const auto& set : model.bonds) pairs.insert(pairs.end(), set->pairs().begin(), set->pairs().end());
+  BlockMatrix K = symmetric_pattern(model.size(), pairs);
+  for (const auto& set : model.bonds)
+    set->for_each_element(model.particles, [&](std::uint32_t i, std::uint32_t j, const double* k) {
+      const std::uint32_t node[2] = {i, j};
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b) {
+          double* blk = K.block(K.find(node[a], node[b]));
+          for (int r = 0; r < 6; ++r)
+            for (int c = 0; c < 6; ++c) blk[6 * r + c] += k[12 * (6 * a + r) + 6 * b + c];
+        }
+    });
+  return K;
+}
+
+struct LinearSystem::Impl {
+  LinearSettings settings;
+  LinearSettings::Method method;
+  std::size_t n = 0, N = 0;
+  Particles particles;  // positions at assembly (balance of moments)
+  Boundary boundary;    // finalised
+  BlockMatrix K;                      // scaled, Dirichlet rows and columns as identity
+  std::vector<double> scale;          // S = diag(K)^-1/2
+  std::vector<std::uint8_t> fixed;    // [N]
+  struct Row {
+    std::size_t dof;
+    std::vector<std::pair<std::size_t, double>> entries;
+  };
+  std::vector<Row> rows;              // rows of K of the prescribed DOFs (reactions)
+  V3 centre{0, 0, 0};
+  std::unique_ptr<SparseCholesky> chol;
+  std::unique_ptr<Amg> amg;
+  std::vector<double> dinv;
+  LinearReport setup;
+};
+
+LinearSystem::LinearSystem(const Model& model, const Boundary& boundary_in, const LinearSettings& s)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!boundary_in.levers.empty())
+    throw Error(ErrorContext{"", "solver", "", "explicit"}, "a lever (the MMB's) needs the explicit solver");
+  m.boundary = boundary_in;
+  m.boundary.finalise();
+  const Boundary& boundary = m.boundary;
+  const Particles& p = model.particles;
+  const std::size_t n = p.size(), N = 6 * n;
+  m.settings = s;
+  m.n = n;
+  m.N = N;
+  m.particles.x = p.x;
+  m.particles.radius = p.radius;
+  BlockMatrix K = assemble_stiffness(model);
+  m.setup.seconds_assemble = seconds_since(t0);
+  m.fixed.assign(N, 0);
+  for (const auto& c : boundary.constraints) m.fixed[6 * c.particle + c.dof] = 1;
+  m.rows.reserve(boundary.constraints.size());
+  for (const auto& c : boundary.constraints) {
+    Impl::Row r{6 * std::size_t(c.particle) + c.dof, {}};
+    for (std::size_t k = K.ptr[c.particle]; k < K.ptr[c.particle + 1]; ++k) {
+      const double* blk = K.block(k);
+      for (int cc = 0; cc < 6; ++cc)
+        if (blk[6 * c.dof + cc] != 0.0) r.entries.push_back({6 * std::size_t(K.col[k]) + cc, blk[6 * c.dof + cc]});
+    }
+    m.rows.push_back(std::move(r));
+  }
+  const auto& fixed = m.fixed;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = K.ptr[i]; k < K.ptr[i + 1]; ++k) {
+      double* blk = K.block(k);
+      const std::size_t j = K.col[k];
+      for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c)
+          if (fixed[6 * i + r] || fixed[6 * j + c]) blk[6 * r + c] = (i == j && r == c) ? 1.0 : 0.0;
+    }
+  // Symmetric diagonal scaling: A = S K S, S = diag(K)^-1/2.
+  m.scale.assign(N, 1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* d = K.block(K.find(i, i));
+    for (int r = 0; r < 6; ++r) {
+      const double x = d[7 * r];
+      if (!(x > 0))
+        throw Error(ErrorContext{"", "boundary", "particle " + std::to_string(p.id[i]) + " DOF " + dof_name(r),
+                                 "every particle bonded or held"},
+                    "a degree of freedom without stiffness: a particle without bonds must be held by the boundary");
+      m.scale[6 * i + r] = 1.0 / std::sqrt(x);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = K.ptr[i]; k < K.ptr[i + 1]; ++k) {
+      double* blk = K.block(k);
+      const std::size_t j = K.col[k];
+      for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c) blk[6 * r + c] *= m.scale[6 * i + r] * m.scale[6 * j + c];
+    }
+  std::size_t row_entries = 0;
+  for (const auto& r : m.rows) row_entries += r.entries.size();
+  m.setup.matrix_bytes = K.bytes() + row_entries * 16;
+  for (std::size_t i = 0; i < n; ++i) m.centre += load3(&p.x[3 * i]);
+  if (n) m.centre = (1.0 / static_cast<double>(n)) * m.centre;
+
+  m.method = s.method;
+  if (m.method == LinearSettings::Method::automatic)
+    m.method = n <= s.direct_limit ? LinearSettings::Method::direct : LinearSettings::Method::amg;
+  m.setup.method = method_name(m.method);
+  const auto t1 = std::chrono::steady_clock::now();
+  if (m.method == LinearSettings::Method::direct) {
+    m.chol = std::make_unique<SparseCholesky>(K, s.indefinite);
+    m.setup.solver_bytes = m.chol->factor_bytes();
+  } else if (m.method == LinearSettings::Method::amg) {
+    // Near-null space: the six rigid-body modes, in the scaled unknowns (B' = S^-1 B).
+    std::vector<double> modes(36 * n, 0.0);
+    std::vector<std::uint8_t> active(n, 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      const V3 r = load3(&p.x[3 * i]) - m.centre;
+      double blk[36] = {0};
+      for (int c = 0; c < 3; ++c) blk[6 * c + c] = 1.0;  // translations
+      for (int c = 0; c < 3; ++c) {                       // rotations: u = e_c x r, theta = e_c
+        V3 e{0, 0, 0};
+        (&e.x)[c] = 1.0;
+        const V3 uu = cross(e, r);
+        blk[6 * 0 + 3 + c] = uu.x;
+        blk[6 * 1 + 3 + c] = uu.y;
+        blk[6 * 2 + 3 + c] = uu.z;
+        blk[6 * (3 + c) + 3 + c] = 1.0;
+      }
+      int nfixed = 0;
+      for (int row = 0; row < 6; ++row) {
+        const std::size_t k = 6 * i + row;
+        for (int c = 0; c < 6; ++c) modes[36 * i + 6 * row + c] = fixed[k] ? 0.0 : blk[6 * row + c] / m.scale[k];
+        nfixed += fixed[k];
+      }
+      if (nfixed == 6) active[i] = 0;
+    }
+    m.amg = std::make_unique<Amg>(K, modes, active, s.amg);
+    m.setup.levels = m.amg->levels();
+    m.setup.solver_bytes = m.amg->bytes();
+  } else {
+    m.dinv.resize(36 * n);
+    for (std::size_t i = 0; i < n; ++i) mat6_spd_inverse(K.block(K.find(i, i)), &m.dinv[36 * i]);
+    m.setup.solver_bytes = m.dinv.size() * 8;
+  }
+  m.setup.seconds_setup = seconds_since(t1);
+  m.K = std::move(K);
+}
+
+LinearSystem::~LinearSystem() = default;
+const LinearReport& LinearSystem::setup_report() const { return impl_->setup; }
+
+LinearSolution LinearSystem::solve(const std::vector<double>& prescribed, const std::vector<double>& loads) const {
+  const Impl& m = *impl_;
+  const std::size_t n = m.n, N = m.N;
+  const auto& cons = m.boundary.constraints;
+  if (prescribed.size() != cons.size()) throw Error("LinearSystem::solve: one prescribed value per constraint");
+  LinearSolution sol;
+  LinearReport& rep = sol.report;
+  rep = m.setup;
+  std::vector<double> up(N, 0.0);
+  for (std::size_t k = 0; k < cons.size(); ++k) up[6 * cons[k].particle + cons[k].dof] = prescribed[k];
+  std::vector<double> f(N, 0.0);
+  if (!loads.empty()) {
+    if (loads.size() != N) throw Error("LinearSystem::solve: loads must be [n][6]");
+    f = loads;
+  }
+  // b = S (f - K u_p) on the free DOFs, u_p on the prescribed ones; K u_p from the stored rows
+  // of the prescribed DOFs (K is symmetric).
+  std::vector<double> b = f;
+  for (std::size_t k = 0; k < cons.size(); ++k)
+    if (prescribed[k] != 0.0)
+      for (const auto& [dof, v] : m.rows[k].entries) b[dof] -= v * prescribed[k];
+  for (std::size_t k = 0; k < N; ++k) b[k] = m.fixed[k] ? up[k] : b[k] * m.scale[k];
+
+  // Reactions and their balance for a solution y of the scaled system.
+  std::vector<double> u(N);
+  auto reactions = [&](const double* y, std::vector<double>& out) {
+    for (std::size_t k = 0; k < N; ++k) u[k] = y[k] * m.scale[k];
+    out.resize(m.rows.size());
+    for (std::size_t k = 0; k < m.rows.size(); ++k) {
+      double s2 = -f[m.rows[k].dof];
+      for (const auto& [dof, v] : m.rows[k].entries) s2 += v * u[dof];
+      out[k] = s2;
+    }
+  };
+  std::vector<double> react;
+  auto balance = [&](const double* y) {
+    reactions(y, react);
+    return reaction_balance(m.particles, m.boundary, react, f);
+  };
+
+  std::vector<double> y(N, 0.0);
+  for (std::size_t k = 0; k < N; ++k)
+    if (m.fixed[k]) y[k] = b[k];
+  const auto t2 = std::chrono::steady_clock::now();
+  if (m.chol) {
+    m.chol->solve(b.data(), y.data());
+    rep.seconds_solve = seconds_since(t2);
+    std::vector<double> r(N);
+    m.K.multiply(y.data(), r.data());
+    double rr = 0, bb = 0;
+    for (std::size_t k = 0; k < N; ++k) {
+      rr += (b[k] - r[k]) * (b[k] - r[k]);
+      bb += b[k] * b[k];
+    }
+    rep.residual = bb > 0 ? std::sqrt(rr / bb) : 0.0;
+    rep.balance = balance(y.data());
+    rep.converged = true;
+  } else {
+    auto precondition = [&](const double* r, double* z) {
+      if (m.amg) {
+        m.amg->apply(r, z);
+        return;
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        const double* d = &m.dinv[36 * i];
+        for (int a = 0; a < 6; ++a) {
+          double t = 0;
+          for (int c = 0; c < 6; ++c) t += d[6 * a + c] * r[6 * i + c];
+          z[6 * i + a] = t;
+        }
+      }
+    };
+    const LinearSettings& s = m.settings;
+    const CgReport cg = conjugate_gradients(m.K, b.data(), y.data(), precondition, s.tolerance, s.max_iterations,
+                                            balance, s.balance_tolerance, 1);
+    rep.seconds_solve = seconds_since(t2);
+    rep.iterations = cg.iterations;
+    rep.residual = cg.residual;
+    rep.balance = cg.balance;
+    rep.history = cg.history;
+    rep.converged = cg.converged;
+    if (!cg.converged)
+      throw Error(ErrorContext{"", s.field_prefix + ".max_iterations", std::to_string(s.max_iterations),
+                               "more iterations, or solver: direct"},
+                  fmt::format("the {}-preconditioned conjugate gradients did not converge in {} iterations: residual "
+                              "{:.3g} (tolerance {:.3g}), reaction balance {:.3g} (tolerance {:.3g})",
+                              rep.method, cg.iterations, cg.residual, s.tolerance, cg.balance, s.balance_tolerance));
+  }
+  reactions(y.data(), sol.reactions);
+  sol.u.resize(3 * n);
+  sol.theta.resize(3 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) {
+      sol.u[3 * i + d] = y[6 * i + d] * m.scale[6 * i + d];
+      sol.theta[3 * i + d] = y[6 * i + 3 + d] * m.scale[6 * i + 3 + d];
+    }
+  return sol;
+}
+
+std::vector<double> LinearSystem::solve_held(const std::vector<double>& loads, std::size_t columns) const {
+  const Impl& m = *impl_;
+  const std::size_t N = m.N, n = m.n;
+  if (loads.size() != N * columns) throw Error("LinearSystem::solve_held: loads must be [columns][n][6]");
+  std::vector<double> x(N * columns);
+  if (!m.chol) {
+    const std::vector<double> held(m.boundary.constraints.size(), 0.0);
+    for (std::size_t c = 0; c < columns; ++c) {
+      const LinearSolution s = solve(held, std::vector<double>(loads.begin() + c * N, loads.begin() + (c + 1) * N));
+      for (std::size_t i = 0; i < n; ++i)
+        for (int d = 0; d < 3; ++d) {
+          x[c * N + 6 * i + d] = s.u[3 * i + d];
+          x[c * N + 6 * i + 3 + d] = s.theta[3 * i + d];
+        }
+    }
+    return x;
+  }
+  // The scaled system A y = S f (held rows: 0), x = S y.
+  for (std::size_t k = 0; k < N * columns; ++k) x[k] = m.fixed[k % N] ? 0.0 : loads[k] * m.scale[k % N];
+  m.chol->solve(x.data(), x.data(), columns);
+  for (std::size_t k = 0; k < N * columns; ++k) x[k] *= m.scale[k % N];
+  return x;
+}
+
+LinearSolution solve_linear(const Model& model, const Boundary& boundary, const std::vector<double>& prescribed,
+                            const std::vector<double>& loads, const LinearSettings& settings) {
+  const LinearSystem system(model, boundary, settings);
+  return system.solve(prescribed, loads);
+}
+
+double reaction_balance(const Particles& p, const Boundary& b, const std::vector<double>& reactions,
+                        const std::vector<double>& loads) {
+  const std::size_t n = p.size();
+  V3 centre{0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i) centre += load3(&p.x[3 * i]);
+  if (n) centre = (1.0 / static_cast<double>(n)) * centre;
+  double size = 0;
+  for (std::size_t i = 0; i < n; ++i) size = std::max(size, norm(load3(&p.x[3 * i]) - centre) + p.radius[i]);
+  V3 F{0, 0, 0}, M{0, 0, 0};
+  double fs = 0, ms = 0;
+  auto add = [&](std::size_t i, int dof, double value) {
+    V3 e{0, 0, 0};
+    (&e.x)[dof % 3] = value;
+    if (dof < 3) {
+      F += e;
+      const V3 m = cross(load3(&p.x[3 * i]) - centre, e);
+      M += m;
+      fs += std::fabs(value);
+      ms += norm(m);
+    } else {
+      M += e;
+      ms += std::fabs(value);
+    }
+  };
+  for (std::size_t k = 0; k < b.constraints.size(); ++k) add(b.constraints[k].particle, b.constraints[k].dof, reactions[k]);
+  for (std::size_t k = 0; k < loads.size(); ++k)
+    if (loads[k] != 0.0) add(k / 6, static_cast<int>(k % 6), loads[k]);
+  const double force_scale = 0.5 * std::max(fs, size > 0 ? ms / size : 0.0);
+  if (!(force_scale > 0)) return 0.0;
+  return std::max(norm(F) / force_scale, norm(M) / (force_scale * size));
+}
+
+double fundamental_frequency(const Model& model, const Boundary& boundary, const LinearSettings& settings,
+                             std::vector<double> x, int iterations) {
+  const Particles& p = model.particles;
+  const std::size_t n = p.size();
+  const LinearSystem system(model, boundary, settings);
+  Boundary b = boundary;
+  b.finalise();
+  const std::vector<double> held(b.constraints.size(), 0.0);
+  auto mass_times = [&](const std::vector<double>& v) {
+    std::vector<double> m(6 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < 3; ++d) {
+        m[6 * i + d] = p.mass[i] * v[6 * i + d];
+        m[6 * i + 3 + d] = p.inertia[i] * v[6 * i + 3 + d];
+      }
+    return m;
+  };
+  for (const auto& c : b.constraints) x[6 * c.particle + c.dof] = 0.0;
+  double omega2 = 0;
+  for (int it = 0; it < iterations; ++it) {
+    const std::vector<double> mx = mass_times(x);
+    const LinearSolution s = system.solve(held, mx);
+    std::vector<double> y(6 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < 3; ++d) {
+        y[6 * i + d] = s.u[3 * i + d];
+        y[6 * i + 3 + d] = s.theta[3 * i + d];
+      }
+    const std::vector<double> my = mass_times(y);
+    double num = 0, den = 0, nrm = 0;
+    for (std::size_t k = 0; k < 6 * n; ++k) {
+      num += y[k] * mx[k];
+      den += y[k] * my[k];
+    }
+    if (!(den > 0)) break;
+    omega2 = num / den;
+    nrm = std::sqrt(den);
+    for (std::size_t k = 0; k < 6 * n; ++k) x[k] = y[k] / nrm;
+  }
+  return std::sqrt(omega2);
+}
+
+void apply_increment(Model& model, const std::vector<double>& u, const std::vector<double>& theta) {
+  Particles& p = model.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (int d = 0; d < 3; ++d) p.x[3 * i + d] += u[3 * i + d];
+    const Q4 r = rotation_quaternion(load3(&theta[3 * i]));
+    store4(&p.q[4 * i], normalised(r * load4(&p.q[4 * i])));
+  }
+}
+
+}  // namespace sfrc::dem

@@ -1,0 +1,614 @@
+#include "sfrc/dem/solvers/quasi_static.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "sfrc/core/error.hpp"
+#include "sfrc/core/log.hpp"
+#include "sfrc/dem/bonds/interface_links.hpp"
+#include "sfrc/dem/model/state.hpp"
+#include "sfrc/io/h5.hpp"
+#include "sfrc/dem/solvers/updated_system.hpp"
+
+namespace sfrc::dem {
+
+namespace {
+
+// Newton matrices: broken links keep this fraction of their stiffness (a particle held only by
+// them stays regular; the forces do not see it).
+constexpr double kMatrixFloor = 1e-9;
+
+// The convergence measures of an iterate: the out-of-balance force of the free DOFs (r, with
+// the prescribed rows zeroed) over the scale of the reactions and loads, and their balance.
+void measure(const std::vector<double>& r, const std::vector<double>& reactions, const std::vector<double>& loads,
+             const Particles& p, const Boundary& b, IncrementReport& rep) {
+  double rr = 0, scale = 0;
+  for (double x : r) rr += x * x;
+  for (double x : reactions) scale += x * x;
+  for (double x : loads) scale += x * x;
+  scale = std::sqrt(scale);
+  rep.residual = scale > 0 ? std::sqrt(rr) / scale : std::sqrt(rr);
+  rep.balance = reaction_balance(p, b, reactions, loads);
+}
+
+// Equilibrium reached: the out-of-balance force and the balance of reactions within tolerance.
+bool balanced(const IncrementReport& rep, double tolerance) {
+  return rep.residual <= tolerance && rep.balance <= std::max(tolerance, 1e3 * 2.2e-16);
+}
+
+// Whether the linear solves are direct (CHOLMOD) for a model of n particles.
+bool direct_solver(const LinearSettings& linear, std::size_t n) {
+  return linear.method == LinearSettings::Method::direct ||
+         (linear.method == LinearSettings::Method::automatic && n <= linear.direct_limit);
+}
+
+// Newton did not converge within max_iterations at `where` ("t = ..." or "lambda = ...").
+Error not_converged(const std::string& where, const IncrementReport& rep, const QuasiStaticSettings& s,
+                    const std::string& allowed) {
+  return Error(ErrorContext{"", "quasi_static.max_iterations", std::to_string(s.max_iterations), allowed},
+               fmt::format("Newton did not converge at {}: out-of-balance force {:.3g} of the reactions (tolerance "
+                           "{:.3g}), reaction balance {:.3g}",
+                           where, rep.residual, s.tolerance, rep.balance));
+}
+
+// Whether iteration `it` rebuilds the Newton matrix: always, or (adaptive) when the last
+// iteration reduced the out-of-balance force by less than half.
+bool refactor_due(QuasiStaticSettings::Stiffness stiffness, int it, double residual, double previous_residual) {
+  return stiffness == QuasiStaticSettings::Stiffness::every_iteration ||
+         (stiffness == QuasiStaticSettings::Stiffness::adaptive && it > 2 && residual > 0.5 * previous_residual);
+}
+
+}  // namespace
+
+QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const QuasiStaticSettings& s,
+                                     const LinearSettings& linear)
+    : model_(model), boundary_(std::move(boundary)), settings_(s), linear_(linear) {
+  boundary_.finalise();
+  if (boundary_.levers.size() > 1)
+    throw Error(ErrorContext{"", "solver", "quasi-static", "a scene with at most one lever, or solver: explicit"},
+                "the quasi-static solver takes one lever");
+  if (!boundary_.levers.empty()) {
+    // The matrices are the bonds'; the lever enters each solve (lever_corrected).
+    lever_ = boundary_.levers[0];
+    boundary_.levers.clear();
+    if (!(lever_->stiffness > 0)) throw Error("the lever has no stiffness");
+    lever_g_.assign(6 * model_.size(), 0.0);
+    lever_->add_unit_loads(lever_g_);
+  }
+  applied_.assign(boundary_.constraints.size(), 0.0);
+  reaction_.assign(boundary_.constraints.size(), 0.0);
+  // Constraints start where the particles are (translations: relative to their base).
+  for (std::size_t k = 0; k < boundary_.constraints.size(); ++k) {
+    const auto& c = boundary_.constraints[k];
+    if (c.dof < 3) applied_[k] = model_.particles.x[3 * c.particle + c.dof] - c.base;
+  }
+  residual(boundary_.load_vector(0.0, model_.size()), &bond_energy_);
+  if (s.control != QuasiStaticSettings::Control::displacement) {
+    const std::string name = s.control == QuasiStaticSettings::Control::crack_tip ? "crack-tip" : "dissipation";
+    for (const auto& set : model_.bonds)
+      if (auto* l = dynamic_cast<InterfaceLinks*>(set.get())) links_.push_back(l);
+    if (links_.empty())
+      throw Error(ErrorContext{"", "quasi_static.control", name, "displacement, or a scene with interface links"},
+                  name + " control follows the damage of interface links, and the model has none");
+    for (const auto& mo : boundary_.motions)
+      if (mo.kind == Motion::Kind::velocity)
+        throw Error(ErrorContext{"", "quasi_static.control", name, "displacement, or prescribed displacements"},
+                    name + " control scales prescribed displacements, and a motion is an imposed velocity");
+    if (s.matrix_updates && direct_solver(linear_, model_.size())) updated_ = std::make_unique<UpdatedSystem>(boundary_, linear_, links_);
+  }
+}
+
+QuasiStaticSolver::~QuasiStaticSolver() = default;
+
+int QuasiStaticSolver::factorisations() const {
+  return factorisations_before_ + (updated_ ? updated_->factorisations() : factorisations_);
+}
+int QuasiStaticSolver::column_solves() const { return column_solves_before_ + (updated_ ? updated_->column_solves() : 0); }
+
+void QuasiStaticSolver::save(io::Group& g) const {
+  save_model_state(g, model_);
+  io::Group s = g.create_group("quasi_static");
+  s.set_attribute("time", t_);
+  s.set_attribute("load_factor", lambda_);
+  s.set_attribute("external_work", external_);
+  s.set_attribute("factorisations", static_cast<std::int64_t>(factorisations()));
+  s.set_attribute("column_solves", static_cast<std::int64_t>(column_solves()));
+  s.write("applied", applied_, {applied_.size()}, "m or rad");
+  s.write("reaction", reaction_, {reaction_.size()}, "N or N m");
+}
+
+void QuasiStaticSolver::load(const io::Group& g) {
+  load_model_state(g, model_);
+  const io::Group s = g.group("quasi_static");
+  t_ = s.attribute_number("time");
+  lambda_ = s.attribute_number("load_factor");
+  external_ = s.attribute_number("external_work");
+  factorisations_before_ = static_cast<int>(s.attribute_number("factorisations"));
+  column_solves_before_ = static_cast<int>(s.attribute_number("column_solves"));
+  applied_ = s.read<double>("applied", {applied_.size()});
+  reaction_ = s.read<double>("reaction", {reaction_.size()});
+  residual({}, &bond_energy_);  // the elastic energy (and the links' trial state) of the loaded state
+}
+
+double QuasiStaticSolver::lever_force(double u) const {
+  return lever_ ? lever_->stiffness * (u - lever_->displacement(model_.particles.x, model_.particles.x0)) : 0.0;
+}
+
+void QuasiStaticSolver::add_lever_force(std::vector<double>& loads, double u) const {
+  if (!lever_) return;
+  const double F = lever_force(u);
+  for (auto i : lever_->a) loads[6 * i + lever_->axis] += F * lever_g_[6 * i + lever_->axis];
+  for (auto i : lever_->b) loads[6 * i + lever_->axis] += F * lever_g_[6 * i + lever_->axis];
+}
+
+LinearSolution QuasiStaticSolver::lever_corrected(LinearSolution s) const {
+  if (!lever_) return s;
+  double gs = 0, gh = 0;
+  for (std::size_t i = 0; i < model_.size(); ++i)
+    for (int d = 0; d < 3; ++d) {
+      gs += lever_g_[6 * i + d] * s.u[3 * i + d];
+      gh += lever_g_[6 * i + d] * lever_h_.u[3 * i + d];
+    }
+  const double k = lever_->stiffness, alpha = k * gs / (1 + k * gh);
+  for (std::size_t j = 0; j < s.u.size(); ++j) {
+    s.u[j] -= alpha * lever_h_.u[j];
+    s.theta[j] -= alpha * lever_h_.theta[j];
+  }
+  for (std::size_t j = 0; j < s.reactions.size(); ++j) s.reactions[j] -= alpha * lever_h_.reactions[j];
+  return s;
+}
+
+std::vector<double> QuasiStaticSolver::residual(const std::vector<double>& loads, BondEnergy* energy) {
+  const std::size_t n = model_.size();
+  std::vector<double> f(3 * n), m(3 * n), r(6 * n, 0.0);
+  if (energy) *energy = BondEnergy{};
+  model_.forces(f.data(), m.data(), energy);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) {
+      r[6 * i + d] = f[3 * i + d];
+      r[6 * i + 3 + d] = m[3 * i + d];
+    }
+  for (std::size_t k = 0; k < loads.size(); ++k) r[k] += loads[k];
+  return r;
+}
+
+IncrementReport QuasiStaticSolver::advance_to(double t) {
+  IncrementReport rep;
+  rep.time = t;
+  const std::size_t n = model_.size();
+  const std::vector<double> point_loads = boundary_.load_vector(t, n);
+  std::vector<double> loads = point_loads, load_motion(boundary_.loads.size(), 0.0);
+  const double lever_u0 = lever_ ? boundary_.motions[lever_->motion].u(t_) : 0.0;
+  const double lever_u = lever_ ? boundary_.motions[lever_->motion].u(t) : 0.0;
+  const double lever_F0 = lever_force(lever_u0), lever_d0 = lever_ ? lever_->displacement(model_.particles.x, model_.particles.x0) : 0.0;
+  // Newton on the secant stiffness of the current configuration, rebuilt at every iteration
+  // (the co-rotational frames turn with the structure; a stiffness kept from the start of the
+  // increment diverges on slender bodies, where axial forces from the rotation are large).
+  std::unique_ptr<LinearSystem> system;
+  std::vector<double> previous_reaction = reaction_;
+  std::vector<double> delta(boundary_.constraints.size(), 0.0), moved(boundary_.constraints.size(), 0.0);
+  for (std::size_t k = 0; k < delta.size(); ++k) delta[k] = boundary_.motions[boundary_.constraints[k].motion].u(t) - applied_[k];
+  double previous_residual = 0;
+  bool refactor = true;
+  for (int it = 1;; ++it) {
+    loads = point_loads;
+    add_lever_force(loads, lever_u);
+    std::vector<double> r = residual(loads, &bond_energy_);
+    for (std::size_t k = 0; k < boundary_.constraints.size(); ++k) {
+      const auto& c = boundary_.constraints[k];
+      reaction_[k] = -r[6 * c.particle + c.dof];
+      r[6 * c.particle + c.dof] = 0.0;
+    }
+    if (it > 1) {
+      measure(r, reaction_, loads, model_.particles, boundary_, rep);
+      rep.iterations = it - 1;
+      spdlog::debug("t = {:.6g}, Newton iteration {}: out-of-balance {:.3e}, reaction balance {:.3e}", t, it - 1,
+                    rep.residual, rep.balance);
+      if (balanced(rep, settings_.tolerance)) break;
+      refactor = refactor_due(settings_.stiffness, it, rep.residual, previous_residual);
+      previous_residual = rep.residual;
+      if (it > settings_.max_iterations)
+        throw not_converged(fmt::format("t = {:.6g}", t), rep, settings_,
+                            "more iterations, smaller increments (quasi_static.increments) or a looser tolerance");
+    }
+    // Solve K du = r with the prescribed increments (first iteration only).
+    const std::vector<double> prescribed = it == 1 ? delta : std::vector<double>(delta.size(), 0.0);
+    if (!system || refactor) {
+      system = std::make_unique<LinearSystem>(model_, boundary_, linear_);
+      if (lever_) lever_h_ = system->solve(std::vector<double>(delta.size(), 0.0), lever_g_);
+    }
+    refactor = false;
+    const LinearSolution s = lever_corrected(system->solve(prescribed, r));
+    rep.linear_iterations += s.report.iterations;
+    last_linear_ = s.report;
+    apply_increment(model_, s.u, s.theta);
+    for (std::size_t k = 0; k < boundary_.loads.size(); ++k) {
+      const auto& l = boundary_.loads[k];
+      load_motion[k] += l.dof < 3 ? s.u[3 * l.particle + l.dof] : s.theta[3 * l.particle + l.dof - 3];
+    }
+    if (it == 1)
+      for (std::size_t k = 0; k < delta.size(); ++k) moved[k] = delta[k];
+  }
+  for (std::size_t k = 0; k < applied_.size(); ++k) applied_[k] += moved[k];
+  // External work of the supports (trapezoid) and of the loads.
+  for (std::size_t k = 0; k < reaction_.size(); ++k) external_ += 0.5 * (previous_reaction[k] + reaction_[k]) * moved[k];
+  for (std::size_t k = 0; k < boundary_.loads.size(); ++k)
+    external_ += 0.5 * (boundary_.loads[k].at(t_) + boundary_.loads[k].at(t)) * load_motion[k];
+  if (lever_)
+    external_ += 0.5 * (lever_F0 + lever_force(lever_u)) *
+                 (lever_->displacement(model_.particles.x, model_.particles.x0) - lever_d0);
+  model_.commit();
+  t_ = t;
+  return rep;
+}
+
+IncrementReport QuasiStaticSolver::follow(double end) {
+  const std::size_t n = model_.size();
+  if (pattern_.empty() && !boundary_.constraints.empty()) {
+    pattern_.resize(boundary_.constraints.size());
+    for (std::size_t k = 0; k < pattern_.size(); ++k) {
+      const Motion& mo = boundary_.motions[boundary_.constraints[k].motion];
+      pattern_[k] = mo.u(end) - mo.u(0.0);
+    }
+  }
+  if (unit_loads_.empty()) {
+    unit_loads_ = unit_rhs_ = boundary_.load_vector(end, n);
+    if (lever_) {
+      const Motion& mo = boundary_.motions[lever_->motion];
+      lever_end_ = mo.u(end) - mo.u(0.0);
+      for (std::size_t k = 0; k < unit_rhs_.size(); ++k) unit_rhs_[k] += lever_->stiffness * lever_end_ * lever_g_[k];
+    }
+  }
+  // The state to go back to when an increment fails (damage is recomputed from the committed
+  // history at the next force evaluation).
+  const std::vector<double> x = model_.particles.x, q = model_.particles.q, applied = applied_, reaction = reaction_;
+  const double lambda = lambda_;
+  auto restore = [&] {
+    model_.particles.x = x;
+    model_.particles.q = q;
+    // The links' trial damage back to the committed state (the retry's first matrix uses it).
+    std::vector<double> loads = unit_loads_;
+    for (double& f : loads) f *= lambda;
+    add_lever_force(loads, lambda * lever_end_);
+    residual(loads, &bond_energy_);
+    applied_ = applied;
+    reaction_ = reaction;
+    lambda_ = lambda;
+  };
+  FollowStep step = FollowStep::normal;
+  for (int cut = 0;; ++cut) {
+    try {
+      IncrementReport rep = follow_once(end, std::ldexp(1.0, -cut), cut > 0 ? FollowStep::retry : step);
+      rep.cutbacks = cut;
+      return rep;
+    } catch (const PastTheEnd&) {
+      // The constraint's increment ends past lambda = 1: the last one goes to lambda = 1 by the
+      // load factor, or (when that fails: a snap-back at the end) ends past it after all.
+      restore();
+      spdlog::debug("lambda = {:.6g}: the increment ends past the final displacement; to it by the load factor", lambda);
+      try {
+        return follow_once(end, 1.0, FollowStep::to_end);
+      } catch (const Error& e) {
+        spdlog::debug("lambda = {:.6g}: no load-factor step to the end ({})", lambda, e.what());
+        restore();
+        step = FollowStep::past_the_end;
+        --cut;
+      }
+    } catch (const Error& e) {
+      if (cut >= settings_.cutbacks) throw;
+      spdlog::debug("lambda = {:.6g}: increment failed ({}); again with step x {}", lambda, e.what(), std::ldexp(1.0, -cut - 1));
+      restore();
+    }
+  }
+}
+
+// The Newton matrix of path following: with the softening links' tangent when asked for and
+// factorisable (LDL', the tangent may be indefinite; with CG always the secant), else the secant.
+std::unique_ptr<LinearSystem> QuasiStaticSolver::newton_matrix(IncrementReport& rep, bool tangent) {
+  ++factorisations_;
+  if (tangent && direct_solver(linear_, model_.size())) {
+    std::unique_ptr<LinearSystem> system;
+    LinearSettings ldl = linear_;
+    ldl.indefinite = true;  // softening makes the tangent indefinite past a local snap-back
+    try {
+      const LinkMatrixScope scope(links_, true, kMatrixFloor);
+      system = std::make_unique<LinearSystem>(model_, boundary_, ldl);
+    } catch (const Error& e) {
+      spdlog::debug("lambda = {:.6g}: no tangent factorisation ({}), secant instead", lambda_, e.what());
+    }
+    if (system) {
+      ++rep.tangent_matrices;
+      return system;
+    }
+  }
+  ++rep.secant_matrices;
+  const LinkMatrixScope scope(links_, false, kMatrixFloor);
+  return std::make_unique<LinearSystem>(model_, boundary_, linear_);
+}
+
+IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowStep kind) {
+  const bool retry = kind == FollowStep::retry, to_end = kind == FollowStep::to_end;
+  IncrementReport rep;
+  const Particles& p = model_.particles;
+  const std::size_t n = model_.size(), nc = boundary_.constraints.size();
+  // The tangent gives quadratic convergence on smooth parts of the path; a link that switches
+  // between loading and unloading, or breaks, can make Newton cycle: once the out-of-balance
+  // force has risen `tangent_rises` times, the rest of the increment iterates on the secant.
+  bool tangent = settings_.tangent;
+  int rises = 0;
+  // The Newton matrix: rebuilt and factorised at every iteration (system), or (matrix: updated)
+  // K0 factorised at the configuration the increment starts from, with the links' changes since
+  // as a low-rank update at every iteration (updated_; K0 again when more than
+  // max_updated_links links change: contact switching, a cascade).
+  std::unique_ptr<LinearSystem> system;
+  auto build = [&](bool with_tangent, bool fresh) {
+    if (!updated_) {
+      system = newton_matrix(rep, with_tangent);
+      return;
+    }
+    if (fresh || !updated_->ready()) updated_->refactor(model_, kMatrixFloor);
+    auto update = [&](bool t) {
+      auto status = updated_->update(model_, t, kMatrixFloor, settings_.max_updated_links);
+      if (status == UpdatedSystem::Status::full) {
+        updated_->refactor(model_, kMatrixFloor);
+        status = updated_->update(model_, t, kMatrixFloor, settings_.max_updated_links);
+      }
+      return status == UpdatedSystem::Status::ok;
+    };
+    const bool ok = with_tangent && update(true);
+    spdlog::trace("lambda = {:.6g}: updated matrix, {} links changed, {} column solves, {} factorisations so far", lambda_,
+                  updated_->changed(), updated_->column_solves(), updated_->factorisations());
+    if (ok) {
+      ++rep.tangent_matrices;
+      return;
+    }
+    if (!update(false)) throw Error("the updated secant matrix is singular");
+    ++rep.secant_matrices;
+  };
+  const std::vector<double> zero(nc, 0.0);
+  auto solve = [&](const std::vector<double>& prescribed, const std::vector<double>& f) {
+    return lever_corrected(updated_ ? updated_->solve(prescribed, f) : system->solve(prescribed, f));
+  };
+  auto rebuild = [&](bool with_tangent, bool fresh) {
+    build(with_tangent, fresh);
+    if (lever_) lever_h_ = updated_ ? updated_->solve(zero, lever_g_) : system->solve(zero, lever_g_);
+  };
+  rebuild(tangent, true);  // K0 at the configuration the increment starts from
+  // The unit solution (K b = f(end), prescribed increments = pattern) gives the tip opening per
+  // unit load factor; the increment is the smaller of the load-factor step and the tip step.
+  LinearSolution unit = solve(pattern_, unit_rhs_);
+  // The path-following constraint g and its linearised change along an increment (u, theta):
+  // the effective opening Ue of the crack-tip link (crack-tip control), or the energy the
+  // increment dissipates (dissipation control).
+  const bool by_dissipation = settings_.control == QuasiStaticSettings::Control::dissipation;
+  const InterfaceLinks* tip = nullptr;
+  std::size_t tb = 0;
+  auto constraint = [&] {
+    if (!by_dissipation) return tip->effective_opening(p, tb);
+    double g = 0;
+    for (const InterfaceLinks* set : links_) g += set->trial_dissipation();
+    return g;
+  };
+  auto constraint_change = [&](const LinearSolution& v) {
+    if (!by_dissipation) return tip->effective_opening_change(p, tb, v.u.data(), v.theta.data());
+    double dg = 0;
+    for (const InterfaceLinks* set : links_) dg += set->dissipation_change(p, v.u.data(), v.theta.data());
+    return dg;
+  };
+  double slope = 0, step = 0, closest = -1;
+  if (by_dissipation) {
+    double energy = 0, count = 0;
+    for (const InterfaceLinks* set : links_)
+      for (std::size_t b = 0; b < set->size(); ++b) energy += set->link_energy(b), count += 1;
+    step = scale * settings_.dissipation_step * energy / std::max(count, 1.0);
+    slope = constraint_change(unit);
+  } else {
+    // The crack-tip link: the unbroken link closest to failure (largest Ue / Ume) among those
+    // the load factor opens (dUe / dlambda > 0 on the unit solution; one that unloads cannot
+    // control).
+    for (const InterfaceLinks* set : links_)
+      for (std::size_t b = 0; b < set->size(); ++b) {
+        if (set->damage(b) >= 1.0) continue;
+        const double ratio = set->effective_opening(p, b) / set->failure_opening(p, b);
+        if (ratio <= closest) continue;
+        const double rate = set->effective_opening_change(p, b, unit.u.data(), unit.theta.data());
+        if (rate > 0) closest = ratio, tip = set, tb = b, slope = rate;
+      }
+    if (tip) step = scale * settings_.tip_step * tip->failure_opening(p, tb);
+  }
+  const double step_lambda = to_end ? 1.0 - lambda_ : scale * std::min(1.0 / settings_.increments, 1.0 - lambda_);
+  // The increment is the smaller of the load-factor step and the constraint's step, taken under
+  // the constraint whenever the load factor changes it noticeably (then lambda is solved for and
+  // may decrease: a linearised load step would fail at a local snap-back); a retry after a failed
+  // increment always keeps to the constraint.
+  rep.tip_control = !to_end && slope > 0 && (retry || slope * step_lambda > 1e-3 * step);
+  if (rep.tip_control) step = std::min(step, slope * step_lambda);
+  const double target = rep.tip_control ? constraint() + step : 0.0;
+  const char* driver = !rep.tip_control ? "load-factor" : by_dissipation ? "dissipation" : "crack-tip";
+  if (by_dissipation)
+    spdlog::debug("lambda = {:.6g}: dissipation rate {:.3e} J per unit load factor, step {:.3e} J -> {} control", lambda_,
+                  slope, step, driver);
+  else if (tip)
+    spdlog::debug("lambda = {:.6g}: crack-tip link {} (D = {:.3f}, Ue / Ume = {:.3f}), dUe/dlambda {:.3e} m, tip step {:.3e} m "
+                  "-> {} control",
+                  lambda_, tb, tip->damage(tb), closest, slope, step, driver);
+  const double lambda0 = lambda_;
+  const std::vector<double> previous_reaction = reaction_;
+  std::vector<double> moved(nc, 0.0), load_motion(boundary_.loads.size(), 0.0), loads(6 * n);
+  const double lever_F0 = lever_force(lambda0 * lever_end_),
+               lever_d0 = lever_ ? lever_->displacement(p.x, p.x0) : 0.0;
+  std::vector<double> u(3 * n), theta(3 * n);
+  double previous_residual = 0, residual_two_back = -1;
+  bool refactor = false, fresh = false, cycling = false;
+  int last_fresh = 1;
+  // The out-of-balance force at the current iterate (prescribed rows zeroed, their reactions
+  // kept) and its measures in rep.
+  auto evaluate = [&] {
+    for (std::size_t k = 0; k < loads.size(); ++k) loads[k] = lambda_ * unit_loads_[k];
+    add_lever_force(loads, lambda_ * lever_end_);
+    std::vector<double> r = residual(loads, &bond_energy_);
+    for (std::size_t k = 0; k < nc; ++k) {
+      const auto& c = boundary_.constraints[k];
+      reaction_[k] = -r[6 * c.particle + c.dof];
+      r[6 * c.particle + c.dof] = 0.0;
+    }
+    measure(r, reaction_, loads, p, boundary_, rep);
+    return r;
+  };
+  // The iterate a Newton step starts from, for the line search.
+  std::vector<double> x_start, q_start, su(3 * n), stheta(3 * n);
+  for (int it = 1;; ++it) {
+    std::vector<double> r = evaluate();
+    if (it > 1) {
+      rep.iterations = it - 1;
+      const double miss = rep.tip_control ? std::fabs(constraint() - target) / step : 0.0;
+      spdlog::debug("lambda = {:.6g}, Newton iteration {}: out-of-balance {:.3e}, reaction balance {:.3e}, tip {:.2e}",
+                    lambda_, it - 1, rep.residual, rep.balance, miss);
+      // Diverging (an out-of-balance force ten times the reactions past the first iterations, or
+      // still above them after fifteen; a contact zone being found takes several at about 1):
+      // give up at once, follow() retries with half the step.
+      if (!std::isfinite(rep.residual) || !std::isfinite(lambda_) || (it > 3 && rep.residual > 10.0) ||
+          (it > 15 && rep.residual > 1.0))
+        throw Error(fmt::format("Newton diverged at lambda = {:.6g} (out-of-balance {:.3g})", lambda_, rep.residual));
+      if (balanced(rep, settings_.tolerance) && miss <= 1e-4) break;
+      // An updated matrix costs little: every iteration has the links' current stiffness; K0 is
+      // factorised again at the current configuration when Newton slows down (the out-of-balance
+      // force reduced by less than half; at most every third iteration): the beams have turned
+      // since the increment started (large rotations: the ELS arms, the MMB's lifted arm).
+      refactor = updated_ || refactor_due(settings_.stiffness, it, rep.residual, previous_residual);
+      fresh = updated_ && it > 2 && rep.residual > 0.5 * previous_residual && it - last_fresh >= 3;
+      if (fresh) last_fresh = it;
+      if (tangent && it > 2 && rep.residual > previous_residual && ++rises >= settings_.tangent_rises) {
+        tangent = false;
+        refactor = true;
+      }
+      // A two-cycle: the out-of-balance force of two iterations ago again (links switching between
+      // loading and unloading, and back); the line search then halves the step.
+      cycling = it > 3 && std::fabs(rep.residual - residual_two_back) <= 1e-3 * rep.residual;
+      residual_two_back = previous_residual;
+      previous_residual = rep.residual;
+      if (it > settings_.max_iterations)
+        throw not_converged(fmt::format("lambda = {:.6g}", lambda_), rep, settings_,
+                            fmt::format("more iterations, a smaller quasi_static.{}, or a looser tolerance",
+                                        by_dissipation ? "dissipation_step" : "tip_step"));
+    }
+    if (refactor) {
+      rebuild(tangent, fresh);
+      unit = solve(pattern_, unit_rhs_);
+    }
+    // K a = r (prescribed DOFs held), then the load-factor correction: a fixed step at the first
+    // iteration (load-factor control), or the one that brings the linearised tip opening to its
+    // target, Ue + dUe(a) + dlambda dUe(b) = target (indirect displacement control).
+    const LinearSolution a = solve(zero, r);
+    rep.linear_iterations += a.report.iterations + unit.report.iterations;
+    last_linear_ = a.report;
+    double dl = it == 1 ? step_lambda : 0.0;
+    if (rep.tip_control) {
+      const double ga = constraint_change(a), gb = constraint_change(unit);
+      if (std::fabs(gb) > 0) {
+        dl = (target - constraint() - ga) / gb;
+      } else if (by_dissipation) {
+        // No link on its damage surface any more (the bottom of a snap-back: the model reloads
+        // elastically): the rest of the increment is the load-factor step.
+        spdlog::debug("lambda = {:.6g}: nothing dissipates; the increment goes on by the load factor", lambda_);
+        rep.tip_control = false;
+        dl = lambda0 + step_lambda - lambda_;
+      } else {
+        throw Error("the path-following constraint does not change with the load factor");
+      }
+    }
+    for (std::size_t k = 0; k < 3 * n; ++k) {
+      u[k] = a.u[k] + dl * unit.u[k];
+      theta[k] = a.theta[k] + dl * unit.theta[k];
+    }
+    // The step, or (line search, from the second iteration) a fraction alpha of it. When the step
+    // is a descent direction of the potential energy (s(0) > 0, s(alpha) = d . r(x + alpha d) its
+    // slope, the work of the out-of-balance force along the step), alpha brings the slope down to
+    // 0.8 s(0) by regula falsi (Crisfield 1991, sec. 9.5): it finds the active set of contacts and
+    // softening links that a full step overshoots. Otherwise, and in a two-cycle, the step is
+    // halved while it raises the out-of-balance force, and the best fraction kept.
+    const double lambda_start = lambda_, start_residual = rep.residual;
+    x_start = p.x;
+    q_start = p.q;
+    auto take = [&](double alpha) {
+      model_.particles.x = x_start;
+      model_.particles.q = q_start;
+      for (std::size_t k = 0; k < 3 * n; ++k) su[k] = alpha * u[k], stheta[k] = alpha * theta[k];
+      apply_increment(model_, su, stheta);
+      lambda_ = lambda_start + alpha * dl;
+    };
+    auto work_along_step = [&](const std::vector<double>& f) {
+      double w = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        for (int d = 0; d < 3; ++d) w += u[3 * i + d] * f[6 * i + d] + theta[3 * i + d] * f[6 * i + 3 + d];
+      return w;
+    };
+    double alpha = 1;
+    const double s0 = work_along_step(r);
+    take(alpha);
+    if (it > 1 && settings_.line_search > 0) {
+      double s1 = work_along_step(evaluate());
+      if (s0 > 0 && s1 < -0.8 * s0 && !cycling) {
+        double lo = 0, s_lo = s0, hi = 1, s_hi = s1;
+        for (int h = 1; h <= settings_.line_search; ++h) {
+          alpha = std::clamp(lo - s_lo * (hi - lo) / (s_hi - s_lo), lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo));
+          take(alpha);
+          s1 = work_along_step(evaluate());
+          if (std::fabs(s1) <= 0.8 * s0) break;
+          if (s1 > 0) lo = alpha, s_lo = s1;
+          else hi = alpha, s_hi = s1;
+        }
+      } else if (s0 <= 0 || cycling) {
+        double best = rep.residual, best_alpha = 1, tried = 1;
+        for (int h = 1; h <= settings_.line_search && rep.residual > start_residual; ++h) {
+          tried = std::ldexp(1.0, -h);
+          take(tried);
+          evaluate();
+          if (rep.residual < best) best = rep.residual, best_alpha = tried;
+        }
+        if (best_alpha != tried) take(best_alpha);
+        alpha = best_alpha;
+      }
+      if (alpha < 1) {
+        ++rep.line_searches;
+        spdlog::trace("lambda = {:.6g}: line search keeps {:.3g} of the step (slope {:.3e} from {:.3e})", lambda_, alpha,
+                      s1, s0);
+      }
+    }
+    for (std::size_t k = 0; k < nc; ++k) moved[k] += alpha * dl * pattern_[k];
+    for (std::size_t k = 0; k < boundary_.loads.size(); ++k) {
+      const auto& l = boundary_.loads[k];
+      load_motion[k] += alpha * (l.dof < 3 ? u[3 * l.particle + l.dof] : theta[3 * l.particle + l.dof - 3]);
+    }
+  }
+  if (rep.tip_control && kind != FollowStep::past_the_end && lambda_ > 1.0 + 1e-12) throw PastTheEnd{};
+  for (std::size_t k = 0; k < nc; ++k) applied_[k] += moved[k];
+  // External work (trapezoid): supports, and the loads lambda f(end).
+  for (std::size_t k = 0; k < nc; ++k) external_ += 0.5 * (previous_reaction[k] + reaction_[k]) * moved[k];
+  for (std::size_t k = 0; k < boundary_.loads.size(); ++k) {
+    const auto& l = boundary_.loads[k];
+    external_ += 0.5 * (lambda0 + lambda_) * l.at(end) * load_motion[k];
+  }
+  if (lever_) external_ += 0.5 * (lever_F0 + lever_force(lambda_ * lever_end_)) * (lever_->displacement(p.x, p.x0) - lever_d0);
+  rep.load_factor = lambda_;
+  rep.tip_opening = tip ? tip->effective_opening(p, tb) : 0.0;
+  rep.dissipation_control = by_dissipation && rep.tip_control;
+  model_.commit();
+  t_ = lambda_ * end;
+  rep.time = t_;
+  return rep;
+}
+
+Energies QuasiStaticSolver::energies() {
+  Energies e;
+  e.external = external_;
+  e.elastic = bond_energy_.total();
+  e.bonds = bond_energy_;
+  e.dissipated = model_.dissipated();
+  return e;
+}
+
+}  // namespace sfrc::dem
