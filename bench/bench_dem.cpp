@@ -18,7 +18,7 @@
 #include "sfrc/dem/model/build.hpp"
 #include "sfrc/dem/solvers/explicit.hpp"
 #include "sfrc/dem/solvers/linear_static.hpp"
-#include "sfrc/dem/scenes/scene.hpp"
+#include "sfrc/dem/scenes/tensile.hpp"
 #include "sfrc/pack/packing.hpp"
 
 using namespace sfrc;
@@ -50,10 +50,9 @@ Specimen specimen(std::size_t n, std::array<double, 3> box, double compacity = 0
 
 // The tensile boundary of the scene reader (sliding faces along x).
 Boundary tensile_boundary(const Model& m, double strain, double duration) {
-  Scene s;
-  s.tensile.enabled = true;
-  s.tensile.strain = strain;
-  return resolve_scene(s, m, duration).boundary;
+  TensileSpec t;
+  t.strain = strain;
+  return resolve_scene(tensile_scene(t), m, duration).boundary;
 }
 
 void bench_explicit(const std::vector<std::size_t>& sizes) {

@@ -11,7 +11,7 @@
 #include "sfrc/core/elasticity.hpp"
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/materials.hpp"
-#include "sfrc/dem/measure/sensors.hpp"
+#include "sfrc/dem/scenes/tensile.hpp"
 #include "sfrc/io/h5.hpp"
 #include "sfrc/io/schema.hpp"
 
@@ -71,16 +71,13 @@ CalibrationSettings read_calibration_settings(const Config& c) {
 
 TensileValues tensile_values(const dem::Specimen& sp, const dem::BeamLaw& law, int axis, const CalibrationSettings& s) {
   dem::Model model = dem::build_model(sp, {law, law, law}, {1000, 1000});
-  dem::Scene scene;
-  scene.name = "tensile";
-  scene.tensile.enabled = true;
-  scene.tensile.axis = axis;
-  scene.tensile.strain = s.strain;
-  scene.tensile.clamped = s.clamped;
-  scene.tensile.depth = s.depth;
-  scene.tensile.gauge = s.gauge;
-  scene.linear = s.linear;
-  const dem::TensileResult r = dem::solve_tensile_linear(model, scene);
+  dem::TensileSpec t;
+  t.axis = axis;
+  t.strain = s.strain;
+  t.clamped = s.clamped;
+  t.depth = s.depth;
+  t.gauge = s.gauge;
+  const dem::TensileResult r = dem::solve_tensile_linear(model, dem::tensile_scene(t, s.linear));
   return {r.E / law.E, r.nu};
 }
 

@@ -244,45 +244,6 @@ void write_model_info(io::File& f, const Model& model, const Specimen& sp) {
   f.group("model").set_attribute("source", sp.source);
 }
 
-Json tensile_json(const TensileResult& r) {
-  Json j = Json::object();
-  j["E"] = r.E;
-  j["E_faces"] = r.E_faces;
-  j["nu"] = r.nu;
-  j["nu_lateral"] = Json::Array{r.nu_lateral[0], r.nu_lateral[1]};
-  j["stress"] = r.stress;
-  j["strain"] = r.strain;
-  j["strain_gauge"] = Json::Array{r.strain_gauge[0], r.strain_gauge[1], r.strain_gauge[2]};
-  j["force_top"] = r.force_top;
-  j["force_bottom"] = r.force_bottom;
-  j["length"] = r.length;
-  j["area"] = r.area;
-  return j;
-}
-
-void write_delamination_info(io::File& f, const Scene& scene, const DelaminationSetup& d) {
-  io::Group g = f.create_group("delamination");
-  const DelaminationSpec& s = scene.delamination;
-  const InterfaceSpec& i = *interface_spec(scene.physics);
-  g.set_attribute("test", s.test);
-  g.set_attribute("length", d.length);
-  g.set_attribute("width", d.width);
-  g.set_attribute("thickness", d.thickness);
-  g.set_attribute("crack_length", d.crack_length);
-  g.set_attribute("E", s.E);
-  g.set_attribute("nu", s.nu);
-  g.set_attribute("G_Ic", i.G_Ic);
-  g.set_attribute("G_IIc", i.G_IIc);
-  g.set_attribute("power", i.alpha);
-  g.set_attribute("law", i.benzeggagh_kenane ? "benzeggagh-kenane" : "power");
-  g.set_attribute("eta_bk", i.eta_bk);
-  g.set_attribute("free_length", d.free_length);
-  g.set_attribute("shear_modulus", s.shear_modulus);
-  g.set_attribute("half_span", s.half_span);
-  g.set_attribute("lever_arm", s.lever_arm);
-  g.set_attribute("velocity_ratio", s.velocity_ratio);
-}
-
 std::string state_hash(const RunOptions& o, const std::vector<std::string>& files) {
   Sha256 h;
   h.update(o.config_yaml);
@@ -330,12 +291,6 @@ void write_checkpoint(const std::string& path, const std::string& hash, const So
   io::Group series = cf.file().create_group("series");
   rec.save(series);
   cf.commit();
-}
-
-// The delamination part of a progress line: the last force and crack length.
-std::string delamination_status(const Recorder& rec) {
-  return fmt::format(", F = {:.4g} N, a = {:.4g} mm", rec.get("force").values.back(),
-                     1e3 * rec.get("crack_length").values.back());
 }
 
 std::string frame_file(const std::string& work, std::uint64_t step) {
@@ -400,8 +355,8 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
   summary["phases"] = phases;
   for (const auto& [name, j] : physics_json) summary[name] = j;
 
-  // Loading time: static solvers use a pseudo-time of 1; explicit from the scene, the tensile
-  // velocity, or a number of fundamental periods.
+  // Loading time: static solvers use a pseudo-time of 1; explicit from the scene, the loading
+  // time its kind imposes (a tensile velocity), or a number of fundamental periods.
   double duration = 1.0, T1 = 0;
   std::vector<double> static_shape;  // [n][6] static response to the prescribed motions (damping reference)
   double lever_stiffness = 0;        // N/m, the MMB lever's penalty (from the static probe)
@@ -409,17 +364,17 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
     const ResolvedScene probe = resolve_scene(scene, model, 1.0);
     if (scene.loading.duration > 0) {
       duration = scene.loading.duration;
-    } else if (probe.tensile && scene.tensile.velocity) {
-      duration = probe.tensile->displacement / *scene.tensile.velocity;
+    } else if (probe.setup->loading_time() > 0) {
+      duration = probe.setup->loading_time();
     }
-    // The fundamental period: tensile, the first longitudinal mode of the bar held at both
-    // faces, T1 = 2 L sqrt(rho / E) with E from a static solve; otherwise the lowest mode
-    // excited by the loading (two inverse iterations from the static response).
+    // The fundamental period: in closed form when the scene kind knows it from a static solve
+    // (tensile: the bar's first longitudinal mode), otherwise the lowest mode excited by the
+    // loading (two inverse iterations from the static response).
     Boundary b = probe.boundary;
-    std::vector<double> prescribed = b.displacements(1.0);  // velocities: the tensile displacement, or 1 s of motion
+    std::vector<double> prescribed = b.displacements(1.0);  // velocities: the scene's stand-in (SceneSetup)
     for (std::size_t k = 0; k < prescribed.size(); ++k) {
       const Motion& mo = b.motions[b.constraints[k].motion];
-      if (mo.kind == Motion::Kind::velocity) prescribed[k] = probe.tensile ? probe.tensile->displacement : mo.value;
+      if (mo.kind == Motion::Kind::velocity) prescribed[k] = probe.setup->probe_displacement(mo);
     }
     // A lever enters the static probe as its loads for F = 1 N: the response per newton gives its
     // compliance C (load-point displacement per newton), the penalty stiffness 20 / C and the
@@ -444,16 +399,8 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
           static_shape[6 * i + d] = shape_scale * st.u[3 * i + d];
           static_shape[6 * i + 3 + d] = shape_scale * st.theta[3 * i + d];
         }
-      if (probe.tensile) {
-        double force = 0, bottom = 0, mass = 0;
-        tensile_forces(probe, st.reactions, force, bottom);
-        for (double m : model.particles.mass) mass += m;
-        const Extent ext = extent(model.particles);
-        const int a = probe.tensile->axis;
-        const double E = force / probe.tensile->area / scene.tensile.strain;
-        const double rho = mass / (probe.tensile->area * (ext.hi[a] - ext.lo[a]));
-        T1 = 2 * probe.tensile->length * std::sqrt(rho / E);
-      } else {
+      T1 = probe.setup->fundamental_period(model, probe, st.reactions);
+      if (!(T1 > 0)) {
         std::vector<double> start(6 * model.size());
         for (std::size_t i = 0; i < model.size(); ++i)
           for (int d = 0; d < 3; ++d) {
@@ -463,10 +410,10 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
         T1 = 2 * std::numbers::pi / fundamental_frequency(model, b, scene.linear, start, 2);
       }
     } catch (const Error& e) {
-      if (scene.loading.duration <= 0 && !(probe.tensile && scene.tensile.velocity)) throw;
+      if (scene.loading.duration <= 0 && !(probe.setup->loading_time() > 0)) throw;
       spdlog::warn("no fundamental period ({}): the loading rate is not reported in periods", e.what());
     }
-    if (duration == 1.0 && scene.loading.duration <= 0 && !(probe.tensile && scene.tensile.velocity)) {
+    if (duration == 1.0 && scene.loading.duration <= 0 && !(probe.setup->loading_time() > 0)) {
       if (!(T1 > 0))
         throw Error(ErrorContext{scene.source, "loading.duration", "0 s", "(0, inf) s"},
                     "give the loading time: the fundamental period could not be found");
@@ -627,7 +574,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
         incs.push_back(j);
         reached = std::max(reached, tip ? qs.load_factor() : static_cast<double>(k) / qss.increments);
         std::string status = fmt::format("increment {}", k);
-        if (rs.delamination && rec.points()) status += delamination_status(rec);
+        if (rec.points()) status += rs.setup->status(rec);
         progress.update(reached, status);
         const bool finished = tip ? qs.load_factor() >= 1.0 - 1e-12 : k >= qss.increments;
         const bool interrupted =
@@ -751,7 +698,6 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
     const double t0 = now();
     double last_checkpoint = t0;
     const std::uint64_t first = solver.steps();
-    const std::string& tensile_force = "force_top";
     while (solver.steps() < steps_total) {
       solver.step();
       const std::uint64_t s = solver.steps();
@@ -777,11 +723,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
       }
       if ((s & 1023) == 0) {
         std::string status = fmt::format("t = {:.4g} s", solver.time());
-        if (rs.tensile) {
-          const V3 F = rec.last(tensile_force);
-          status += fmt::format(", F = {:.4g} N", (&F.x)[rs.tensile->axis]);
-        }
-        if (rs.delamination && rec.points()) status += delamination_status(rec);
+        if (rec.points()) status += rs.setup->status(rec);
         progress.update(static_cast<double>(s), status);
       }
     }
@@ -820,45 +762,16 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
   }
   summary["solver_report"] = solver_json;
 
-  // Tensile result.
-  std::optional<TensileResult> tr;
-  if (rs.tensile) {
-    double top = 0, bottom = 0;
-    tensile_forces(rs, reactions, top, bottom);
-    const int a = rs.tensile->axis;
-    tr = analyse_tensile(*rs.tensile, model, top, bottom);
-    summary["tensile"] = tensile_json(*tr);
-    spdlog::info("tensile along {}: E = {:.5g} GPa (central strain; {:.5g} GPa from the faces); nu = {:.4f} ({:.4f}, {:.4f}); "
-                 "top/bottom force {:.5g} / {:.5g} N",
-                 "xyz"[a], tr->E / 1e9, tr->E_faces / 1e9, tr->nu, tr->nu_lateral[0], tr->nu_lateral[1], tr->force_top,
-                 tr->force_bottom);
-  }
+  // The scene kind's result (tensile: E and nu).
+  rs.setup->analyse(model, rs, reactions, summary);
   summary["seconds"] = now() - t_start;
 
   // Output.
   io::OutputFile out(o.output);
   io::File& f = out.file();
   if (want_effective) {
-    // The tensile result in the effective-properties table (C unknown: NaN).
     io::write_header(f, "effective", {o.tool, o.command_line, o.config_yaml, ""});
-    io::EffectiveResult r;
-    r.model = "dem";
-    for (auto& row : r.C) row.fill(std::numeric_limits<double>::quiet_NaN());
-    const int a = rs.tensile->axis;
-    const int l0 = rs.tensile->lateral[0], l1 = rs.tensile->lateral[1];
-    r.attributes.emplace_back(fmt::format("E{}{}", a + 1, a + 1), tr->E);
-    auto nu_name = [](int i, int j) { return fmt::format("nu{}{}", std::min(i, j) + 1, std::max(i, j) + 1); };
-    if (l0 > a) r.attributes.emplace_back(nu_name(a, l0), tr->nu_lateral[0]);
-    if (l1 > a) r.attributes.emplace_back(nu_name(a, l1), tr->nu_lateral[1]);
-    r.attributes.emplace_back("E_faces", tr->E_faces);
-    r.attributes.emplace_back("nu_mean", tr->nu);
-    r.attributes.emplace_back("particles", static_cast<double>(model.size()));
-    r.attributes.emplace_back("bonds", static_cast<double>(model.bond_count()));
-    r.attributes.emplace_back("seconds", now() - t_start);
-    io::write_effective(f, r);
-    io::Group g = f.group("effective/dem");
-    g.set_attribute("solver", solver_name(scene.solver));
-    g.set_attribute("axis", std::string(1, "xyz"[a]));
+    rs.setup->write_effective(f, model, solver_name(scene.solver), now() - t_start);
     out.commit();
     fs::remove_all(work);
     summary["output"] = o.output;
@@ -870,7 +783,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
   f.set_attribute("particle_count", static_cast<std::int64_t>(model.size()));
   f.set_attribute("bond_count", static_cast<std::int64_t>(model.bond_count()));
   write_model_info(f, model, in.specimen);
-  if (rs.delamination) write_delamination_info(f, scene, *rs.delamination);
+  rs.setup->write_run(f);
   io::Group sg = f.create_group("series");
   rec.save(sg);
   io::Group fr = f.create_group("frames");
@@ -881,20 +794,6 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
   }
   io::Group state = f.create_group("state");
   save_model_state(state, model);
-  if (tr) {
-    io::Group g = f.create_group("result");
-    g.set_attribute("E", tr->E);
-    g.set_attribute("E_faces", tr->E_faces);
-    g.set_attribute("nu", tr->nu);
-    g.set_attribute("nu_lateral", std::vector<double>{tr->nu_lateral[0], tr->nu_lateral[1]});
-    g.set_attribute("stress", tr->stress);
-    g.set_attribute("strain", tr->strain);
-    g.set_attribute("strain_gauge", std::vector<double>{tr->strain_gauge[0], tr->strain_gauge[1], tr->strain_gauge[2]});
-    g.set_attribute("force_top", tr->force_top);
-    g.set_attribute("force_bottom", tr->force_bottom);
-    g.set_attribute("length", tr->length);
-    g.set_attribute("area", tr->area);
-  }
   out.commit();
   if (!frame_files.empty()) write_xdmf_series(io::xdmf_companion(o.output), o.output, model, frame_times, dynamic);
   fs::remove_all(work);

@@ -465,4 +465,20 @@ void ExplicitSolver::load(const io::Group& g) {
   energy_current_ = false;
 }
 
+ExplicitSettings read_explicit_settings(const Config& scene) {
+  ExplicitSettings e;
+  e.mass_scaling = 0.05;
+  if (const auto x = scene.optional_section("explicit")) {
+    e.mass_scaling = x->number("mass_scaling", 0.05, Range::closed(0.0, 0.5));
+    e.Ct = x->number("Ct", 0.3, Range::open_closed(0.0, 2.0));
+    e.time_step = x->quantity("time_step", "0 s", dim::time, Range::non_negative());
+    e.beta = x->number("beta", 0.0, Range::closed(0.0, 1e6));
+    e.alpha = x->quantity("alpha", "0 1/s", Dimension{0, 0, -1}, Range::non_negative());
+    e.local_damping = x->number("local_damping", 0.0, Range::closed_open(0.0, 1.0));
+    e.check_interval = static_cast<int>(x->integer("check_interval", 100, Range::closed(1, 1e9)));
+    e.energy_growth_limit = x->number("energy_growth_limit", 1e3, Range::open(1.0, 1e300));
+  }
+  return e;
+}
+
 }  // namespace sfrc::dem

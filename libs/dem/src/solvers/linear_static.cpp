@@ -391,4 +391,26 @@ void apply_increment(Model& model, const std::vector<double>& u, const std::vect
   }
 }
 
+LinearSettings read_linear_settings(const Config& scene) {
+  LinearSettings ls;
+  if (const auto x = scene.optional_section("linear")) {
+    const std::string m = x->choice("solver", "auto", {"auto", "direct", "amg", "jacobi"});
+    ls.method = m == "direct" ? LinearSettings::Method::direct
+                : m == "amg" ? LinearSettings::Method::amg
+                : m == "jacobi" ? LinearSettings::Method::jacobi
+                                : LinearSettings::Method::automatic;
+    ls.tolerance = x->number("tolerance", 1e-8, Range::open(0.0, 1.0));
+    ls.balance_tolerance = x->number("balance_tolerance", 1e-6, Range::open(0.0, 1.0));
+    ls.max_iterations = static_cast<int>(x->integer("max_iterations", 1000, Range::closed(1, 1e7)));
+    ls.direct_limit = static_cast<std::size_t>(x->integer("direct_limit", 2000, Range::closed(0, 1e12)));
+    if (const auto a = x->optional_section("amg")) {
+      ls.amg.strength = a->number("strength", 0.0, Range::closed(0.0, 1.0));
+      ls.amg.pre_smooth = static_cast<int>(a->integer("pre_smooth", 2, Range::closed(0, 20)));
+      ls.amg.post_smooth = static_cast<int>(a->integer("post_smooth", 2, Range::closed(0, 20)));
+      ls.amg.coarse_size = static_cast<std::size_t>(a->integer("coarse_size", 1500, Range::closed(1, 1e9)));
+    }
+  }
+  return ls;
+}
+
 }  // namespace sfrc::dem

@@ -611,4 +611,32 @@ Energies QuasiStaticSolver::energies() {
   return e;
 }
 
+QuasiStaticSettings read_quasi_static_settings(const Config& scene) {
+  QuasiStaticSettings s;
+  if (const auto q = scene.optional_section("quasi_static")) {
+    s.increments = static_cast<int>(q->integer("increments", 5, Range::closed(1, 1e7)));
+    s.tolerance = q->number("tolerance", 1e-8, Range::open(0.0, 1.0));
+    s.max_iterations = static_cast<int>(q->integer("max_iterations", 20, Range::closed(1, 10000)));
+    const std::string k = q->choice("stiffness", "every-iteration", {"every-iteration", "every-increment", "adaptive"});
+    s.stiffness = k == "every-iteration"   ? QuasiStaticSettings::Stiffness::every_iteration
+                               : k == "every-increment" ? QuasiStaticSettings::Stiffness::every_increment
+                                                        : QuasiStaticSettings::Stiffness::adaptive;
+    const std::string ctl = q->choice("control", "displacement", {"displacement", "crack-tip", "dissipation"});
+    s.control = ctl == "crack-tip"     ? QuasiStaticSettings::Control::crack_tip
+                             : ctl == "dissipation" ? QuasiStaticSettings::Control::dissipation
+                                                : QuasiStaticSettings::Control::displacement;
+    s.tip_step = q->number("tip_step", 0.25, Range::closed(1e-6, 10.0));
+    s.dissipation_step = q->number("dissipation_step", 4.0, Range::closed(1e-6, 1e4));
+    s.max_increments = static_cast<int>(q->integer("max_increments", 100000, Range::closed(1, 1e8)));
+    s.cutbacks = static_cast<int>(q->integer("cutbacks", 6, Range::closed(0, 30)));
+    s.tangent = q->choice("link_stiffness", "tangent", {"tangent", "secant"}) == "tangent";
+    s.tangent_rises = static_cast<int>(q->integer("tangent_rises", 2, Range::closed(1, 10000)));
+    s.matrix_updates = q->choice("matrix", "updated", {"updated", "factorised"}) == "updated";
+    s.max_updated_links =
+        static_cast<std::size_t>(q->integer("max_updated_links", 100, Range::closed(1, 100000)));
+    s.line_search = static_cast<int>(q->integer("line_search", 4, Range::closed(0, 30)));
+  }
+  return s;
+}
+
 }  // namespace sfrc::dem

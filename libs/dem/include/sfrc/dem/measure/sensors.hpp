@@ -1,7 +1,7 @@
 #pragma once
 // Sensors: time series of what a scene asked for (resultant force and moment of the supports
-// and loads on a group, mean displacement and rotation of a group, energies), and the tensile
-// test's E and nu (nu from the lateral contraction of the central region).
+// and loads on a group, mean displacement and rotation of a group, energies), and the series
+// its scene kind records beside them (SceneSetup::series).
 #include <string>
 #include <vector>
 
@@ -44,26 +44,5 @@ class Recorder {
 // reference centre, at time t.
 void resultant(const ResolvedSensor& s, const Model& model, const Boundary& b, const std::vector<double>& reactions,
                double t, V3& force, V3& moment);
-
-struct TensileResult {
-  double E = 0;          // (F_top / A) / eps_axial of the central region (an extensometer)
-  double E_faces = 0;    // (F_top / A) / (u_top / L): the faces' strain
-  double nu = 0;         // -(eps_l1 + eps_l2) / (2 eps_axial), central region
-  double nu_lateral[2] = {0, 0};
-  double stress = 0, strain = 0, strain_gauge[3] = {0, 0, 0};  // strain_gauge in axis, lateral1, lateral2 order
-  double force_top = 0, force_bottom = 0;
-  double length = 0, area = 0, displacement = 0;
-};
-// The crack length of a delamination test from the broken interface links (from the loaded end).
-double crack_length(const DelaminationSetup& setup, const Model& model);
-
-// From the current state and the axial reactions of the two faces.
-TensileResult analyse_tensile(const TensileSetup& t, const Model& model, double force_top, double force_bottom);
-
-// The axial resultants of the top and bottom faces from the reactions of a resolved tensile scene.
-void tensile_forces(const ResolvedScene& scene, const std::vector<double>& reactions, double& top, double& bottom);
-
-// The tensile scene solved linear-statically on `model` (left in its loaded state).
-TensileResult solve_tensile_linear(Model& model, const Scene& scene, LinearReport* report = nullptr);
 
 }  // namespace sfrc::dem

@@ -1,9 +1,8 @@
 #pragma once
-// Scenes (DESIGN.md sec. 5): what a DEM run does, as a YAML file. A scene names its solver, the
-// physics it needs (nothing else is computed), particle groups selected by geometry, boundary
-// conditions per degree of freedom, sensors, and the outputs. The `tensile` preset builds the
-// groups, conditions and sensors of a tensile test (clamped face, imposed displacement or
-// velocity on the opposite face) and measures E and nu. docs/file-formats.md lists every key.
+// Scenes: what a DEM run does, as a YAML file. A scene names its kind (scene_kind.hpp: tensile,
+// delamination, custom, each in its own file), its solver, the bond physics it needs (nothing
+// else is computed), particle groups selected by geometry, boundary conditions per degree of
+// freedom, sensors, and the outputs. docs/file-formats.md lists every key.
 #include <array>
 #include <map>
 #include <optional>
@@ -16,8 +15,10 @@
 #include "sfrc/dem/model/build.hpp"
 #include "sfrc/dem/solvers/explicit.hpp"
 #include "sfrc/dem/solvers/linear_static.hpp"
+#include "sfrc/dem/solvers/quasi_static.hpp"
 #include "sfrc/dem/model/material.hpp"
 #include "sfrc/dem/model/model.hpp"
+#include "sfrc/dem/scenes/scene_kind.hpp"
 
 namespace sfrc::dem {
 
@@ -54,34 +55,6 @@ struct SensorSpec {
   std::string name, group;
 };
 
-struct TensileSpec {
-  bool enabled = false;
-  int axis = 0;
-  double strain = 1e-4;              // imposed nominal strain (displacement = strain x length)
-  std::optional<double> velocity;    // imposed velocity instead (m/s; explicit solver)
-  bool clamped = false;              // faces: clamped (all DOFs) or sliding (axial DOF only)
-  double depth = 1.0;                // face layer, in mean particle diameters
-  double gauge = 0.5;                // central region (fraction of each edge) for the strains
-};
-
-// A delamination test (scene `delamination`): groups, supports and the imposed displacements of
-// DCB, ELS or MMB on a beam specimen (length along x, interface normal z, cracked end at x min),
-// and the measurements (force, reported displacement, crack length, dissipated energy) in the
-// conventions of libs/post/delamination.hpp (docs/validation.md, "Which length is which").
-struct DelaminationSpec {
-  bool enabled = false;
-  std::string test = "DCB";          // DCB, ELS, MMB
-  double displacement = 0;           // final imposed displacement: DCB each arm, ELS load point, MMB delta_1
-  double load_depth = 1;             // clamp layer: load_depth diameters; load lines: load_depth / 2 radii
-  double free_length = 0;            // ELS: load line to clamp (0: specimen length minus one layer), m
-  double half_span = 0;              // MMB: hinge to mid-span roller L, m
-  double lever_arm = 0;              // MMB: c, m
-  double velocity_ratio = 0;         // MMB without lever: delta_2 / delta_1 imposed
-  bool lever = true;                 // MMB: a rigid lever (eqs. 19-20) moved at its load point by `displacement`
-  double E = 0, nu = 0.3;            // for the reference (E11 of the arms)
-  double shear_modulus = 0;          // ELS reference, Pa (0: none)
-};
-
 struct LoadingSpec {
   // Mass-proportional damping as a fraction of critical for the fundamental mode (explicit):
   // alpha = 2 xi (2 pi / T1), set once T1 is known (0: use explicit.alpha).
@@ -90,46 +63,6 @@ struct LoadingSpec {
   double periods = 20;     // loading time over the fundamental period T1 (explicit)
   double hold = 0.0;       // extra time after loading, as a fraction of the loading time
   Motion::Profile profile = Motion::Profile::smooth;
-};
-
-struct QuasiStaticSettings {
-  int increments = 5;
-  double tolerance = 1e-8;          // out-of-balance force / reaction scale
-  int max_iterations = 20;          // Newton iterations per increment
-  // When to rebuild (and factorise) the secant stiffness: every Newton iteration, once per
-  // increment, or adaptively (once per increment, again whenever an iteration reduces the
-  // out-of-balance force by less than half: damage has softened the model since).
-  enum class Stiffness { every_iteration, every_increment, adaptive } stiffness = Stiffness::every_iteration;
-  // Path following (indirect displacement control, de Borst 1987): `displacement` brings each
-  // increment to the prescribed motions of its time; `crack-tip` scales the motions and loads
-  // by an unknown load factor (u = lambda u(end), f = lambda f(end)) whenever that gives the
-  // smaller step, with the constraint that the effective opening of the crack-tip link (the
-  // unbroken interface link closest to failure, Ue / Ume largest) grows by tip_step x its failure
-  // opening Ume per increment; the load point may then move back (snap-back). It stops when
-  // lambda reaches 1 (the scene's final displacement); `increments` sets the largest step 1/increments.
-  // `dissipation` (Gutierrez 2004, Verhoosel et al. 2009): the constraint is the energy the
-  // increment dissipates, dissipation_step x the mean link's A G_c, whichever links soften.
-  enum class Control { displacement, crack_tip, dissipation } control = Control::displacement;
-  double tip_step = 0.25;        // crack-tip: growth of the tip link's Ue per increment / its Ume
-  double dissipation_step = 4;   // dissipation: energy per increment / the mean link's A G_c (validation: 4 beat 0.5 on DCB, ELS, MMB)
-  int max_increments = 100000;   // crack-tip: increments before giving up
-  int cutbacks = 6;              // crack-tip: halvings of the step after a failed increment
-  // crack-tip (link_stiffness): the interface links' part of the Newton matrix, the tangent of
-  // the softening links (LDL', indefinite past a local snap-back; direct solver only) or the
-  // secant (1 - D) K, used anyway when the tangent cannot be factorised or Newton cycles on it.
-  bool tangent = true;
-  int tangent_rises = 2;  // rises of the out-of-balance force after which an increment goes on with the secant
-  // crack-tip, direct solver: keep one factorised secant matrix K0 and add the links whose
-  // stiffness changed since as a low-rank (Woodbury) update, so that a Newton iteration costs a
-  // solve instead of a factorisation; K0 is refactorised once more than max_updated_links
-  // links have changed, and after a failed increment.
-  bool matrix_updates = true;
-  std::size_t max_updated_links = 100;
-  // Path following: backtracking line search. A Newton step that raises the out-of-balance force
-  // is halved (from the iterate it started at) up to line_search times and the best fraction is
-  // kept: it breaks the two-cycles of a piecewise-linear law (a link or a contact switching state
-  // between two iterates). 0: full steps.
-  int line_search = 4;
 };
 
 struct OutputSpec {
@@ -147,8 +80,7 @@ struct Scene {
   std::vector<std::pair<std::string, Selector>> groups;
   std::vector<BoundarySpec> boundary;
   std::vector<SensorSpec> sensors;
-  TensileSpec tensile;
-  DelaminationSpec delamination;
+  std::shared_ptr<SceneKind> kind = make_scene_kind("custom");  // what `scene` names (scene_kind.hpp)
   LoadingSpec loading;
   ExplicitSettings explicit_settings;
   LinearSettings linear;
@@ -173,31 +105,11 @@ struct ResolvedSensor {
   V3 centre{0, 0, 0};                      // reference centroid of the group (moments)
 };
 
-struct TensileSetup {
-  int axis = 0, lateral[2] = {1, 2};
-  std::vector<std::uint32_t> bottom, top, gauge;
-  double length = 0;        // between the mean positions of the two faces (reference)
-  double area = 0;          // lateral extent product (particle surfaces)
-  double displacement = 0;  // imposed on the top face
-};
-
-struct DelaminationSetup {
-  DelaminationSpec spec;
-  int length_axis = 0, normal_axis = 2;
-  double x_min = 0, length = 0, width = 0, thickness = 0;  // specimen extent, m
-  double crack_length = 0;                                  // a0, m
-  double free_length = 0;                                   // ELS: load line to clamp, m (0 otherwise)
-  double bin = 0;                                           // crack-front bin width, m
-  // Groups whose reactions give the force: DCB top arm; ELS load; MMB upper hinge and roller.
-  std::vector<std::uint32_t> load, roller;
-};
-
 struct ResolvedScene {
   std::map<std::string, std::vector<std::uint32_t>> groups;
   Boundary boundary;
   std::vector<ResolvedSensor> sensors;
-  std::optional<TensileSetup> tensile;
-  std::optional<DelaminationSetup> delamination;
+  std::shared_ptr<SceneSetup> setup;  // the scene kind on this model
   double loading_duration = 0;  // s (motions reach their value then)
   bool needs_energy = false;
 };
@@ -206,5 +118,10 @@ struct ResolvedScene {
 // solvers pass 1). Errors name the scene file and the group or boundary entry.
 ResolvedScene resolve_scene(const Scene& scene, const Model& model, double loading_duration);
 
+// The particles a selector holds (indices into the model, ascending).
+std::vector<std::uint32_t> select(const Selector& selector, const Particles& particles, const Extent& extent);
+
+// Appends an energies sensor unless the list has one (scenes that report an energy balance).
+void add_energy_sensor(std::vector<SensorSpec>& sensors);
 
 }  // namespace sfrc::dem

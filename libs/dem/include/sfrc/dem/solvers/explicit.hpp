@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "sfrc/core/config.hpp"
 #include "sfrc/core/error.hpp"
 #include "sfrc/dem/boundary/boundary.hpp"
 #include "sfrc/dem/model/model.hpp"
@@ -144,5 +145,8 @@ class ExplicitSolver {
   bool energy_current_ = false;
   bool damping_ = false;
 };
+
+// Reads the scene's optional `explicit` section (docs/file-formats.md); errors name the key.
+ExplicitSettings read_explicit_settings(const Config& scene);
 
 }  // namespace sfrc::dem

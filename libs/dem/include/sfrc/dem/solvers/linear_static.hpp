@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sfrc/core/config.hpp"
 #include "sfrc/dem/linalg/amg.hpp"
 #include "sfrc/dem/boundary/boundary.hpp"
 #include "sfrc/dem/model/model.hpp"
@@ -92,5 +93,8 @@ double fundamental_frequency(const Model& model, const Boundary& boundary, const
 
 // x += u, q = exp(theta) q (exact rotation), for every particle.
 void apply_increment(Model& model, const std::vector<double>& u, const std::vector<double>& theta);
+
+// Reads the scene's optional `linear` section (docs/file-formats.md); errors name the key.
+LinearSettings read_linear_settings(const Config& scene);
 
 }  // namespace sfrc::dem

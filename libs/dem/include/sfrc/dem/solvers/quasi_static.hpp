@@ -17,9 +17,53 @@
 #include "sfrc/dem/solvers/explicit.hpp"
 #include "sfrc/dem/solvers/linear_static.hpp"
 #include "sfrc/dem/model/model.hpp"
-#include "sfrc/dem/scenes/scene.hpp"
+#include "sfrc/core/config.hpp"
 
 namespace sfrc::dem {
+
+struct QuasiStaticSettings {
+  int increments = 5;
+  double tolerance = 1e-8;          // out-of-balance force / reaction scale
+  int max_iterations = 20;          // Newton iterations per increment
+  // When to rebuild (and factorise) the secant stiffness: every Newton iteration, once per
+  // increment, or adaptively (once per increment, again whenever an iteration reduces the
+  // out-of-balance force by less than half: damage has softened the model since).
+  enum class Stiffness { every_iteration, every_increment, adaptive } stiffness = Stiffness::every_iteration;
+  // Path following (indirect displacement control, de Borst 1987): `displacement` brings each
+  // increment to the prescribed motions of its time; `crack-tip` scales the motions and loads
+  // by an unknown load factor (u = lambda u(end), f = lambda f(end)) whenever that gives the
+  // smaller step, with the constraint that the effective opening of the crack-tip link (the
+  // unbroken interface link closest to failure, Ue / Ume largest) grows by tip_step x its failure
+  // opening Ume per increment; the load point may then move back (snap-back). It stops when
+  // lambda reaches 1 (the scene's final displacement); `increments` sets the largest step 1/increments.
+  // `dissipation` (Gutierrez 2004, Verhoosel et al. 2009): the constraint is the energy the
+  // increment dissipates, dissipation_step x the mean link's A G_c, whichever links soften.
+  enum class Control { displacement, crack_tip, dissipation } control = Control::displacement;
+  double tip_step = 0.25;        // crack-tip: growth of the tip link's Ue per increment / its Ume
+  double dissipation_step = 4;   // dissipation: energy per increment / the mean link's A G_c (docs/validation.md)
+  int max_increments = 100000;   // crack-tip: increments before giving up
+  int cutbacks = 6;              // crack-tip: halvings of the step after a failed increment
+  // crack-tip (link_stiffness): the interface links' part of the Newton matrix, the tangent of
+  // the softening links (LDL', indefinite past a local snap-back; direct solver only) or the
+  // secant (1 - D) K, used anyway when the tangent cannot be factorised or Newton cycles on it.
+  bool tangent = true;
+  int tangent_rises = 2;  // rises of the out-of-balance force after which an increment goes on with the secant
+  // crack-tip, direct solver: keep one factorised secant matrix K0 and add the links whose
+  // stiffness changed since as a low-rank (Woodbury) update, so that a Newton iteration costs a
+  // solve instead of a factorisation; K0 is refactorised once more than max_updated_links
+  // links have changed, and after a failed increment.
+  bool matrix_updates = true;
+  std::size_t max_updated_links = 100;
+  // Path following: backtracking line search. A Newton step that raises the out-of-balance force
+  // is halved (from the iterate it started at) up to line_search times and the best fraction is
+  // kept: it breaks the two-cycles of a piecewise-linear law (a link or a contact switching state
+  // between two iterates). 0: full steps.
+  int line_search = 4;
+};
+
+// Reads the scene's optional `quasi_static` section (docs/file-formats.md); errors name the key.
+QuasiStaticSettings read_quasi_static_settings(const Config& scene);
+
 
 struct IncrementReport {
   double time = 0;
