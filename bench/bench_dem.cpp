@@ -1,4 +1,4 @@
-// DEM solver benchmarks (issue 7): explicit step throughput, linear-static solves of blocks and
+// DEM solver benchmarks: explicit step throughput, linear-static solves of blocks and
 // slender cantilevers, scaling with N. Prints Markdown tables (results in docs/benchmarks.md).
 //   bench_dem explicit [n ...]     particle-steps per second on one core (random packings, z 8.2)
 //   bench_dem linear [n ...]       linear-static tensile solve of a cube: AMG-CG (and CHOLMOD up to 30k)

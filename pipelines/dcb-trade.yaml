@@ -1,4 +1,4 @@
-# Speed against accuracy of the explicit DCB (issue 8, docs/validation.md "Delamination by DEM"):
+# Speed against accuracy of the explicit DCB (docs/validation.md "Delamination by DEM"):
 # a small DCB (16 x 3 x 2 mm, a0 = 5 mm, 1,500 particles, E = 20 GPa, G_Ic = 300 J/m^2,
 # sigma_max = 60 MPa: a cohesive zone of about 3 diameters) loaded over 1.5 to 6 fundamental
 # periods with 0.5 to 2 times critical damping of the fundamental mode, and once quasi-statically

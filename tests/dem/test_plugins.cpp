@@ -22,21 +22,19 @@ using namespace sfrc;
 
 namespace {
 
-const fs::path kDir = fs::path(testing::TempDir()) / "sfrc_dem_plugins";
-
 struct Outcome {
   int status = -1;
   std::string out, err;
 };
 
-Outcome run(const std::string& command) {
-  const std::string full = "cd '" + kDir.string() + "' && " + command + " >out.txt 2>err.txt";
+Outcome run(const fs::path& dir, const std::string& command) {
+  const std::string full = "cd '" + dir.string() + "' && " + command + " >out.txt 2>err.txt";
   const int raw = std::system(full.c_str());
   auto slurp = [](const fs::path& p) {
     std::ifstream in(p);
     return std::string((std::istreambuf_iterator<char>(in)), {});
   };
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(kDir / "out.txt"), slurp(kDir / "err.txt")};
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir / "out.txt"), slurp(dir / "err.txt")};
 }
 
 // The toy_pull scene with the given physics; `springs`: with the toy springs' section.
@@ -46,16 +44,20 @@ std::string scene(const std::string& physics, bool springs) {
          (springs ? "toy_springs: {stiffness: 3e5 N/m}\n" : "");
 }
 
+// Each test in a folder of its own (ctest runs them side by side), with a packing and the scenes.
 class Plugins : public testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    fs::remove_all(kDir);
-    fs::create_directories(kDir);
+  void SetUp() override {
+    dir_ = fs::path(testing::TempDir()) / ("sfrc_dem_plugins_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
     ASSERT_EQ(run(std::string(SFRC_TEST_BIN_DIR) + "/sfrc-pack -o pack.h5 --set particles=400 --set compacity=0.55 -q").status, 0);
-    std::ofstream(kDir / "beams.yaml") << scene("[beams]", false);
-    std::ofstream(kDir / "stray.yaml") << scene("[beams]", true);
-    std::ofstream(kDir / "springs.yaml") << scene("[beams, toy_springs]", true);
+    std::ofstream(dir_ / "beams.yaml") << scene("[beams]", false);
+    std::ofstream(dir_ / "stray.yaml") << scene("[beams]", true);
+    std::ofstream(dir_ / "springs.yaml") << scene("[beams, toy_springs]", true);
   }
+  Outcome run(const std::string& command) const { return ::run(dir_, command); }
+  fs::path dir_;
 };
 
 TEST_F(Plugins, AToyPhysicsAndAToySceneRunEndToEndThroughSfrcDem) {
@@ -79,7 +81,7 @@ TEST_F(Plugins, AToyPhysicsAndAToySceneRunEndToEndThroughSfrcDem) {
   // the order of the strain (~2e-5 here: the stored energy is evaluated at the displaced
   // configuration); the springs take 43 % off the compliance, so a run that skipped their
   // energy would miss about as much of it.
-  const io::File f = io::File::open_read((kDir / "springs.h5").string());
+  const io::File f = io::File::open_read((dir_ / "springs.h5").string());
   const auto work = f.read<double>("series/energy_external"), stored = f.read<double>("series/energy_elastic");
   ASSERT_FALSE(work.empty());
   EXPECT_GT(work.back(), 0.0);
@@ -95,7 +97,7 @@ TEST_F(Plugins, SfrcDemWithoutThePluginsRefusesTheirNames) {
   EXPECT_NE(scene_refused.status, 0);
   EXPECT_NE(scene_refused.err.find("toy_pull"), std::string::npos) << scene_refused.err;
   EXPECT_NE(scene_refused.err.find("custom, delamination, tensile"), std::string::npos) << scene_refused.err;
-  EXPECT_FALSE(fs::exists(kDir / "x.h5"));
+  EXPECT_FALSE(fs::exists(dir_ / "x.h5"));
 }
 
 }  // namespace

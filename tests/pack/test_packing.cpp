@@ -1,4 +1,4 @@
-// The packer: targets met, determinism, extremes (paper sec. 3.1; issue 6).
+// The packer: targets met, determinism, extremes (paper sec. 3.1).
 #include <gtest/gtest.h>
 
 #include <algorithm>

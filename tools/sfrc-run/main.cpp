@@ -1,4 +1,4 @@
-// sfrc-run: runs a YAML pipeline (DESIGN.md section 6) with sweeps, gathers, caching and resume.
+// sfrc-run: runs a YAML pipeline (docs/user-guide.md) with sweeps, gathers, caching and resume.
 //   sfrc-run pipelines/quickstart.yaml [--set key=value]... [-j N] [--dry-run] [--workdir DIR]
 #include <CLI/CLI.hpp>
 #include <unistd.h>

@@ -186,7 +186,7 @@ Estimate estimate(const Plan& plan, const Job& job) {
       e.bytes = 852.0 * n;
     } else if (solver == "quasi-static" && c.has("quasi_static") && c.section("quasi_static").has("control") &&
                c.section("quasi_static").string("control") != "displacement") {
-      // Path following through a delamination (docs/validation.md, 2026-12-12): 6 s at 600
+      // Path following through a delamination (docs/validation.md): 6 s at 600
       // particles, 42 s at 1,500 (DCB), 85 s at 2,000 (MMB), 760 s at 4,000 (ELS): ~2.5e-5 n^2 s,
       // within a factor of 2 to 3 (the increments follow the crack, the factorisations grow with n).
       e.seconds = 2.5e-5 * n * n;

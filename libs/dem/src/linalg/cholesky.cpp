@@ -16,7 +16,7 @@ namespace {
 
 // OpenBLAS's threads spin (sched_yield) between the many small dense calls of a supernodal
 // factorisation and, worse, of each solve: on the quasi-static ELS more than half of the CPU
-// time went there (perf, 2026-12-12), and the solver's jobs run side by side anyway. One BLAS
+// time went there (perf), and the solver's jobs run side by side anyway. One BLAS
 // thread, set once, when the BLAS behind CHOLMOD is OpenBLAS (looked up at run time).
 void single_threaded_blas() {
   static const bool once = [] {

@@ -1,5 +1,5 @@
 #pragma once
-// The command line every sfrc tool shares (DESIGN.md 4b):
+// The command line every sfrc tool shares (docs/user-guide.md):
 //   sfrc-<tool> [CONFIG.yaml] [inputs...] -o OUTPUT [--set key=value]... [--json] [-v|-q]
 // A tool provides its description and a function from an Invocation to a JSON summary;
 // run_tool() handles parsing, logging, errors (one line, non-zero exit) and --json output.

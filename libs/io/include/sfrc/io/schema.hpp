@@ -1,5 +1,5 @@
 #pragma once
-// The sfrc file schema (DESIGN.md section 4, docs/file-formats.md): root attributes on write,
+// The sfrc file schema (docs/file-formats.md): root attributes on write,
 // kind and version checks on read.
 #include <string>
 

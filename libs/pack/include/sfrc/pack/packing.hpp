@@ -54,12 +54,12 @@ struct PackSettings {
   std::size_t parallel_threshold = 50000;  // fewer particles: one thread (barriers cost more)
 };
 
-// Keys (DESIGN.md 4b): particles | mean_radius, compacity, polydispersity, truncation,
+// Keys (docs/file-formats.md): particles | mean_radius, compacity, polydispersity, truncation,
 // coordination | epsilon, seed, box_size [x, y, z], box_origin, periodic (bool or [bx, by, bz]),
 // overlap_tolerance, start_compacity, growth_stages, max_iterations, threads, parallel_threshold.
 PackSettings read_pack_settings(const Config& config);
 
-// Quality of a packing (paper sec. 3.1; issue 6).
+// Quality of a packing (paper sec. 3.1).
 struct Quality {
   std::size_t particles = 0, bonds = 0;
   double compacity = 0.0;             // sum of sphere volumes / box volume

@@ -1,5 +1,5 @@
 #pragma once
-// A pipeline (DESIGN.md section 6): parameters, a sweep over some of them, and steps that run
+// A pipeline (docs/user-guide.md, "sfrc-run and pipelines"): parameters, a sweep over some of them, and steps that run
 // a tool on a configuration (`with`) and on the outputs of earlier steps (`inputs`).
 //
 //   name: quickstart

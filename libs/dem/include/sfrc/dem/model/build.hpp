@@ -38,7 +38,7 @@ struct BuildOptions {
   bool sort = true;                   // Hilbert order
   bool mass_from_compacity = true;    // particle density = material density / compacity
   // Bonds whose two particles lie on either side of the plane x[split_axis] = split_at are not
-  // made beams: they go to BuildReport::split_pairs (interface links, issue 8).
+  // made beams: they go to BuildReport::split_pairs (for a bond physics, e.g. interface links).
   int split_axis = -1;
   double split_at = 0;  // m
 };
