@@ -16,9 +16,6 @@
 using namespace sfrc;
 
 namespace {
-const char* scheme_name(fft::Scheme s) {
-  return s == fft::Scheme::eyre_milton ? "eyre-milton" : s == fft::Scheme::basic ? "basic" : "cg";
-}
 double peak_rss_bytes() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -54,8 +51,8 @@ int main(int argc, char** argv) {
         (s.solver.scheme == fft::Scheme::conjugate_gradient ? 4 : s.solver.single_field ? 1 : 2) * 48.0 + 1 +
         (mg.fibre_fraction.empty() ? 0 : 4);
     spdlog::info("{} x {} x {} voxels, {} scheme, {} operator: about {:.0f} MiB ({:.0f} bytes per voxel)",
-                 mg.shape.n[0], mg.shape.n[1], mg.shape.n[2], scheme_name(s.solver.scheme),
-                 s.solver.green == fft::GreenOperator::willot ? "willot" : "continuous",
+                 mg.shape.n[0], mg.shape.n[1], mg.shape.n[2], fft::kSchemeNames.name(s.solver.scheme),
+                 fft::kGreenOperatorNames.name(s.solver.green),
                  per_voxel * static_cast<double>(mg.shape.voxels()) / (1 << 20), per_voxel);
     const fft::Homogenisation h = fft::homogenise(mg, s.solver, s.load, s.axis);
 
@@ -86,9 +83,9 @@ int main(int argc, char** argv) {
     io::write_header(out.file(), "effective", {"sfrc-fft", inv.command_line, inv.config.dump(), ""});
     io::write_effective(out.file(), r);
     io::Group g = out.file().group("effective/fft");
-    g.set_attribute("scheme", scheme_name(s.solver.scheme));
-    g.set_attribute("green_operator", s.solver.green == fft::GreenOperator::willot ? "willot" : "continuous");
-    g.set_attribute("load", s.load == fft::LoadSet::all ? "all" : s.load == fft::LoadSet::normal ? "normal" : "uniaxial");
+    g.set_attribute("scheme", fft::kSchemeNames.name(s.solver.scheme));
+    g.set_attribute("green_operator", fft::kGreenOperatorNames.name(s.solver.green));
+    g.set_attribute("load", fft::kLoadSetNames.name(s.load));
     g.set_attribute("peak_memory_bytes", peak_rss_bytes());
     Json cases = Json::array();
     for (const auto& c : h.cases) {

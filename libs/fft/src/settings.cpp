@@ -11,12 +11,8 @@ FftSettings read_fft_settings(const Config& c) {
   const Material f = read_material(c, "fibre");
   s.phases = {m.elastic, f.elastic};
   s.phase_names = {m.name, f.name};
-  const std::string scheme = c.choice("scheme", "eyre-milton", {"eyre-milton", "basic", "cg"});
-  s.solver.scheme = scheme == "eyre-milton" ? Scheme::eyre_milton : scheme == "basic" ? Scheme::basic
-                                                                                      : Scheme::conjugate_gradient;
-  s.solver.green = c.choice("green_operator", "continuous", {"continuous", "willot"}) == "willot"
-                       ? GreenOperator::willot
-                       : GreenOperator::continuous;
+  s.solver.scheme = kSchemeNames.value(c.choice("scheme", "eyre-milton", kSchemeNames.names()));
+  s.solver.green = kGreenOperatorNames.value(c.choice("green_operator", "continuous", kGreenOperatorNames.names()));
   s.solver.tolerance = c.number("tolerance", 1e-6, Range::open(0.0, 1.0));
   s.solver.max_iterations = static_cast<int>(c.integer("max_iterations", 1000, Range::closed(1, 1e7)));
   s.solver.single_field = c.choice("memory", "two-fields", {"two-fields", "one-field"}) == "one-field";
@@ -32,8 +28,7 @@ FftSettings read_fft_settings(const Config& c) {
                                                                                            : Planning::estimate;
   if (s.solver.planning == Planning::measure) s.solver.wisdom_file = default_wisdom_file();
   s.solver.reference = c.quantity("reference_stiffness", "0 Pa", dim::pressure, Range::non_negative());
-  const std::string load = c.choice("load", "all", {"all", "normal", "uniaxial"});
-  s.load = load == "all" ? LoadSet::all : load == "normal" ? LoadSet::normal : LoadSet::uniaxial;
+  s.load = kLoadSetNames.value(c.choice("load", "all", kLoadSetNames.names()));
   s.axis = axis_index(c.choice("axis", "x", {"x", "y", "z"}));
   if (s.load == LoadSet::uniaxial && s.solver.scheme == Scheme::conjugate_gradient)
     c.fail("load", "the conjugate-gradient scheme takes strain loading only", "all or normal with scheme cg");

@@ -165,23 +165,13 @@ void add_energy_sensor(std::vector<SensorSpec>& sensors) {
   sensors.push_back(SensorSpec{SensorSpec::Kind::energies, "energy", ""});
 }
 
-const char* solver_name(SolverKind s) {
-  switch (s) {
-    case SolverKind::explicit_dynamics: return "explicit";
-    case SolverKind::linear_static: return "linear-static";
-    case SolverKind::quasi_static: return "quasi-static";
-  }
-  return "?";
-}
+const char* solver_name(SolverKind s) { return kSolverNames.name(s); }
 
 Scene read_scene(const Config& c) {
   Scene s;
   s.source = c.source();
   s.name = c.choice("scene", "custom", SceneKindRegistry::instance().names());
-  const std::string solver = c.choice("solver", "linear-static", {"explicit", "linear-static", "quasi-static"});
-  s.solver = solver == "explicit" ? SolverKind::explicit_dynamics
-             : solver == "quasi-static" ? SolverKind::quasi_static
-                                        : SolverKind::linear_static;
+  s.solver = kSolverNames.value(c.choice("solver", "linear-static", kSolverNames.names()));
   s.physics = read_physics(c);
 
   // Materials: one for a packing, or matrix and fibre for a phase model.

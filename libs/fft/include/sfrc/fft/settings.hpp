@@ -3,6 +3,7 @@
 #include <string>
 
 #include "sfrc/core/config.hpp"
+#include "sfrc/core/names.hpp"
 #include "sfrc/fft/solver.hpp"
 
 namespace sfrc::fft {
@@ -16,6 +17,14 @@ struct FftSettings {
   std::string composite = "auto";  // auto, none, laminate, voigt, reuss
   bool write_fields = false;
 };
+
+// The names of the schemes, Green operators and load sets in configurations and files.
+inline constexpr NameTable kSchemeNames{Named<Scheme>{Scheme::eyre_milton, "eyre-milton"}, Named<Scheme>{Scheme::basic, "basic"},
+                                        Named<Scheme>{Scheme::conjugate_gradient, "cg"}};
+inline constexpr NameTable kGreenOperatorNames{Named<GreenOperator>{GreenOperator::continuous, "continuous"},
+                                               Named<GreenOperator>{GreenOperator::willot, "willot"}};
+inline constexpr NameTable kLoadSetNames{Named<LoadSet>{LoadSet::all, "all"}, Named<LoadSet>{LoadSet::normal, "normal"},
+                                         Named<LoadSet>{LoadSet::uniaxial, "uniaxial"}};
 
 // Keys: matrix, fibre (materials), scheme (eyre-milton, basic, cg), green_operator (continuous,
 // willot), tolerance, max_iterations, memory (two-fields, one-field), load (all, normal,

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sfrc/core/config.hpp"
+#include "sfrc/core/names.hpp"
 #include "sfrc/dem/bonds/physics.hpp"
 #include "sfrc/dem/boundary/boundary.hpp"
 #include "sfrc/dem/model/build.hpp"
@@ -23,6 +24,9 @@
 namespace sfrc::dem {
 
 enum class SolverKind { explicit_dynamics, linear_static, quasi_static };
+inline constexpr NameTable kSolverNames{Named<SolverKind>{SolverKind::explicit_dynamics, "explicit"},
+                                        Named<SolverKind>{SolverKind::linear_static, "linear-static"},
+                                        Named<SolverKind>{SolverKind::quasi_static, "quasi-static"}};
 const char* solver_name(SolverKind s);
 
 // A group of particles selected by geometry.
