@@ -102,10 +102,10 @@ struct Step {
   std::set<int> dims;  // sweep dimensions it depends on
 };
 
-}  // namespace
+// The top-level keys of a pipeline.
+const std::set<std::string> kPipelineKeys{"name", "description", "parameters", "sweep", "steps", "cost"};
 
-Plan load_plan(const std::string& path, const std::vector<std::string>& overrides,
-               const std::function<std::string(const std::string&)>& tool_version) {
+YAML::Node read_document(const std::string& path) {
   YAML::Node doc;
   try {
     doc = YAML::LoadFile(path);
@@ -115,15 +115,18 @@ Plan load_plan(const std::string& path, const std::vector<std::string>& override
     fail(path, "", "", "malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!doc.IsMap()) fail(path, "", "", "a pipeline is a mapping with name, parameters, sweep, steps");
-  static const std::set<std::string> known{"name", "description", "parameters", "sweep", "steps", "cost"};
   for (const auto& kv : doc) {
     const std::string k = kv.first.as<std::string>();
-    if (!known.count(k)) fail(path, k, "", "unknown key", "name, description, parameters, sweep, steps, cost");
+    if (!kPipelineKeys.count(k)) fail(path, k, "", "unknown key", "name, description, parameters, sweep, steps, cost");
   }
   if (!doc["parameters"]) doc["parameters"] = YAML::Node(YAML::NodeType::Map);
-  // Overrides: "voxels=[32,64]" sets a parameter; a dotted path with a structure key sets that,
-  // and a null value (~) removes it (steps.dem.with.explicit=~ when another solver is chosen,
-  // sweep=~ when the swept parameter is no longer used).
+  return doc;
+}
+
+// Overrides: "voxels=[32,64]" sets a parameter; a dotted path with a structure key sets that,
+// and a null value (~) removes it (steps.dem.with.explicit=~ when another solver is chosen,
+// sweep=~ when the swept parameter is no longer used).
+void apply_overrides(YAML::Node& doc, const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) {
     const auto eq = o.find('=');
     if (eq == std::string::npos || eq == 0) fail("--set", "", o, "malformed override", "key=value");
@@ -135,7 +138,7 @@ Plan load_plan(const std::string& path, const std::vector<std::string>& override
       fail("--set", key, o.substr(eq + 1), "malformed value: " + e.msg);
     }
     const std::string head = key.substr(0, key.find('.'));
-    if (!known.count(head)) key = "parameters." + key;
+    if (!kPipelineKeys.count(head)) key = "parameters." + key;
     YAML::Node cursor;
     cursor.reset(doc);
     std::stringstream ss(key);
@@ -171,25 +174,29 @@ Plan load_plan(const std::string& path, const std::vector<std::string>& override
     }
   }
 
-  Plan plan;
-  plan.source = path;
-  plan.name = doc["name"] ? doc["name"].as<std::string>() : "pipeline";
+}
 
-  // Parameters and sweep dimensions.
-  std::map<std::string, YAML::Node> params;
-  for (const auto& kv : doc["parameters"]) params[kv.first.as<std::string>()] = kv.second;
-  struct Dim {
-    std::vector<std::string> names;  // one (matrix) or several zipped parameters
-    std::size_t size = 0;
-  };
+// A sweep dimension: one parameter (matrix) or several zipped ones, of one length.
+struct Dim {
+  std::vector<std::string> names;
+  std::size_t size = 0;
+};
+
+struct Sweep {
   std::vector<Dim> dims;
-  std::map<std::string, int> dim_of;
+  std::map<std::string, int> dim_of;  // parameter -> its dimension
+};
+
+Sweep read_sweep(const YAML::Node& doc, const std::map<std::string, YAML::Node>& params, const std::string& path) {
+  Sweep sw;
+  std::vector<Dim>& dims = sw.dims;
+  std::map<std::string, int>& dim_of = sw.dim_of;
   auto add_dim = [&](const std::vector<std::string>& names, const std::string& field) {
     Dim d;
     d.names = names;
     for (const auto& n : names) {
       if (!params.count(n)) fail(path, field, n, "the sweep names an unknown parameter");
-      const YAML::Node& v = params[n];
+      const YAML::Node& v = params.at(n);
       const std::size_t size = v.IsSequence() ? v.size() : 1;
       if (d.size != 0 && size != d.size)
         fail(path, field, n, "zipped parameters need lists of the same length (" + std::to_string(d.size) + ")");
@@ -217,10 +224,13 @@ Plan load_plan(const std::string& path, const std::vector<std::string>& override
     }
   }
 
-  // Steps.
+  return sw;
+}
+
+// The steps in the order they are written, and the index of each name.
+std::vector<Step> read_steps(const YAML::Node& doc, const std::string& path, std::map<std::string, std::size_t>& index) {
   if (!doc["steps"] || !doc["steps"].IsMap() || doc["steps"].size() == 0) fail(path, "steps", "", "no steps");
   std::vector<Step> steps;
-  std::map<std::string, std::size_t> index;
   for (const auto& kv : doc["steps"]) {
     Step s;
     s.name = kv.first.as<std::string>();
@@ -240,7 +250,13 @@ Plan load_plan(const std::string& path, const std::vector<std::string>& override
     index[s.name] = steps.size();
     steps.push_back(s);
   }
-  // Inputs exist; order steps topologically (a cycle is an error).
+  return steps;
+}
+
+// The steps in an order where every input comes first (a cycle is an error, and so is an input
+// that names no step).
+std::vector<std::size_t> topological_order(const std::vector<Step>& steps, const std::map<std::string, std::size_t>& index,
+                                           const std::string& path) {
   std::vector<int> state(steps.size(), 0);  // 0 new, 1 visiting, 2 done
   std::vector<std::size_t> order;
   std::function<void(std::size_t, std::vector<std::string>&)> visit = [&](std::size_t i, std::vector<std::string>& chain) {
@@ -258,7 +274,7 @@ Plan load_plan(const std::string& path, const std::vector<std::string>& override
         for (const auto& s : steps) names += (names.empty() ? "" : ", ") + s.name;
         fail(path, "steps." + steps[i].name + ".inputs", in, "no such step", names);
       }
-      visit(index[in], chain);
+      visit(index.at(in), chain);
     }
     state[i] = 2;
     chain.pop_back();
@@ -268,7 +284,15 @@ Plan load_plan(const std::string& path, const std::vector<std::string>& override
     std::vector<std::string> chain;
     visit(i, chain);
   }
-  // Dimensions of each step.
+  return order;
+}
+
+// The sweep dimensions of each step: those of the parameters it references, and its inputs'
+// unless it gathers them; a swept parameter no step uses is an error.
+void step_dimensions(std::vector<Step>& steps, const std::vector<std::size_t>& order,
+                     const std::map<std::string, std::size_t>& index, const std::map<std::string, YAML::Node>& params,
+                     Sweep& sw, const std::string& path) {
+  std::map<std::string, int>& dim_of = sw.dim_of;
   std::set<int> used_dims;
   for (std::size_t i : order) {
     Step& s = steps[i];
@@ -280,21 +304,30 @@ Plan load_plan(const std::string& path, const std::vector<std::string>& override
     }
     if (!s.gather)
       for (const auto& in : s.inputs) {
-        const auto& d = steps[index[in]].dims;
+        const auto& d = steps[index.at(in)].dims;
         s.dims.insert(d.begin(), d.end());
       }
     used_dims.insert(s.dims.begin(), s.dims.end());
     for (const auto& in : s.inputs) {
-      const auto& d = steps[index[in]].dims;
+      const auto& d = steps[index.at(in)].dims;
       used_dims.insert(d.begin(), d.end());
     }
   }
-  for (std::size_t d = 0; d < dims.size(); ++d)
-    if (!used_dims.count(static_cast<int>(d))) fail(path, "sweep", dims[d].names[0], "a swept parameter that no step uses");
+  for (std::size_t d = 0; d < sw.dims.size(); ++d)
+    if (!used_dims.count(static_cast<int>(d))) fail(path, "sweep", sw.dims[d].names[0], "a swept parameter that no step uses");
 
-  // Expand jobs.
+}
+
+// One job per step and point of its dimensions: its configuration with the parameters
+// substituted, its inputs (the matching jobs of its input steps, or all of them for a gather),
+// and its cache key (tool version, tool, configuration, inputs' keys).
+void expand_jobs(Plan& plan, const std::vector<Step>& steps, const std::vector<std::size_t>& order,
+                 std::map<std::string, std::size_t>& index, const std::map<std::string, YAML::Node>& params, Sweep& sw,
+                 const std::string& path, const std::function<std::string(const std::string&)>& tool_version) {
+  std::vector<Dim>& dims = sw.dims;
+  std::map<std::string, int>& dim_of = sw.dim_of;
   auto value_of = [&](const std::string& name, std::size_t k) {
-    const YAML::Node& v = params[name];
+    const YAML::Node& v = params.at(name);
     return v.IsSequence() ? v[k] : v;
   };
   std::map<std::size_t, std::vector<std::size_t>> jobs_of;           // step -> job indices
@@ -353,6 +386,25 @@ Plan load_plan(const std::string& path, const std::vector<std::string>& override
       plan.jobs.push_back(job);
     }
   }
+}
+
+}  // namespace
+
+Plan load_plan(const std::string& path, const std::vector<std::string>& overrides,
+               const std::function<std::string(const std::string&)>& tool_version) {
+  YAML::Node doc = read_document(path);
+  apply_overrides(doc, overrides);
+  Plan plan;
+  plan.source = path;
+  plan.name = doc["name"] ? doc["name"].as<std::string>() : "pipeline";
+  std::map<std::string, YAML::Node> params;
+  for (const auto& kv : doc["parameters"]) params[kv.first.as<std::string>()] = kv.second;
+  Sweep sweep = read_sweep(doc, params, path);
+  std::map<std::string, std::size_t> index;
+  std::vector<Step> steps = read_steps(doc, path, index);
+  const std::vector<std::size_t> order = topological_order(steps, index, path);
+  step_dimensions(steps, order, index, params, sweep, path);
+  expand_jobs(plan, steps, order, index, params, sweep, path, tool_version);
   return plan;
 }
 
