@@ -52,17 +52,17 @@ TEST(Eshelby, ClosedFormMatchesQuadrature) {
   }
 }
 
-// Continuity across alpha = 1, where the closed form switches to quadrature.
-TEST(Eshelby, ContinuousThroughTheSphere) {
-  const double nu = 0.3;
-  const Mat6 below = eshelby_spheroid(0.98, nu), above = eshelby_spheroid(1.02, nu);
-  const Mat6 near_below = eshelby_spheroid(0.995, nu), sphere = eshelby_spheroid(1.0, nu);
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) {
-      EXPECT_NEAR(below[i][j], sphere[i][j], 0.02) << i << j;
-      EXPECT_NEAR(above[i][j], sphere[i][j], 0.02) << i << j;
-      EXPECT_NEAR(near_below[i][j], sphere[i][j], 0.005) << i << j;
-    }
+// The closed form is used for |a - 1| >= 0.01 and the quadrature inside: at each switch point the
+// two branches, probed 1e-9 either side, differ by no more than S changes over those 2e-9
+// (|dS/da| = 0.32 here: 6.5e-10; the branches agree to 5e-12). Catches a jump at the switch
+// (a branch of another shape or Poisson ratio, a sign or a factor in either form).
+TEST(Eshelby, ContinuousAtBothSwitchPoints) {
+  const double nu = 0.3, d = 1e-9;
+  for (double a : {0.99, 1.01}) {
+    const Mat6 below = eshelby_spheroid(a - d, nu), above = eshelby_spheroid(a + d, nu);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) EXPECT_NEAR(below[i][j], above[i][j], 0.5 * 2 * d) << "a=" << a << " " << i << j;
+  }
 }
 
 // Identity valid for every ellipsoid in an isotropic medium: S_iikk = (1 + nu) / (1 - nu).

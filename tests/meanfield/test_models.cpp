@@ -140,6 +140,21 @@ TEST(MeanField, ContinuousFibresMatchCompositeCylinders) {
   EXPECT_LT(e11, 1.005 * rom);
 }
 
+
+// Halpin & Kardos (1976) by hand for PA6/GF30 (f 0.157, L/D 18): P/Pm = (1 + zeta eta f)/(1 - eta f),
+// eta = (Pf/Pm - 1)/(Pf/Pm + zeta). E11: Ef/Em 35.7143, zeta = 2 L/D = 36, eta 0.484064;
+// E22: zeta 2, eta 0.920455; G12: Gf/Gm 38.9344, zeta 1, eta 0.949918; G23: zeta 1/(3 - 4 nu_m),
+// eta 0.959645; nu12 = 0.843 x 0.33 + 0.157 x 0.22. Catches a wrong zeta (zeta = L/D gives
+// E11 = 6.385 GPa) or a swapped phase in eta.
+TEST(MeanField, HalpinTsaiMatchesTheHandComputedModuli) {
+  const auto e = engineering_constants(halpin_tsai(composite(0.157, 18.0)));
+  EXPECT_NEAR(e.E11, 8.20770e9, 1e-5 * 8.2077e9);
+  EXPECT_NEAR(e.E22, 3.05874e9, 1e-5 * 3.0587e9);
+  EXPECT_NEAR(e.G12, 1.03069e9, 1e-5 * 1.0307e9);
+  EXPECT_NEAR(e.G23, 0.979117e9, 1e-5 * 0.9791e9);
+  EXPECT_NEAR(e.nu12, 0.31273, 1e-9);
+  EXPECT_NEAR(e.nu23, 3.05874 / (2 * 0.979117) - 1, 1e-5);
+}
 // Longer fibres stiffen along their axis (monotone in the aspect ratio).
 TEST(MeanField, LongitudinalModulusGrowsWithAspectRatio) {
   double previous = 0;
