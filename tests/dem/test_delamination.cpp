@@ -21,18 +21,16 @@ namespace {
 
 constexpr double kCrack = 5e-3, kGIc = 300;
 
-// A packed box for a DCB specimen, made once per test run.
+// A packed box for a delamination specimen (cached_packing: made again when an input or the
+// packer changes).
 std::string packed_box(const std::string& name, const std::array<double, 3>& size, std::size_t particles,
                        double compacity, std::uint64_t seed) {
-  const std::string path = temp_path(name);
-  if (std::filesystem::exists(path)) return path;
   pack::PackSettings s;
   s.box.size = size;
   s.particles = particles;
   s.compacity = compacity;
   s.seed = seed;
-  pack::write_packing(path, pack::pack(s), {"test", "", ""});
-  return path;
+  return cached_packing(name, s);
 }
 
 // A delamination scene of these tests' material (strengths 60 MPa): the rest of the interface
@@ -52,7 +50,7 @@ std::string dcb_scene(const std::string& precrack, const std::string& displaceme
 
 const char* kExplicit = "solver: explicit\nexplicit: {Ct: 0.9}\nloading: {periods: 2.5, damping_ratio: 1, profile: linear}";
 
-std::string dcb_specimen() { return packed_box("dcb_specimen.h5", {16e-3, 3e-3, 2e-3}, 1500, 0.57, 3); }
+std::string dcb_specimen() { return packed_box("dcb_specimen", {16e-3, 3e-3, 2e-3}, 1500, 0.57, 3); }
 
 // The series and the specimen's record of a DCB run file.
 struct DcbRun {
@@ -118,7 +116,7 @@ TEST(Delamination, SmallDcbFollowsBeamTheoryAndSpendsGIcPerCrackArea) {
 // several times the Newton iterations). Dissipation control runs in the resume and MMB tests.
 namespace {
 
-std::string qs_specimen() { return packed_box("dcb_qs_specimen.h5", {12e-3, 2e-3, 2e-3}, 600, 0.55, 5); }
+std::string qs_specimen() { return packed_box("dcb_qs_specimen", {12e-3, 2e-3, 2e-3}, 600, 0.55, 5); }
 
 std::string qs_scene(const std::string& solver) { return dcb_scene("4 mm", "0.4 mm", solver); }
 
@@ -174,7 +172,9 @@ TEST(Delamination, CrackTipControlFollowsPropagationWhereDisplacementControlStal
                         temp_path("dcb_qs_displacement.h5"));
     EXPECT_GT(jd.find("solver_report")->find("newton_iterations")->number(), 3 * tip_iterations);
   } catch (const Error& e) {
-    SUCCEED() << e.what();
+    // Newton's non-convergence and no other error (a typo in the scene would throw here too).
+    EXPECT_EQ(e.context().field, "quasi_static.max_iterations") << e.what();
+    EXPECT_NE(e.problem().find("Newton did not converge"), std::string::npos) << e.what();
   }
 }
 
@@ -219,7 +219,7 @@ TEST(Delamination, QuasiStaticResumeGivesTheSameBitsAsAnUninterruptedRun) {
 // equals the elastic plus the dissipated energy (a static solve has no kinetic energy: the lever's
 // work and the contact forces both enter this balance).
 TEST(Delamination, QuasiStaticMmbWithTheLeverReachesTheEndAndBalancesItsEnergy) {
-  const std::string spec = packed_box("mmb_qs_specimen.h5", {21e-3, 2e-3, 2e-3}, 1000, 0.55, 7);
+  const std::string spec = packed_box("mmb_qs_specimen", {21e-3, 2e-3, 2e-3}, 1000, 0.55, 7);
   const std::string yaml =
       delamination_scene("G_Ic: 300 J/m^2, G_IIc: 300 J/m^2, precrack: {length: 6 mm}, contact: true",
                          "{test: MMB, displacement: 1.5 mm, half_span: 10 mm, lever_arm: 10 mm, E: 20 GPa}",
@@ -247,7 +247,7 @@ TEST(Delamination, QuasiStaticMmbWithTheLeverReachesTheEndAndBalancesItsEnergy) 
 // mode. Beam theory with the DEM's own elastic compliance C0 = (3 a0^3 + L^3) / (2 E w h^3):
 // in propagation P = (2 w / 3 a) sqrt(G_IIc E h^3) at the DEM's crack length.
 TEST(Delamination, QuasiStaticElsReachesTheEndAndSpendsGIIcPerCrackArea) {
-  const std::string spec = packed_box("els_qs_specimen.h5", {23e-3, 2e-3, 2e-3}, 1000, 0.55, 11);
+  const std::string spec = packed_box("els_qs_specimen", {23e-3, 2e-3, 2e-3}, 1000, 0.55, 11);
   const std::string yaml =
       delamination_scene("G_Ic: 150 J/m^2, G_IIc: 300 J/m^2, precrack: {length: 12 mm}, contact: true",
                          "{test: ELS, displacement: 3 mm, free_length: 21 mm, E: 20 GPa}",

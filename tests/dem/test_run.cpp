@@ -34,10 +34,13 @@ TEST(RunTensile, LinearSolversAgree) {
   const Json a = run(with(kTensile, "solver: linear-static\nlinear: {solver: amg, tolerance: 1e-10}\n"), {pk}, temp_path("lin_a.h5"));
   const Json j = run(with(kTensile, "solver: linear-static\nlinear: {solver: jacobi, tolerance: 1e-10}\n"), {pk}, temp_path("lin_j.h5"));
   const double E = number(d, "tensile", "E"), nu = number(d, "tensile", "nu");
-  EXPECT_GT(E, 0.5e9);
-  EXPECT_LT(E, 5e9);
-  EXPECT_GT(nu, 0.1);
-  EXPECT_LT(nu, 0.3);
+  // The calibration table at r_mu = 0.5 (docs/validation.md, "Calibration": 20 000 particles,
+  // compacity 0.62, three axes): E_M / E_mu = 0.2057, nu_M = 0.2096. Packings of 1500 particles
+  // at 0.58 (seeds 1 and 2, each axis) lie within 5.5 % and 0.016 of it, hence 8 % and 0.02.
+  // Catches a beam section or a strain measure off by a factor (E from the faces' displacement
+  // is 11 % higher) or a wrong Poisson ratio.
+  EXPECT_NEAR(E / 10e9, 0.2057, 0.08 * 0.2057);
+  EXPECT_NEAR(nu, 0.2096, 0.02);
   for (const Json* r : {&a, &j}) {
     EXPECT_NEAR(number(*r, "tensile", "E"), E, 1e-6 * E);
     EXPECT_NEAR(number(*r, "tensile", "nu"), nu, 1e-6);
