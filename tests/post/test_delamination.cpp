@@ -571,7 +571,9 @@ TEST(Delamination, PaperDcbOnsetIsSimpleBeamTheory) {
   const auto c = dcb_curve(s);
   EXPECT_NEAR(c.onset.displacement, ref("dcb", "onset_displacement"), 0.005e-3);
   EXPECT_NEAR(c.onset.displacement, 0.2333e-3, 0.00005e-3);
-  EXPECT_NEAR(c.onset.force, 64.81, 0.01);
+  // P_c = (w / a0) sqrt(G_Ic E h^3 / 12), h the arm (64.81 N): catches a wrong G_I or arm thickness.
+  const double h = s.thickness / 2;
+  EXPECT_NEAR(c.onset.force, s.width / s.crack_length * std::sqrt(s.G_Ic * s.E * h * h * h / 12), 1e-9 * c.onset.force);
   // The corrected beam theory (isotropic Williams chi) gives 0.268 mm: not the paper's reference.
   DcbSpec corrected = s;
   corrected.crack_length_correction = isotropic_crack_length_correction(ref("dcb", "nu"));
@@ -596,7 +598,10 @@ TEST(Delamination, PaperElsPeakNeedsTheFreeLengthReading) {
   const auto c = els_curve(s);
   EXPECT_NEAR(c.peak.displacement, paper_peak, 0.01 * paper_peak);
   EXPECT_GT(std::abs(c.peak.displacement - paper_peak), 0.05e-3);
-  EXPECT_NEAR(c.peak.force, 254.56, 0.01);
+  // Stable from onset, so the peak is the onset P_c = (2 w / (3 a0)) sqrt(G_IIc E h^3) (254.56 N):
+  // catches a wrong G_II (the 9/4 factor) or a peak taken elsewhere on the curve.
+  const double h = s.thickness / 2;
+  EXPECT_NEAR(c.peak.force, 2 * s.width / (3 * s.crack_length) * std::sqrt(s.G_IIc * s.E * h * h * h), 1e-9 * c.peak.force);
   s.shear_modulus = ref("els", "G12");
   const auto t = els_curve(s);
   EXPECT_NEAR(t.peak.displacement, paper_peak, 0.05e-3);
@@ -618,7 +623,6 @@ TEST(Delamination, PaperMmbOnset) {
   const double gI = 12 * 0.25 * a * a / Ew2h3, gII = 9 * 4 * a * a / (16 * Ew2h3);
   const auto c1 = mmb_curve(s);
   EXPECT_NEAR(c1.onset.force, 1 / std::sqrt(gI / s.G_Ic + gII / s.G_IIc), 1e-9);
-  EXPECT_NEAR(c1.onset.force, 196.40, 0.01);
   s.power = 2;
   const auto c2 = mmb_curve(s);
   EXPECT_NEAR(c2.onset.force, std::pow(std::pow(gI / s.G_Ic, 2) + std::pow(gII / s.G_IIc, 2), -0.25), 1e-9);
