@@ -61,6 +61,46 @@ bool refactor_due(QuasiStaticSettings::Stiffness stiffness, int it, double resid
          (stiffness == QuasiStaticSettings::Stiffness::adaptive && it > 2 && residual > 0.5 * previous_residual);
 }
 
+// The line search of a Newton step from its start (the iterate take(0) would give) along the
+// step d: when d is a descent direction of the potential energy (s(0) > 0, s(alpha) = d . r(x +
+// alpha d) its slope, the work of the out-of-balance force along the step), alpha brings the
+// slope down to 0.8 s(0) by regula falsi (Crisfield 1991, sec. 9.5): it finds the active set of
+// contacts and softening links that a full step overshoots. Otherwise, and in a two-cycle, the
+// step is halved while it raises the out-of-balance force, and the best fraction kept. Called
+// after take(1); returns the fraction taken (the model is left there).
+template <class Take, class Evaluate, class Work>
+double line_search(int halvings, double s0, bool cycling, double start_residual, IncrementReport& rep, Take&& take,
+                   Evaluate&& evaluate, Work&& work_along_step) {
+  double alpha = 1;
+  double s1 = work_along_step(evaluate());
+  if (s0 > 0 && s1 < -0.8 * s0 && !cycling) {
+    double lo = 0, s_lo = s0, hi = 1, s_hi = s1;
+    for (int h = 1; h <= halvings; ++h) {
+      alpha = std::clamp(lo - s_lo * (hi - lo) / (s_hi - s_lo), lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo));
+      take(alpha);
+      s1 = work_along_step(evaluate());
+      if (std::fabs(s1) <= 0.8 * s0) break;
+      if (s1 > 0) lo = alpha, s_lo = s1;
+      else hi = alpha, s_hi = s1;
+    }
+  } else if (s0 <= 0 || cycling) {
+    double best = rep.residual, best_alpha = 1, tried = 1;
+    for (int h = 1; h <= halvings && rep.residual > start_residual; ++h) {
+      tried = std::ldexp(1.0, -h);
+      take(tried);
+      evaluate();
+      if (rep.residual < best) best = rep.residual, best_alpha = tried;
+    }
+    if (best_alpha != tried) take(best_alpha);
+    alpha = best_alpha;
+  }
+  if (alpha < 1) {
+    ++rep.line_searches;
+    spdlog::trace("line search keeps {:.3g} of the step (slope {:.3e} from {:.3e})", alpha, s1, s0);
+  }
+  return alpha;
+}
+
 }  // namespace
 
 QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const QuasiStaticSettings& s,
@@ -329,6 +369,89 @@ std::unique_ptr<LinearSystem> QuasiStaticSolver::newton_matrix(IncrementReport& 
   return std::make_unique<LinearSystem>(model_, boundary_, linear_);
 }
 
+QuasiStaticSolver::PathConstraint QuasiStaticSolver::choose_constraint(const LinearSolution& unit, double scale) const {
+  const Particles& p = model_.particles;
+  PathConstraint pc;
+  pc.by_dissipation = settings_.control == QuasiStaticSettings::Control::dissipation;
+  if (pc.by_dissipation) {
+    double energy = 0, count = 0;
+    for (const InterfaceLinks* set : links_)
+      for (std::size_t b = 0; b < set->size(); ++b) energy += set->link_energy(b), count += 1;
+    pc.step = scale * settings_.dissipation_step * energy / std::max(count, 1.0);
+    pc.slope = constraint_change_along(pc, unit);
+    return pc;
+  }
+  // The crack-tip link: the unbroken link closest to failure (largest Ue / Ume) among those the
+  // load factor opens (dUe / dlambda > 0 on the unit solution; one that unloads cannot control).
+  for (const InterfaceLinks* set : links_)
+    for (std::size_t b = 0; b < set->size(); ++b) {
+      if (set->damage(b) >= 1.0) continue;
+      const double ratio = set->effective_opening(p, b) / set->failure_opening(p, b);
+      if (ratio <= pc.closest) continue;
+      const double rate = set->effective_opening_change(p, b, unit.u.data(), unit.theta.data());
+      if (rate > 0) pc.closest = ratio, pc.tip = set, pc.tip_link = b, pc.slope = rate;
+    }
+  if (pc.tip) pc.step = scale * settings_.tip_step * pc.tip->failure_opening(p, pc.tip_link);
+  return pc;
+}
+
+double QuasiStaticSolver::constraint_value(const PathConstraint& pc) const {
+  if (!pc.by_dissipation) return pc.tip->effective_opening(model_.particles, pc.tip_link);
+  double g = 0;
+  for (const InterfaceLinks* set : links_) g += set->trial_dissipation();
+  return g;
+}
+
+double QuasiStaticSolver::constraint_change_along(const PathConstraint& pc, const LinearSolution& v) const {
+  const Particles& p = model_.particles;
+  if (!pc.by_dissipation) return pc.tip->effective_opening_change(p, pc.tip_link, v.u.data(), v.theta.data());
+  double dg = 0;
+  for (const InterfaceLinks* set : links_) dg += set->dissipation_change(p, v.u.data(), v.theta.data());
+  return dg;
+}
+
+void QuasiStaticSolver::prepare_newton_matrix(IncrementReport& rep, bool with_tangent, bool fresh,
+                                              std::unique_ptr<LinearSystem>& system) {
+  if (!updated_) {
+    system = newton_matrix(rep, with_tangent);
+    return;
+  }
+  if (fresh || !updated_->ready()) updated_->refactor(model_, kMatrixFloor);
+  auto update = [&](bool t) {
+    auto status = updated_->update(model_, t, kMatrixFloor, settings_.max_updated_links);
+    if (status == UpdatedSystem::Status::full) {
+      updated_->refactor(model_, kMatrixFloor);
+      status = updated_->update(model_, t, kMatrixFloor, settings_.max_updated_links);
+    }
+    return status == UpdatedSystem::Status::ok;
+  };
+  const bool ok = with_tangent && update(true);
+  spdlog::trace("lambda = {:.6g}: updated matrix, {} links changed, {} column solves, {} factorisations so far", lambda_,
+                updated_->changed(), updated_->column_solves(), updated_->factorisations());
+  if (ok) {
+    ++rep.tangent_matrices;
+    return;
+  }
+  if (!update(false)) throw Error("the updated secant matrix is singular");
+  ++rep.secant_matrices;
+}
+
+void QuasiStaticSolver::add_external_work(const std::vector<double>& previous_reaction, const std::vector<double>& moved,
+                                          const std::vector<double>& load_motion, double lambda0, double end, double lever_F0,
+                                          double lever_d0) {
+  const Particles& p = model_.particles;
+  const std::size_t nc = boundary_.constraints.size();
+  for (std::size_t k = 0; k < nc; ++k) applied_[k] += moved[k];
+  // External work (trapezoid): supports, and the loads lambda f(end).
+  for (std::size_t k = 0; k < nc; ++k) external_ += 0.5 * (previous_reaction[k] + reaction_[k]) * moved[k];
+  for (std::size_t k = 0; k < boundary_.loads.size(); ++k) {
+    const auto& l = boundary_.loads[k];
+    external_ += 0.5 * (lambda0 + lambda_) * l.at(end) * load_motion[k];
+  }
+  if (lever_)
+    external_ += 0.5 * (lever_F0 + lever_force(lambda_ * lever_end_)) * (lever_->displacement(p.x, p.x0) - lever_d0);
+}
+
 IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowStep kind) {
   const bool retry = kind == FollowStep::retry, to_end = kind == FollowStep::to_end;
   IncrementReport rep;
@@ -344,30 +467,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
   // as a low-rank update at every iteration (updated_; K0 again when more than
   // max_updated_links links change: contact switching, a cascade).
   std::unique_ptr<LinearSystem> system;
-  auto build = [&](bool with_tangent, bool fresh) {
-    if (!updated_) {
-      system = newton_matrix(rep, with_tangent);
-      return;
-    }
-    if (fresh || !updated_->ready()) updated_->refactor(model_, kMatrixFloor);
-    auto update = [&](bool t) {
-      auto status = updated_->update(model_, t, kMatrixFloor, settings_.max_updated_links);
-      if (status == UpdatedSystem::Status::full) {
-        updated_->refactor(model_, kMatrixFloor);
-        status = updated_->update(model_, t, kMatrixFloor, settings_.max_updated_links);
-      }
-      return status == UpdatedSystem::Status::ok;
-    };
-    const bool ok = with_tangent && update(true);
-    spdlog::trace("lambda = {:.6g}: updated matrix, {} links changed, {} column solves, {} factorisations so far", lambda_,
-                  updated_->changed(), updated_->column_solves(), updated_->factorisations());
-    if (ok) {
-      ++rep.tangent_matrices;
-      return;
-    }
-    if (!update(false)) throw Error("the updated secant matrix is singular");
-    ++rep.secant_matrices;
-  };
+  auto build = [&](bool with_tangent, bool fresh) { prepare_newton_matrix(rep, with_tangent, fresh, system); };
   const std::vector<double> zero(nc, 0.0);
   auto solve = [&](const std::vector<double>& prescribed, const std::vector<double>& f) {
     return lever_corrected(updated_ ? updated_->solve(prescribed, f) : system->solve(prescribed, f));
@@ -380,45 +480,14 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
   // The unit solution (K b = f(end), prescribed increments = pattern) gives the tip opening per
   // unit load factor; the increment is the smaller of the load-factor step and the tip step.
   LinearSolution unit = solve(pattern_, unit_rhs_);
-  // The path-following constraint g and its linearised change along an increment (u, theta):
-  // the effective opening Ue of the crack-tip link (crack-tip control), or the energy the
-  // increment dissipates (dissipation control).
-  const bool by_dissipation = settings_.control == QuasiStaticSettings::Control::dissipation;
-  const InterfaceLinks* tip = nullptr;
-  std::size_t tb = 0;
-  auto constraint = [&] {
-    if (!by_dissipation) return tip->effective_opening(p, tb);
-    double g = 0;
-    for (const InterfaceLinks* set : links_) g += set->trial_dissipation();
-    return g;
-  };
-  auto constraint_change = [&](const LinearSolution& v) {
-    if (!by_dissipation) return tip->effective_opening_change(p, tb, v.u.data(), v.theta.data());
-    double dg = 0;
-    for (const InterfaceLinks* set : links_) dg += set->dissipation_change(p, v.u.data(), v.theta.data());
-    return dg;
-  };
-  double slope = 0, step = 0, closest = -1;
-  if (by_dissipation) {
-    double energy = 0, count = 0;
-    for (const InterfaceLinks* set : links_)
-      for (std::size_t b = 0; b < set->size(); ++b) energy += set->link_energy(b), count += 1;
-    step = scale * settings_.dissipation_step * energy / std::max(count, 1.0);
-    slope = constraint_change(unit);
-  } else {
-    // The crack-tip link: the unbroken link closest to failure (largest Ue / Ume) among those
-    // the load factor opens (dUe / dlambda > 0 on the unit solution; one that unloads cannot
-    // control).
-    for (const InterfaceLinks* set : links_)
-      for (std::size_t b = 0; b < set->size(); ++b) {
-        if (set->damage(b) >= 1.0) continue;
-        const double ratio = set->effective_opening(p, b) / set->failure_opening(p, b);
-        if (ratio <= closest) continue;
-        const double rate = set->effective_opening_change(p, b, unit.u.data(), unit.theta.data());
-        if (rate > 0) closest = ratio, tip = set, tb = b, slope = rate;
-      }
-    if (tip) step = scale * settings_.tip_step * tip->failure_opening(p, tb);
-  }
+  const PathConstraint pc = choose_constraint(unit, scale);
+  const bool by_dissipation = pc.by_dissipation;
+  const InterfaceLinks* tip = pc.tip;
+  const std::size_t tb = pc.tip_link;
+  const double slope = pc.slope;
+  double step = pc.step;
+  auto constraint = [&] { return constraint_value(pc); };
+  auto constraint_change = [&](const LinearSolution& v) { return constraint_change_along(pc, v); };
   const double step_lambda = to_end ? 1.0 - lambda_ : scale * std::min(1.0 / settings_.increments, 1.0 - lambda_);
   // The increment is the smaller of the load-factor step and the constraint's step, taken under
   // the constraint whenever the load factor changes it noticeably (then lambda is solved for and
@@ -434,7 +503,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
   else if (tip)
     spdlog::debug("lambda = {:.6g}: crack-tip link {} (D = {:.3f}, Ue / Ume = {:.3f}), dUe/dlambda {:.3e} m, tip step {:.3e} m "
                   "-> {} control",
-                  lambda_, tb, tip->damage(tb), closest, slope, step, driver);
+                  lambda_, tb, tip->damage(tb), pc.closest, slope, step, driver);
   const double lambda0 = lambda_;
   const std::vector<double> previous_reaction = reaction_;
   std::vector<double> moved(nc, 0.0), load_motion(boundary_.loads.size(), 0.0), loads(6 * n);
@@ -524,12 +593,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
       u[k] = a.u[k] + dl * unit.u[k];
       theta[k] = a.theta[k] + dl * unit.theta[k];
     }
-    // The step, or (line search, from the second iteration) a fraction alpha of it. When the step
-    // is a descent direction of the potential energy (s(0) > 0, s(alpha) = d . r(x + alpha d) its
-    // slope, the work of the out-of-balance force along the step), alpha brings the slope down to
-    // 0.8 s(0) by regula falsi (Crisfield 1991, sec. 9.5): it finds the active set of contacts and
-    // softening links that a full step overshoots. Otherwise, and in a two-cycle, the step is
-    // halved while it raises the out-of-balance force, and the best fraction kept.
+    // The step, or from the second iteration the fraction of it that the line search keeps.
     const double lambda_start = lambda_, start_residual = rep.residual;
     x_start = p.x;
     q_start = p.q;
@@ -546,38 +610,11 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
         for (int d = 0; d < 3; ++d) w += u[3 * i + d] * f[6 * i + d] + theta[3 * i + d] * f[6 * i + 3 + d];
       return w;
     };
-    double alpha = 1;
     const double s0 = work_along_step(r);
-    take(alpha);
-    if (it > 1 && settings_.line_search > 0) {
-      double s1 = work_along_step(evaluate());
-      if (s0 > 0 && s1 < -0.8 * s0 && !cycling) {
-        double lo = 0, s_lo = s0, hi = 1, s_hi = s1;
-        for (int h = 1; h <= settings_.line_search; ++h) {
-          alpha = std::clamp(lo - s_lo * (hi - lo) / (s_hi - s_lo), lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo));
-          take(alpha);
-          s1 = work_along_step(evaluate());
-          if (std::fabs(s1) <= 0.8 * s0) break;
-          if (s1 > 0) lo = alpha, s_lo = s1;
-          else hi = alpha, s_hi = s1;
-        }
-      } else if (s0 <= 0 || cycling) {
-        double best = rep.residual, best_alpha = 1, tried = 1;
-        for (int h = 1; h <= settings_.line_search && rep.residual > start_residual; ++h) {
-          tried = std::ldexp(1.0, -h);
-          take(tried);
-          evaluate();
-          if (rep.residual < best) best = rep.residual, best_alpha = tried;
-        }
-        if (best_alpha != tried) take(best_alpha);
-        alpha = best_alpha;
-      }
-      if (alpha < 1) {
-        ++rep.line_searches;
-        spdlog::trace("lambda = {:.6g}: line search keeps {:.3g} of the step (slope {:.3e} from {:.3e})", lambda_, alpha,
-                      s1, s0);
-      }
-    }
+    take(1.0);
+    const double alpha = it > 1 && settings_.line_search > 0
+                             ? line_search(settings_.line_search, s0, cycling, start_residual, rep, take, evaluate, work_along_step)
+                             : 1.0;
     for (std::size_t k = 0; k < nc; ++k) moved[k] += alpha * dl * pattern_[k];
     for (std::size_t k = 0; k < boundary_.loads.size(); ++k) {
       const auto& l = boundary_.loads[k];
@@ -585,14 +622,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
     }
   }
   if (rep.tip_control && kind != FollowStep::past_the_end && lambda_ > 1.0 + 1e-12) throw PastTheEnd{};
-  for (std::size_t k = 0; k < nc; ++k) applied_[k] += moved[k];
-  // External work (trapezoid): supports, and the loads lambda f(end).
-  for (std::size_t k = 0; k < nc; ++k) external_ += 0.5 * (previous_reaction[k] + reaction_[k]) * moved[k];
-  for (std::size_t k = 0; k < boundary_.loads.size(); ++k) {
-    const auto& l = boundary_.loads[k];
-    external_ += 0.5 * (lambda0 + lambda_) * l.at(end) * load_motion[k];
-  }
-  if (lever_) external_ += 0.5 * (lever_F0 + lever_force(lambda_ * lever_end_)) * (lever_->displacement(p.x, p.x0) - lever_d0);
+  add_external_work(previous_reaction, moved, load_motion, lambda0, end, lever_F0, lever_d0);
   rep.load_factor = lambda_;
   rep.tip_opening = tip ? tip->effective_opening(p, tb) : 0.0;
   rep.dissipation_control = by_dissipation && rep.tip_control;

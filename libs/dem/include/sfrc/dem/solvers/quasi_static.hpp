@@ -132,6 +132,28 @@ class QuasiStaticSolver {
   enum class FollowStep { normal, retry, to_end, past_the_end };
   struct PastTheEnd {};
   IncrementReport follow_once(double end, double scale, FollowStep kind);
+  // The path-following constraint of an increment and its linearised change along (u, theta):
+  // the effective opening Ue of the crack-tip link (crack-tip control), or the energy the
+  // increment dissipates (dissipation control); `step` its target change, `slope` its change per
+  // unit load factor on the unit solution.
+  struct PathConstraint {
+    bool by_dissipation = false;
+    const InterfaceLinks* tip = nullptr;  // crack-tip control: the link's set and index
+    std::size_t tip_link = 0;
+    double closest = -1;                  // its Ue / Ume
+    double slope = 0, step = 0;
+  };
+  PathConstraint choose_constraint(const LinearSolution& unit, double scale) const;
+  // The Newton matrix of an iteration: rebuilt and factorised (system), or K0 with the links'
+  // changes as a low-rank update (updated_); the tangent when it can be had, else the secant.
+  void prepare_newton_matrix(IncrementReport& rep, bool with_tangent, bool fresh, std::unique_ptr<LinearSystem>& system);
+  // The increment's external work (trapezoid): the supports' reactions along the prescribed
+  // motions, the loads lambda f(end) along their displacements, the lever's force along its own.
+  void add_external_work(const std::vector<double>& previous_reaction, const std::vector<double>& moved,
+                         const std::vector<double>& load_motion, double lambda0, double end, double lever_F0,
+                         double lever_d0);
+  double constraint_value(const PathConstraint& pc) const;
+  double constraint_change_along(const PathConstraint& pc, const LinearSolution& v) const;
   std::unique_ptr<LinearSystem> newton_matrix(IncrementReport& rep, bool tangent);
   Model& model_;
   Boundary boundary_;
