@@ -29,6 +29,25 @@ void expect_close(const Mat6& a, const Mat6& b, double rel, const std::string& w
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) EXPECT_NEAR(a[i][j], b[i][j], rel * scale) << what << " C" << i + 1 << j + 1;
 }
+// Bulk-type modulus C_iijj / 9 of an effective stiffness (Voigt notation).
+double bulk_modulus(const Mat6& C) {
+  double k = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) k += C[i][j];
+  return k / 9;
+}
+// Hashin & Shtrikman's (1963) bulk modulus bound with phase r as reference (the upper bound when
+// it is the stiffer phase): K_r + f_o / (1/(K_o - K_r) + 3 f_r/(3 K_r + 4 G_r)). With a
+// hydrostatic trial polarisation the bound does not depend on the phases' arrangement, so it
+// holds for C_iijj / 9 of any geometry, anisotropic ones included.
+double hs_bulk(const Isotropic& r, double f_r, const Isotropic& o) {
+  return r.bulk() + (1 - f_r) / (1 / (o.bulk() - r.bulk()) + 3 * f_r / (3 * r.bulk() + 4 * r.mu()));
+}
+double phase_fraction(const MaterialGrid& g) {
+  double f = 0;
+  for (auto p : g.phase) f += p;
+  return f / static_cast<double>(g.phase.size());
+}
 const Scheme kSchemes[] = {Scheme::eyre_milton, Scheme::basic, Scheme::conjugate_gradient};
 const char* name(Scheme s) { return s == Scheme::eyre_milton ? "EM" : s == Scheme::basic ? "basic" : "CG"; }
 }  // namespace
@@ -164,31 +183,47 @@ TEST(FftSchemes, ExtremeContrastsStayFinite) {
     for (const auto& c : h.cases) EXPECT_TRUE(c.converged) << contrast;
     EXPECT_GT(min_eigenvalue(h.C), 0) << contrast;
     // Within the Voigt and Reuss bounds of the two phases.
-    double f = 0;
-    for (auto p : g.phase) f += p;
-    f /= static_cast<double>(g.phase.size());
+    const double f = phase_fraction(g);
     const meanfield::Composite c{g.phases[0], g.phases[1], f, 1.0, 0.0};
     EXPECT_GE(min_eigenvalue(add6(meanfield::voigt(c), h.C, -1.0)), -1e-6 * h.C[0][0]);
     EXPECT_GE(min_eigenvalue(add6(h.C, meanfield::reuss(c), -1.0)), -1e-6 * h.C[0][0]);
+    // Within the Hashin-Shtrikman bulk bounds, which here close in on the result far more than
+    // Voigt's and Reuss's (the lower one at 1e4, the upper one at 1e-4): catches a scheme that
+    // stops short or mixes the phases' stiffnesses too stiff or too soft.
+    const bool stiff_fibre = contrast > 1;
+    const Isotropic& hard = stiff_fibre ? g.phases[1] : g.phases[0];
+    const Isotropic& soft = stiff_fibre ? g.phases[0] : g.phases[1];
+    const double f_hard = stiff_fibre ? f : 1 - f;
+    const double K = bulk_modulus(h.C);
+    EXPECT_LE(K, hs_bulk(hard, f_hard, soft) * (1 + 1e-6)) << contrast;
+    EXPECT_GE(K, hs_bulk(soft, 1 - f_hard, hard) * (1 - 1e-6)) << contrast;
   }
 }
 
-// Pores (zero stiffness) and a nearly rigid phase: CG with the discrete operator converges;
-// the result is finite and within bounds; nothing is NaN.
+// Pores (zero stiffness) and a nearly rigid phase: CG with the discrete operator converges to
+// near Mori-Tanaka and within the Hashin-Shtrikman bulk bounds; nothing is NaN.
 TEST(FftSchemes, PoresAndRigidInclusions) {
   MaterialGrid pores = sphere_grid(16, 4.0);
   pores.phases = {kMatrix, Isotropic{0.0, 0.3}};
+  const double f = phase_fraction(pores);
   const Homogenisation hp = homogenise(pores, settings(Scheme::conjugate_gradient, GreenOperator::willot, 1e-6), LoadSet::all);
   for (const auto& c : hp.cases) EXPECT_TRUE(c.converged);
   const auto ep = engineering_constants(hp.C);
-  EXPECT_GT(ep.E11, 0.5 * kMatrix.E);
-  EXPECT_LT(ep.E11, kMatrix.E);
+  const auto mt_pores = engineering_constants(meanfield::mori_tanaka({kMatrix, Isotropic{0.0, 0.3}, f, 1.0, 0.0}));
   MaterialGrid rigid = sphere_grid(16, 4.0);
   rigid.phases = {kMatrix, Isotropic{kMatrix.E * 1e8, 0.3}};
   const Homogenisation hr = homogenise(rigid, settings(Scheme::conjugate_gradient, GreenOperator::willot, 1e-6), LoadSet::all);
   for (const auto& c : hr.cases) EXPECT_TRUE(c.converged);
   const auto er = engineering_constants(hr.C);
-  EXPECT_GT(er.E11, kMatrix.E);
+  const auto mt_rigid = engineering_constants(meanfield::mori_tanaka({kMatrix, rigid.phases[1], f, 1.0, 0.0}));
+  // E11 within 5 % of Mori-Tanaka for spheres at the grid's fraction (0.87 and 1.15 E_m at
+  // 6.8 %; the cubic array and the voxel staircase differ from its isotropic dilute picture by
+  // a few per cent), and the bulk modulus within Hashin-Shtrikman's (any geometry). Catches pores
+  // or a rigid phase that the scheme does not see, or sees as a modest change of stiffness.
+  EXPECT_NEAR(ep.E11, mt_pores.E11, 0.05 * mt_pores.E11);
+  EXPECT_NEAR(er.E11, mt_rigid.E11, 0.05 * mt_rigid.E11);
+  EXPECT_LE(bulk_modulus(hp.C), hs_bulk(kMatrix, 1 - f, pores.phases[1]) * (1 + 1e-6));
+  EXPECT_GE(bulk_modulus(hr.C), hs_bulk(kMatrix, 1 - f, rigid.phases[1]) * (1 - 1e-6));
   EXPECT_TRUE(std::isfinite(er.E11));
   // Eyre-Milton on pores does not contract (|Y| = 1 in the pores): it stops unconverged, finite.
   SolverSettings em = settings(Scheme::eyre_milton, GreenOperator::continuous, 1e-12);
