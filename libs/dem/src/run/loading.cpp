@@ -64,21 +64,10 @@ Loading find_loading(const Scene& scene, const Model& model) {
         spdlog::info("lever: compliance {:.4g} m/N at a0, penalty stiffness {:.4g} N/m (20x the specimen's)", C,
                      lever_stiffness);
       }
-      static_shape.assign(6 * model.size(), 0.0);
-      for (std::size_t i = 0; i < model.size(); ++i)
-        for (int d = 0; d < 3; ++d) {
-          static_shape[6 * i + d] = shape_scale * st.u[3 * i + d];
-          static_shape[6 * i + 3 + d] = shape_scale * st.theta[3 * i + d];
-        }
+      static_shape = interleave_dofs(st.u, st.theta, shape_scale);
       T1 = probe.setup->fundamental_period(model, probe, st.reactions);
       if (!(T1 > 0)) {
-        std::vector<double> start(6 * model.size());
-        for (std::size_t i = 0; i < model.size(); ++i)
-          for (int d = 0; d < 3; ++d) {
-            start[6 * i + d] = st.u[3 * i + d];
-            start[6 * i + 3 + d] = st.theta[3 * i + d];
-          }
-        T1 = 2 * std::numbers::pi / fundamental_frequency(model, b, scene.linear, start, 2);
+        T1 = 2 * std::numbers::pi / fundamental_frequency(model, b, scene.linear, interleave_dofs(st.u, st.theta), 2);
       }
     } catch (const Error& e) {
       if (scene.loading.duration <= 0 && !(probe.setup->loading_time() > 0)) throw;

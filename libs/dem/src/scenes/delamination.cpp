@@ -180,19 +180,10 @@ std::shared_ptr<SceneSetup> DelaminationKind::resolve(SceneResolution& r) const 
   // The member nearest to the middle of the group's cross-section, pinned in the other directions
   // (or in `only` when given).
   auto pin = [&](const std::vector<std::uint32_t>& g, int motion_dof, std::uint16_t fixed, int only = -1) {
-    double c[3] = {0, 0, 0};
+    std::array<double, 3> c{0, 0, 0};
     for (auto i : g)
       for (int a = 0; a < 3; ++a) c[a] += p.x0[3 * i + a] / static_cast<double>(g.size());
-    std::uint32_t best = g[0];
-    double dbest = std::numeric_limits<double>::infinity();
-    for (auto i : g) {
-      double dd = 0;
-      for (int a = 0; a < 3; ++a) dd += (p.x0[3 * i + a] - c[a]) * (p.x0[3 * i + a] - c[a]);
-      if (dd < dbest) {
-        dbest = dd;
-        best = i;
-      }
-    }
+    const std::uint32_t best = nearest_member(g, p, c, {true, true, true});
     for (int a = 0; a < 3; ++a)
       if (a != motion_dof && (only < 0 || a == only)) r.constrain(best, a, fixed, "delamination");
   };

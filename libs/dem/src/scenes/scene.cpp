@@ -159,6 +159,22 @@ std::shared_ptr<SceneKind> make_scene_kind(const std::string& name) {
   return (*make)();
 }
 
+std::uint32_t nearest_member(const std::vector<std::uint32_t>& members, const Particles& p,
+                             const std::array<double, 3>& point, const std::array<bool, 3>& along) {
+  std::uint32_t best = members[0];
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (auto i : members) {
+    double d2 = 0;
+    for (int a = 0; a < 3; ++a)
+      if (along[a]) d2 += (p.x0[3 * i + a] - point[a]) * (p.x0[3 * i + a] - point[a]);
+    if (d2 < best_distance) {
+      best_distance = d2;
+      best = i;
+    }
+  }
+  return best;
+}
+
 void add_energy_sensor(std::vector<SensorSpec>& sensors) {
   for (const auto& s : sensors)
     if (s.kind == SensorSpec::Kind::energies) return;

@@ -259,15 +259,13 @@ std::shared_ptr<SceneSetup> TensileKind::resolve(SceneResolution& r) const {
     // axis, held at two bottom particles.
     const int l0 = ts.lateral[0], l1 = ts.lateral[1];
     const double c0 = 0.5 * (ext.lo[l0] + ext.hi[l0]), c1 = 0.5 * (ext.lo[l1] + ext.hi[l1]);
-    std::uint32_t a = ts.bottom[0], far = ts.bottom[0];
-    double best = std::numeric_limits<double>::infinity();
-    for (auto i : ts.bottom) {
-      const double d = std::hypot(p.x0[3 * i + l0] - c0, p.x0[3 * i + l1] - c1);
-      if (d < best) {
-        best = d;
-        a = i;
-      }
-    }
+    std::array<double, 3> centre{0, 0, 0};
+    centre[l0] = c0;
+    centre[l1] = c1;
+    std::array<bool, 3> lateral{false, false, false};
+    lateral[l0] = lateral[l1] = true;
+    const std::uint32_t a = nearest_member(ts.bottom, p, centre, lateral);
+    std::uint32_t far = ts.bottom[0];
     double dmax = -1;
     for (auto i : ts.bottom) {
       const double d = std::fabs(p.x0[3 * i + l0] - p.x0[3 * a + l0]);

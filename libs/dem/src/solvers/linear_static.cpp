@@ -133,7 +133,7 @@ LinearSystem::LinearSystem(const Model& model, const Boundary& boundary_in, cons
 
   m.method = s.method;
   if (m.method == LinearSettings::Method::automatic)
-    m.method = n <= s.direct_limit ? LinearSettings::Method::direct : LinearSettings::Method::amg;
+    m.method = solves_directly(s, n) ? LinearSettings::Method::direct : LinearSettings::Method::amg;
   m.setup.method = method_name(m.method);
   const auto t1 = std::chrono::steady_clock::now();
   if (m.method == LinearSettings::Method::direct) {
@@ -362,12 +362,7 @@ double fundamental_frequency(const Model& model, const Boundary& boundary, const
   for (int it = 0; it < iterations; ++it) {
     const std::vector<double> mx = mass_times(x);
     const LinearSolution s = system.solve(held, mx);
-    std::vector<double> y(6 * n);
-    for (std::size_t i = 0; i < n; ++i)
-      for (int d = 0; d < 3; ++d) {
-        y[6 * i + d] = s.u[3 * i + d];
-        y[6 * i + 3 + d] = s.theta[3 * i + d];
-      }
+    const std::vector<double> y = interleave_dofs(s.u, s.theta);
     const std::vector<double> my = mass_times(y);
     double num = 0, den = 0, nrm = 0;
     for (std::size_t k = 0; k < 6 * n; ++k) {
@@ -389,6 +384,11 @@ void apply_increment(Model& model, const std::vector<double>& u, const std::vect
     const Q4 r = rotation_quaternion(load3(&theta[3 * i]));
     store4(&p.q[4 * i], normalised(r * load4(&p.q[4 * i])));
   }
+}
+
+bool solves_directly(const LinearSettings& linear, std::size_t particles) {
+  return linear.method == LinearSettings::Method::direct ||
+         (linear.method == LinearSettings::Method::automatic && particles <= linear.direct_limit);
 }
 
 LinearSettings read_linear_settings(const Config& scene) {

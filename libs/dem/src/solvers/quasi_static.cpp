@@ -39,12 +39,6 @@ bool balanced(const IncrementReport& rep, double tolerance) {
   return rep.residual <= tolerance && rep.balance <= std::max(tolerance, 1e3 * 2.2e-16);
 }
 
-// Whether the linear solves are direct (CHOLMOD) for a model of n particles.
-bool direct_solver(const LinearSettings& linear, std::size_t n) {
-  return linear.method == LinearSettings::Method::direct ||
-         (linear.method == LinearSettings::Method::automatic && n <= linear.direct_limit);
-}
-
 // Newton did not converge within max_iterations at `where` ("t = ..." or "lambda = ...").
 Error not_converged(const std::string& where, const IncrementReport& rep, const QuasiStaticSettings& s,
                     const std::string& allowed) {
@@ -137,7 +131,7 @@ QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const Quas
       if (mo.kind == Motion::Kind::velocity)
         throw Error(ErrorContext{"", "quasi_static.control", name, "displacement, or prescribed displacements"},
                     name + " control scales prescribed displacements, and a motion is an imposed velocity");
-    if (s.matrix_updates && direct_solver(linear_, model_.size())) updated_ = std::make_unique<UpdatedSystem>(boundary_, linear_, links_);
+    if (s.matrix_updates && solves_directly(linear_, model_.size())) updated_ = std::make_unique<UpdatedSystem>(boundary_, linear_, links_);
   }
 }
 
@@ -203,14 +197,10 @@ LinearSolution QuasiStaticSolver::lever_corrected(LinearSolution s) const {
 
 std::vector<double> QuasiStaticSolver::residual(const std::vector<double>& loads, BondEnergy* energy) {
   const std::size_t n = model_.size();
-  std::vector<double> f(3 * n), m(3 * n), r(6 * n, 0.0);
+  std::vector<double> f(3 * n), m(3 * n);
   if (energy) *energy = BondEnergy{};
   model_.forces(f.data(), m.data(), energy);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int d = 0; d < 3; ++d) {
-      r[6 * i + d] = f[3 * i + d];
-      r[6 * i + 3 + d] = m[3 * i + d];
-    }
+  std::vector<double> r = interleave_dofs(f, m);
   for (std::size_t k = 0; k < loads.size(); ++k) r[k] += loads[k];
   return r;
 }
@@ -349,7 +339,7 @@ IncrementReport QuasiStaticSolver::follow(double end) {
 // factorisable (LDL', the tangent may be indefinite; with CG always the secant), else the secant.
 std::unique_ptr<LinearSystem> QuasiStaticSolver::newton_matrix(IncrementReport& rep, bool tangent) {
   ++factorisations_;
-  if (tangent && direct_solver(linear_, model_.size())) {
+  if (tangent && solves_directly(linear_, model_.size())) {
     std::unique_ptr<LinearSystem> system;
     LinearSettings ldl = linear_;
     ldl.indefinite = true;  // softening makes the tangent indefinite past a local snap-back

@@ -3,6 +3,7 @@
 // no allocation). Quaternions are (w, x, y, z), unit, and rotate body-frame vectors into the
 // global frame: v_global = q v_body q^-1.
 #include <cmath>
+#include <vector>
 
 namespace sfrc::dem {
 
@@ -95,6 +96,21 @@ inline V3 rotation_vector(Q4 q) {
   if (s < 1e-12) return 2.0 * v;
   const double angle = 2.0 * std::atan2(s, q.w);
   return (angle / s) * v;
+}
+
+
+// [n][6] per-particle degrees of freedom (translations then rotations) from [n][3] translations
+// and [n][3] rotations (or moments from forces and moments), times `scale`.
+inline std::vector<double> interleave_dofs(const std::vector<double>& translation, const std::vector<double>& rotation,
+                                           double scale = 1.0) {
+  const std::size_t n = translation.size() / 3;
+  std::vector<double> out(6 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) {
+      out[6 * i + d] = scale * translation[3 * i + d];
+      out[6 * i + 3 + d] = scale * rotation[3 * i + d];
+    }
+  return out;
 }
 
 }  // namespace sfrc::dem

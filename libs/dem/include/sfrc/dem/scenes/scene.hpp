@@ -125,6 +125,11 @@ ResolvedScene resolve_scene(const Scene& scene, const Model& model, double loadi
 // The particles a selector holds (indices into the model, ascending).
 std::vector<std::uint32_t> select(const Selector& selector, const Particles& particles, const Extent& extent);
 
+// The member of a group whose reference position is nearest to `point`, the distance measured
+// along the axes marked in `along` (the first of equals).
+std::uint32_t nearest_member(const std::vector<std::uint32_t>& members, const Particles& particles,
+                             const std::array<double, 3>& point, const std::array<bool, 3>& along);
+
 // Appends an energies sensor unless the list has one (scenes that report an energy balance).
 void add_energy_sensor(std::vector<SensorSpec>& sensors);
 

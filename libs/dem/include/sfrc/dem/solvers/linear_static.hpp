@@ -94,6 +94,10 @@ double fundamental_frequency(const Model& model, const Boundary& boundary, const
 // x += u, q = exp(theta) q (exact rotation), for every particle.
 void apply_increment(Model& model, const std::vector<double>& u, const std::vector<double>& theta);
 
+// Whether the linear solves of a model of this many particles are direct (CHOLMOD): `direct`,
+// or `auto` up to direct_limit particles.
+bool solves_directly(const LinearSettings& linear, std::size_t particles);
+
 // Reads the scene's optional `linear` section (docs/file-formats.md); errors name the key.
 LinearSettings read_linear_settings(const Config& scene);
 
