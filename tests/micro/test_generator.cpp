@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -7,7 +8,9 @@
 #include "sfrc/core/config.hpp"
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/rng.hpp"
+#include "sfrc/io/h5.hpp"
 #include "sfrc/micro/generator.hpp"
+#include "sfrc/micro/voxelise.hpp"
 
 using namespace sfrc;
 using namespace sfrc::micro;
@@ -115,12 +118,24 @@ TEST(Generator, EmptySet) {
   EXPECT_EQ(f.volume_fraction(), 0.0);
 }
 
+// Fibres along z: the file gives every fibre the direction (0, 0, 1), and the set is free of
+// overlaps as z-aligned cylinders but not when read as x-aligned ones. Catches a generator that
+// packs along x whatever the axis (or labels the set with an axis it did not pack along).
 TEST(Generator, AxisSelectsTheFibreDirection) {
   GeneratorSettings s = settings(0.157, 1.5);
   s.axis = 2;
   const FibreSet f = generate_fibres(s);
-  EXPECT_EQ(f.axis, 2);
   EXPECT_GE(minimum_surface_distance(f), 0.0);
+  FibreSet along_x = f;
+  along_x.axis = 0;
+  EXPECT_LT(minimum_surface_distance(along_x), 0.0);
+  const std::string path = (std::filesystem::path(testing::TempDir()) / "sfrc_micro_axis_z.h5").string();
+  write_fibres(path, f, {"test", "", ""});
+  const auto direction = io::File::open_read(path).read<double>("fibres/direction");
+  ASSERT_EQ(direction.size(), 3 * f.size());
+  for (std::size_t i = 0; i < f.size(); ++i)
+    EXPECT_EQ((std::array<double, 3>{direction[3 * i], direction[3 * i + 1], direction[3 * i + 2]}),
+              (std::array<double, 3>{0, 0, 1})) << "fibre " << i;
 }
 
 TEST(LengthDistributions, MeansAndSampling) {
@@ -185,17 +200,39 @@ TEST(SubVolume, WholeBoxKeepsTheVolumeFraction) {
   EXPECT_FALSE(sub.periodic[0]);
 }
 
+// Paper sec. 5.2: a 0.1 x 1 x 0.1 mm slab of a 1 mm cube, fibres along y. Every piece lies in
+// the slab along y and reaches into it across x and z; the pieces' volume equals the fibre
+// volume of the uncut periodic set within the slab, summed from its composite voxels (exact per
+// voxel, an independent clipping with its own periodic images). Catches pieces lost or kept
+// twice at the slab's faces or across the periodic faces, and a wrongly clipped disk.
 TEST(SubVolume, PaperSlabAlongY) {
-  // Paper sec. 5.2: a 0.1 x 1 x 0.1 mm slab of a 1 mm cube, fibres along y.
   GeneratorSettings s = settings(0.157, 1e-3 / 180e-6);
   s.axis = 1;
-  s.subvolume_origin = std::array<double, 3>{0.2e-3, 0, 0.5e-3};
-  s.subvolume_size = std::array<double, 3>{0.1e-3, 1e-3, 0.1e-3};
+  const FibreSet whole = generate_fibres(s);
+  const std::array<double, 3> origin{0.2e-3, 0, 0.5e-3}, size{0.1e-3, 1e-3, 0.1e-3};
+  s.subvolume_origin = origin;
+  s.subvolume_size = size;
   const FibreSet sub = generate_fibres(s);
   EXPECT_NEAR(sub.box_size[1], 1e-3, 1e-15);
-  EXPECT_NEAR(sub.volume_fraction(), 0.157, 0.05);  // one 0.01 mm^3 realisation
   for (std::size_t i = 0; i < sub.size(); ++i) {
-    EXPECT_GE(sub.centre[3 * i + 1] - sub.length[i] / 2, -1e-15);
-    EXPECT_LE(sub.centre[3 * i + 1] + sub.length[i] / 2, 1e-3 + 1e-15);
+    const double* c = &sub.centre[3 * i];
+    EXPECT_GE(c[1] - sub.length[i] / 2, -1e-15);
+    EXPECT_LE(c[1] + sub.length[i] / 2, 1e-3 + 1e-15);
+    for (int k : {0, 2}) {
+      EXPECT_GT(c[k], origin[k] - sub.radius[i]) << "piece " << i;
+      EXPECT_LT(c[k], origin[k] + size[k] + sub.radius[i]) << "piece " << i;
+    }
   }
+  // 50 voxels of 20 um: the slab is voxels 10-14 along x and 25-29 along z.
+  VoxeliseSettings vs;
+  vs.voxels = 50;
+  vs.composite = true;
+  const Grid g = voxelise(whole, vs);
+  ASSERT_EQ(g.cells[0], 50u);
+  double voxels = 0;
+  for (std::size_t k = 25; k < 30; ++k)
+    for (std::size_t j = 0; j < 50; ++j)
+      for (std::size_t i = 10; i < 15; ++i) voxels += g.fibre_fraction[g.index(i, j, k)];
+  const double slab = size[0] * size[1] * size[2];
+  EXPECT_NEAR(sub.volume_fraction() * slab, voxels * g.spacing[0] * g.spacing[1] * g.spacing[2], 1e-5 * 0.157 * slab);
 }

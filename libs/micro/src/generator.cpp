@@ -441,6 +441,11 @@ FibreSet cut_subvolume(const FibreSet& in, const std::array<double, 3>& origin, 
           q[c] += sc * in.box_size[c];
           const double lo = std::max(q[a] - L / 2, origin[a]), hi = std::min(q[a] + L / 2, origin[a] + size[a]);
           if (hi <= lo) continue;
+          // The disk must reach into the rectangle: far from it, disk_rectangle_area's four
+          // quadrants cancel only to rounding (~1e-27 m^2), which would keep the image.
+          const double gb = std::max({origin[b] - q[b], q[b] - origin[b] - size[b], 0.0});
+          const double gc = std::max({origin[c] - q[c], q[c] - origin[c] - size[c], 0.0});
+          if (gb * gb + gc * gc >= rad * rad) continue;
           const double area = disk_rectangle_area(rad, origin[b] - q[b], origin[b] + size[b] - q[b], origin[c] - q[c],
                                                   origin[c] + size[c] - q[c]);
           if (area <= 0) continue;
