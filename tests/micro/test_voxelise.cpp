@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 
@@ -110,13 +112,36 @@ TEST(Voxelise, IndependentOfTheThreadCount) {
   EXPECT_EQ(a.fibre_fraction, b.fibre_fraction);
 }
 
-// The same microstructure generated along x, y and z voxelises to the same fractions.
-TEST(Voxelise, AxisSymmetry) {
-  const double vx = vox(rev(1.5, 0, 4), 48, true).fraction_mean();
-  const double vz = vox(rev(1.5, 2, 4), 48, true).fraction_mean();
-  EXPECT_NEAR(vx, vz, 1e-6);
-  const Grid gz = vox(rev(1.5, 2, 4), 64);
-  EXPECT_NEAR(gz.phase_fraction(), 0.157, 0.01);
+// One microstructure along x, and the same with its coordinates permuted cyclically so that the
+// fibres lie along y or along z, voxelise to the same grids, permuted: every centre-sampled phase
+// and every composite fraction. Catches a voxeliser that ignores the fibre axis, swaps the two
+// transverse axes or handles periodic images along one axis only.
+TEST(Voxelise, PermutedAxesGivePermutedGrids) {
+  const FibreSet fx = rev(1.5, 0, 4);
+  const Grid gx = vox(fx, 48, true);
+  for (int axis : {1, 2}) {
+    FibreSet f = fx;
+    f.axis = axis;
+    for (std::size_t n = 0; n < fx.size(); ++n)
+      for (int k = 0; k < 3; ++k) f.centre[3 * n + (axis + k) % 3] = fx.centre[3 * n + k];
+    const Grid g = vox(f, 48, true);
+    ASSERT_EQ(g.cells, gx.cells);
+    std::size_t phase_differs = 0;
+    double fraction_differs = 0;
+    for (std::size_t k = 0; k < gx.cells[2]; ++k)
+      for (std::size_t j = 0; j < gx.cells[1]; ++j)
+        for (std::size_t i = 0; i < gx.cells[0]; ++i) {
+          std::array<std::size_t, 3> q{};
+          q[axis] = i;
+          q[(axis + 1) % 3] = j;
+          q[(axis + 2) % 3] = k;
+          const std::size_t a = gx.index(i, j, k), b = g.index(q[0], q[1], q[2]);
+          phase_differs += gx.phase[a] != g.phase[b];
+          fraction_differs = std::max(fraction_differs, double(std::abs(gx.fibre_fraction[a] - g.fibre_fraction[b])));
+        }
+    EXPECT_EQ(phase_differs, 0u) << "axis " << axis;
+    EXPECT_LT(fraction_differs, 1e-6) << "axis " << axis;
+  }
 }
 
 TEST(Voxelise, NonPeriodicSubVolume) {
