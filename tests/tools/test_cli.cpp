@@ -1,6 +1,6 @@
 // Command-line behaviour of the tools, as data (tests/tools/cases/*.yaml): each case runs a tool
-// and checks its exit status, the words its messages must contain, the keys of its JSON summary,
-// and whether the output file exists afterwards.
+// and checks its exit status, the words its messages and its output must contain, the keys and
+// values of its JSON summary, and whether the output file exists afterwards.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <yaml-cpp/yaml.h>
@@ -56,6 +56,27 @@ Result run(const std::string& command, const std::string& dir) {
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out_file), slurp(err_file)};
 }
 
+// The value at a dotted key of a JSON summary ("models.fft.E11"; a number indexes an array:
+// "cells.0"), or nullptr.
+const sfrc::Json* json_at(const sfrc::Json& j, const std::string& p) {
+  const sfrc::Json* cur = &j;
+  std::size_t start = 0;
+  while (cur && start <= p.size()) {
+    const auto dot = p.find('.', start);
+    const std::string part = p.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (cur->is_array()) {
+      const auto& items = cur->items();
+      const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+      cur = index && std::stoul(part) < items.size() ? &items[std::stoul(part)] : nullptr;
+    } else {
+      cur = cur->find(part);
+    }
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return cur;
+}
+
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class ToolCli : public testing::TestWithParam<Case> {};
@@ -84,20 +105,32 @@ TEST_P(ToolCli, Behaves) {
       const std::string w = expand(word.as<std::string>());
       EXPECT_NE(r.err.find(w), std::string::npos) << "stderr lacks '" << w << "':\n" << r.err;
     }
-  if (c.node["json"]) {
+  if (c.node["stdout"])
+    for (const auto& word : c.node["stdout"]) {
+      const std::string w = expand(word.as<std::string>());
+      EXPECT_NE(r.out.find(w), std::string::npos) << "stdout lacks '" << w << "':\n" << r.out;
+    }
+  if (c.node["json"] || c.node["values"]) {
     sfrc::Json j;
     ASSERT_NO_THROW(j = sfrc::Json::parse(r.out)) << r.out;
-    for (const auto& path : c.node["json"]) {
-      const sfrc::Json* cur = &j;
-      std::string p = path.as<std::string>();
-      std::size_t start = 0;
-      while (cur && start <= p.size()) {
-        const auto dot = p.find('.', start);
-        cur = cur->find(p.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
-        if (dot == std::string::npos) break;
-        start = dot + 1;
+    if (c.node["json"]) {
+      for (const auto& path : c.node["json"])
+        EXPECT_NE(json_at(j, path.as<std::string>()), nullptr) << "JSON summary lacks " << path << ":\n" << r.out;
+    }
+    // values: {key: [expected, tolerance]} (absolute) or {key: text}.
+    if (c.node["values"]) {
+      for (const auto& v : c.node["values"]) {
+        const std::string key = v.first.as<std::string>();
+        const sfrc::Json* x = json_at(j, key);
+        ASSERT_NE(x, nullptr) << "JSON summary lacks " << key << ":\n" << r.out;
+        if (v.second.IsSequence()) {
+          ASSERT_TRUE(x->is_number()) << key << " is not a number:\n" << r.out;
+          EXPECT_NEAR(x->number(), v.second[0].as<double>(), v.second[1].as<double>()) << key;
+        } else {
+          ASSERT_TRUE(x->is_string()) << key << " is not text:\n" << r.out;
+          EXPECT_EQ(x->string(), v.second.as<std::string>()) << key;
+        }
       }
-      EXPECT_NE(cur, nullptr) << "JSON summary lacks " << p << ":\n" << r.out;
     }
   }
   if (c.node["creates"]) {

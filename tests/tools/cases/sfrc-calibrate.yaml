@@ -16,6 +16,8 @@
     {bin}/sfrc-calibrate cal.yaml pack.h5 -o cal2.h5 --json
   json: [nu_min, nu_max, fit_error_r, fit_error_E, P, S, targets.matrix.r_mu, targets.matrix.E_mu, targets.matrix.note,
          targets.matrix.nu_used, targets.fibre.E_check, grid]
+  # The check tensile test at the calibrated (r_mu, E_mu) gives back the targets' moduli (5 %).
+  values: {targets.fibre.E_check: [72.5e9, 3.6e9], targets.matrix.E_check: [2.03e9, 0.1e9]}
   creates: ["{tmp}/cal.h5", "{tmp}/run.h5"]
 
 - name: calibrate_too_few_points
@@ -36,11 +38,13 @@
     {bin}/sfrc-calibrate pack.h5 -o cal.h5 --set 'targets.m={E: -2 GPa, nu: 0.3}'
   exit: 1
   stderr: [targets.m.E, "(0, inf) Pa"]
+  absent: ["{tmp}/cal.h5"]
 
 - name: calibrate_unknown_key
   run: sfrc-calibrate --check --set nu_mue=0.3
   exit: 1
   stderr: [nu_mue, "did you mean 'nu_mu'"]
+  absent: ["{tmp}/calibration.h5"]
 
 - name: calibrate_wrong_kind
   run: sfrc-fibres -o fibres.h5 -q && {bin}/sfrc-calibrate fibres.h5 -o cal.h5

@@ -8,6 +8,10 @@
       tensile: {axis: x, strain: 1e-4}
   run: sfrc-pack -o pack.h5 --set particles=400 --set compacity=0.55 -q && {bin}/sfrc-dem tensile.yaml pack.h5 -o run.h5 --json
   json: [tensile.E, tensile.nu, tensile.nu_lateral, solver_report.method, solver_report.residual, solver_report.reaction_balance]
+  # The file's strain; a direct solve in equilibrium to rounding; E near the calibration table's
+  # E_M / E_mu = 0.2057 at r_mu 0.5 (docs/validation.md; 12 % for a 400-particle packing at 0.55).
+  values: {tensile.strain: [1e-4, 1e-12], solver_report.residual: [0, 1e-9], solver_report.reaction_balance: [0, 1e-9],
+           tensile.E: [2.057e9, 0.25e9]}
   creates: ["{tmp}/run.h5", "{tmp}/run.xdmf"]
 
 - name: dem_tensile_explicit_effective
@@ -23,6 +27,8 @@
     {bin}/sfrc-post eff.h5 -o table --set report=effective-table --set reference=paper-table2 -q &&
     grep -q "| dem | " table/table.md && {bin}/sfrc-dem tensile.yaml pack.h5 -o eff2.h5 --json
   json: [tensile.E, solver_report.time_step, solver_report.dt_limit, solver_report.fundamental_period, solver_report.energy_balance_error]
+  # The file's loading periods, energy conserved, E as dem_tensile_linear_static.
+  values: {solver_report.loading_periods: [2, 1e-12], solver_report.energy_balance_error: [0, 1e-3], tensile.E: [2.057e9, 0.25e9]}
   creates: ["{tmp}/eff.h5", "{tmp}/table/table.md", "{tmp}/eff2.h5"]
 
 - name: dem_resume_after_interrupt
@@ -75,6 +81,7 @@
   run: sfrc-pack -o pack.h5 --set particles=300 --set compacity=0.55 -q && {bin}/sfrc-dem pack.h5 -o run.h5 --set scene=tensile --set solver=explicit --set material.E_mu="1 GPa" --set material.r_mu=0.5
   exit: 1
   stderr: [material.density, explicit solver needs the density]
+  absent: ["{tmp}/run.h5"]
 
 - name: dem_wrong_kind_of_input
   run: sfrc-fibres -o fibres.h5 -q && {bin}/sfrc-dem fibres.h5 -o run.h5 --set scene=tensile --set material.E_mu="1 GPa" --set material.r_mu=0.5
@@ -86,6 +93,7 @@
   run: sfrc-pack -o pack.h5 --set particles=300 --set compacity=0.55 -q && {bin}/sfrc-dem pack.h5 -o run.h5 --set scene=tensile --set material=pa6
   exit: 1
   stderr: [material, calibration]
+  absent: ["{tmp}/run.h5"]
 
 - name: dem_unknown_group
   files:
@@ -98,6 +106,7 @@
   run: sfrc-pack -o pack.h5 --set particles=300 --set compacity=0.55 -q && {bin}/sfrc-dem scene.yaml pack.h5 -o run.h5
   exit: 1
   stderr: [scene.yaml, "boundary.0.group", unknown group, bse]
+  absent: ["{tmp}/run.h5"]
 
 - name: dem_check_only
   files:

@@ -8,6 +8,8 @@
       load: normal
   run: sfrc-fibres -o rev.h5 -q && {bin}/sfrc-voxelise rev.h5 -o grid.h5 --set voxels=16 -q && {bin}/sfrc-fft fft.yaml grid.h5 -o eff.h5 --json
   json: [models.fft.E11, models.fft.nu12, models.fft.iterations, models.fft.residual, models.fft.C, models.fft.cases]
+  # The file's load (three normal strains) and tolerance (residual within 1e-4).
+  values: {models.fft.cases.0.name: xx, models.fft.cases.2.name: zz, models.fft.residual: [5e-5, 5e-5]}
   creates: ["{tmp}/eff.h5"]
 
 - name: fft_uniaxial_composite_fields
@@ -15,6 +17,8 @@
     sfrc-fibres -o rev.h5 -q && {bin}/sfrc-voxelise rev.h5 -o grid.h5 --set voxels=12 --set composite=true -q &&
     {bin}/sfrc-fft grid.h5 -o eff.h5 --set matrix=pa6 --set fibre=e-glass --set load=uniaxial --set fields=true --json
   json: [models.fft.E11, models.fft.nu12, models.fft.nu13]
+  # --set load=uniaxial; E11 within Reuss and Voigt of PA6/GF30 at Vf 0.157 (2.396-13.168 GPa).
+  values: {models.fft.cases.0.name: uniaxial x, models.fft.E11: [7.782e9, 5.386e9]}
   creates: ["{tmp}/eff.h5", "{tmp}/eff.xdmf"]
 
 - name: fft_wrong_kind
@@ -27,16 +31,19 @@
   run: sfrc-fibres -o rev.h5 -q && {bin}/sfrc-voxelise rev.h5 -o grid.h5 --set voxels=8 -q && {bin}/sfrc-fft grid.h5 -o eff.h5 --set matrix=pa6
   exit: 1
   stderr: [fibre, missing material]
+  absent: ["{tmp}/eff.h5"]
 
 - name: fft_unknown_scheme
   run: sfrc-fibres -o rev.h5 -q && {bin}/sfrc-voxelise rev.h5 -o grid.h5 --set voxels=8 -q && {bin}/sfrc-fft grid.h5 -o eff.h5 --set matrix=pa6 --set fibre=e-glass --set scheme=eyre-miltn
   exit: 1
   stderr: [scheme, eyre-miltn, "did you mean 'eyre-milton'"]
+  absent: ["{tmp}/eff.h5"]
 
 - name: fft_composite_without_fractions
   run: sfrc-fibres -o rev.h5 -q && {bin}/sfrc-voxelise rev.h5 -o grid.h5 --set voxels=8 -q && {bin}/sfrc-fft grid.h5 -o eff.h5 --set matrix=pa6 --set fibre=e-glass --set composite=laminate
   exit: 1
   stderr: [composite, fibre_fraction]
+  absent: ["{tmp}/eff.h5"]
 
 - name: fft_not_converged_writes_nothing
   run: sfrc-fibres -o rev.h5 -q && {bin}/sfrc-voxelise rev.h5 -o grid.h5 --set voxels=12 -q && {bin}/sfrc-fft grid.h5 -o eff.h5 --set matrix=pa6 --set fibre=e-glass --set max_iterations=3
@@ -48,3 +55,4 @@
   run: sfrc-fibres -o rev.h5 -q && {bin}/sfrc-voxelise rev.h5 -o grid.h5 --set voxels=8 -q && {bin}/sfrc-fft grid.h5 -o eff.h5 --set matrix=pa6 --set fibre=e-glass --set scheme=cg --set memory=one-field
   exit: 1
   stderr: [memory, four fields]
+  absent: ["{tmp}/eff.h5"]

@@ -9,6 +9,9 @@
       seed: 1
   run: sfrc-fibres rev.yaml -o rev.h5 --json
   json: [fibres, volume_fraction, box_size, placed_by_rsa]
+  # Box 1.5 x 18 x 10 um = 270 um; 0.157 x 270^3 / (pi 5^2 180) um^3 = 218.6 fibres: 219, the
+  # last one shortened to meet Vf exactly.
+  values: {fibres: [219, 0], volume_fraction: [0.157, 1e-12], box_size.0: [270e-6, 1e-15]}
   creates: ["{tmp}/rev.h5", "{tmp}/rev.xdmf"]
 
 - name: fibres_box_smaller_than_fibre
@@ -28,16 +31,19 @@
   run: sfrc-fibres d.yaml -o f.h5
   exit: 1
   stderr: [d.yaml, fibre_diameter, "-10 um", "(0, inf) m"]
+  absent: ["{tmp}/f.h5"]
 
 - name: fibres_two_length_definitions
   files: {l.yaml: "shape_factor: 18\nfibre_length: 180 um\n"}
   run: sfrc-fibres l.yaml -o f.h5
   exit: 1
   stderr: [l.yaml, shape_factor, only one]
+  absent: ["{tmp}/f.h5"]
 
 - name: fibres_unknown_key
   files: {k.yaml: "scale_ratio: 1.5\nseeed: 3\n"}
   run: sfrc-fibres k.yaml -o f.h5
   exit: 1
   stderr: [k.yaml, seeed, "did you mean 'seed'"]
+  absent: ["{tmp}/f.h5"]
 

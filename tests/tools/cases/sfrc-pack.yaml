@@ -3,6 +3,8 @@
   run: sfrc-pack -o p.h5 --set particles=2000 --set periodic=true --json
   json: [particles, bonds, compacity, coordination, epsilon, max_overlap, fabric_eigenvalues,
          coordination_histogram, without_bonds, rattlers_moved, bytes_per_particle]
+  # Defaults compacity 0.64 and z 8.2, met exactly (z = 2 m / n with m = round(z n / 2)).
+  values: {particles: [2000, 0], compacity: [0.64, 1e-9], coordination: [8.2, 1e-12]}
   creates: ["{tmp}/p.h5", "{tmp}/p.xdmf"]
 
 - name: pack_beam_with_units
@@ -17,6 +19,10 @@
       seed: 3
   run: sfrc-pack beam.yaml -o beam.h5 --json
   json: [particles, epsilon, coordination]
+  # The given epsilon; the mean radius from the box in mm: 0.55 x 0.81 mm^3 = 3000 (4/3) pi
+  # <r^3>, <r^3> = r^3 (1 + 3 (0.3 x 0.98658)^2) for the truncated Gaussian: r = 30.39 um
+  # (1.5 %; a 1 mm cube would give 7 % more).
+  values: {epsilon: [0.08, 1e-15], mean_radius: [30.39e-6, 0.45e-6]}
   creates: ["{tmp}/beam.h5", "{tmp}/beam.xdmf"]
 
 - name: pack_unknown_key
@@ -49,13 +55,16 @@
   run: sfrc-pack c.yaml -o p.h5
   exit: 1
   stderr: [c.yaml, particles, only one]
+  absent: ["{tmp}/p.h5"]
 
 - name: pack_periodic_needs_three_flags
   run: sfrc-pack -o p.h5 --set "periodic=[true, false]"
   exit: 1
   stderr: [periodic, "[bx, by, bz]"]
+  absent: ["{tmp}/p.h5"]
 
 - name: pack_box_in_seconds
   run: sfrc-pack -o p.h5 --set "box_size=[1 mm, 1 s, 1 mm]"
   exit: 1
   stderr: [box_size, wrong unit]
+  absent: ["{tmp}/p.h5"]

@@ -3,11 +3,16 @@
   run: sfrc-fibres -o f.h5 -q && {bin}/sfrc-pack -o p.h5 -q --set particles=3000 --set periodic=true --set "box_size=[270 um, 270 um, 270 um]" && {bin}/sfrc-phases p.h5 f.h5 -o m.h5 --json
   json: [particles, fibres, glass_particles, volume_fraction_particles, number_fraction_particles,
          volume_fraction_fibres, bonds.matrix, bonds.fibre, bonds.interface, seconds_assign]
+  # The fibres' Vf; the particles' an unbiased estimate of it (4 standard deviations of 0.0069
+  # at 3000 particles, docs/validation.md, Figure 9); boxes equal: no scaling.
+  values: {volume_fraction_fibres: [0.157, 1e-9], volume_fraction_particles: [0.157, 0.028], fibre_scale: [1, 0]}
   creates: ["{tmp}/m.h5", "{tmp}/m.xdmf"]
 
 - name: phases_inputs_in_either_order_and_scaled
   run: sfrc-fibres -o f.h5 -q && {bin}/sfrc-pack -o p.h5 -q --set particles=2000 --set compacity=0.55 && {bin}/sfrc-phases f.h5 p.h5 -o m.h5 --set box_mapping=scale --json
   json: [volume_fraction_particles, fibre_scale]
+  # The 270 um fibre box scaled onto the 1 mm packing, Vf kept.
+  values: {fibre_scale: [3.7037037037, 1e-9], volume_fraction_fibres: [0.157, 1e-9]}
   creates: ["{tmp}/m.h5"]
 
 - name: phases_mismatched_boxes
@@ -32,13 +37,16 @@
   run: sfrc-pack -o p.h5 -q --set particles=500 --set compacity=0.5 && {bin}/sfrc-phases p.h5 p.h5 -o m.h5
   exit: 1
   stderr: [p.h5, wrong kind of input file]
+  absent: ["{tmp}/m.h5"]
 
 - name: phases_one_input
   run: sfrc-phases p.h5 -o m.h5
   exit: 2
   stderr: [PACKING.h5, FIBRES.h5]
+  absent: ["{tmp}/m.h5"]
 
 - name: phases_unknown_key
   run: sfrc-fibres -o f.h5 -q && {bin}/sfrc-pack -o p.h5 -q --set particles=500 --set compacity=0.5 && {bin}/sfrc-phases p.h5 f.h5 -o m.h5 --set box_maping=scale
   exit: 1
   stderr: [box_maping, "did you mean 'box_mapping'"]
+  absent: ["{tmp}/m.h5"]

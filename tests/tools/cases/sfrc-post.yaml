@@ -3,6 +3,7 @@
   files: {t.yaml: "report: effective-table\nreference: paper-table2\n"}
   run: sfrc-meanfield {data}/examples/pa6-gf30-meanfield.yaml -o mf.h5 -q && {bin}/sfrc-post t.yaml mf.h5 -o report --json
   json: [models.mori-tanaka.E11, files, text]
+  values: {models.mori-tanaka.E11: [9.233e9, 0.5e6]}  # the paper's Table 2
   creates: ["{tmp}/report/table.csv", "{tmp}/report/table.md"]
 
 - name: post_unknown_report

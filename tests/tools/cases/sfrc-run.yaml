@@ -1,17 +1,23 @@
 # Cases of tests/tools/test_cli.cpp; see tests/tools/README.md for the keys.
 - name: run_dry_run_quickstart
-  run: sfrc-run {data}/../pipelines/quickstart.yaml --dry-run --workdir w > plan.txt && grep -q "estimated" plan.txt
+  # --set replaces the sweep's voxels: 48 planned for seed 3, 96 nowhere.
+  run: >-
+    sfrc-run {data}/../pipelines/quickstart.yaml --dry-run --workdir w --set voxels=[32,48] > plan.txt &&
+    grep -q "estimated" plan.txt && grep -q "grid\[seed=3 voxels=48\]" plan.txt && ! grep -q "voxels=96\]" plan.txt
   creates: ["{tmp}/plan.txt"]
+  absent: ["{tmp}/w"]
 
 - name: run_missing_pipeline
   run: sfrc-run nowhere.yaml
   exit: 1
   stderr: [nowhere.yaml, no such file]
+  absent: ["{tmp}/runs"]
 
 - name: run_unknown_parameter_override
   run: sfrc-run {data}/../pipelines/quickstart.yaml --dry-run --set voxles=[8]
   exit: 1
   stderr: [voxles, unknown parameter, voxels]
+  absent: ["{tmp}/runs"]
 
 - name: run_dry_run_els_quasi_static
   # The els.yaml header's quasi-static variant: keys removed with ~, the sweep dropped.
@@ -24,3 +30,4 @@
   run: sfrc-run {data}/../pipelines/els.yaml --dry-run --set periods=~
   exit: 1
   stderr: [periods, only the keys of a step or the sweep can be removed]
+  absent: ["{tmp}/runs"]

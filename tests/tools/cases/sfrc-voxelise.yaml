@@ -2,6 +2,8 @@
 - name: voxelise_rev
   run: sfrc-fibres -o rev.h5 -q && {bin}/sfrc-voxelise rev.h5 -o grid.h5 --set voxels=32 --set composite=true --json
   json: [cells, volume_fraction, volume_fraction_composite, volume_fraction_exact, memory_bytes]
+  # --set voxels=32 on a cube; the fibres' Vf, held exactly by composite voxels (float storage).
+  values: {cells.0: [32, 0], cells.2: [32, 0], volume_fraction_exact: [0.157, 1e-12], volume_fraction_composite: [0.157, 1e-6]}
   creates: ["{tmp}/grid.h5", "{tmp}/grid.xdmf"]
 
 - name: voxelise_wrong_kind
@@ -15,13 +17,16 @@
   run: sfrc-voxelise junk.h5 -o grid.h5
   exit: 1
   stderr: [junk.h5, not an HDF5 file]
+  absent: ["{tmp}/grid.h5"]
 
 - name: voxelise_missing_input
   run: sfrc-voxelise -o grid.h5
   exit: 2
   stderr: [FIBRES.h5]
+  absent: ["{tmp}/grid.h5"]
 
 - name: voxelise_zero_voxels
   run: sfrc-fibres -o rev.h5 -q && {bin}/sfrc-voxelise rev.h5 -o grid.h5 --set voxels=0
   exit: 1
   stderr: [voxels, "[1, 4096]"]
+  absent: ["{tmp}/grid.h5"]
