@@ -80,13 +80,6 @@ std::string percent(double ratio, int decimals = 1, bool sign = true) {
   return buf;
 }
 
-// A Python string literal.
-std::string py(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' || c == '\\' ? std::string("\\") + c : std::string(1, c);
-  return out + "'";
-}
-
 // File-name-safe text: letters, digits, '.', '_' and '-'.
 std::string safe(const std::string& s) {
   std::string out;
@@ -468,44 +461,23 @@ ReportResult delamination_report(const ReportSpec& spec, const std::vector<std::
   write_report_file(folder, "errors.md", md, r);
   r.text = people.text();
   // The plot: force and crack length against the displacement, DEM in colour, reference in black.
-  std::string script =
-      "import csv\nimport matplotlib\nmatplotlib.use('Agg')\nimport matplotlib.pyplot as plt\n"
-      "def load(name):\n"
-      "    return list(csv.DictReader(open(name)))\n"
-      "def col(rows, key, scale=1.0):\n"
-      "    return [float(r[key]) * scale if r[key] else float('nan') for r in rows]\n"
-      "panels = [  # (test, x label, force label, reference CSV, [run names])\n";
+  Json panel_args = Json::array();
   for (const auto& p : panels) {
     const auto [x_label, f_label] = axis_labels(p.test);
-    script += "    (" + py(p.test) + ", " + py(x_label) + ", " + py(f_label) + ", " + py(p.reference_file) + ", [";
-    for (const auto& n : p.runs) script += py(n) + ", ";
-    script += "]),\n";
+    Json panel = Json::object();
+    panel["test"] = p.test;
+    panel["x_label"] = x_label;
+    panel["force_label"] = f_label;
+    panel["reference"] = p.reference_file;
+    Json runs = Json::array();
+    for (const auto& n : p.runs) runs.push_back(n);
+    panel["runs"] = runs;
+    panel_args.push_back(panel);
   }
-  script +=
-      "]\n"
-      "fig, axes = plt.subplots(len(panels), 2, figsize=(11, 4 * len(panels)), squeeze=False)\n"
-      "for (left, right), (test, x_label, f_label, ref, runs) in zip(axes, panels):\n"
-      "    rows = load(ref)\n"
-      "    x = col(rows, 'displacement_m', 1e3)\n"
-      "    left.plot(x, col(rows, 'force_N'), 'k-', lw=1.5, zorder=3, label='LEFM reference')\n"
-      "    right.plot(x, col(rows, 'crack_length_m', 1e3), 'k-', lw=1.5, zorder=3, label='LEFM reference')\n"
-      "    for i, name in enumerate(runs):\n"
-      "        rows = load(name + '-curve.csv')\n"
-      "        x = col(rows, 'displacement_m', 1e3)\n"
-      "        style = dict(color='C%d' % i, marker='o', markersize=3, lw=1, markevery=max(1, len(rows) // 40), label=name)\n"
-      "        left.plot(x, col(rows, 'force_N'), **style)\n"
-      "        right.plot(x, col(rows, 'crack_length_m', 1e3), **style)\n"
-      "    left.set_xlabel(x_label)\n"
-      "    left.set_ylabel(f_label)\n"
-      "    right.set_xlabel(x_label)\n"
-      "    right.set_ylabel('crack length from the load line, a (mm)')\n"
-      "    for ax in (left, right):\n"
-      "        ax.set_title(test)\n"
-      "        ax.grid(True, alpha=0.3)\n"
-      "        ax.legend(fontsize=8)\n";
-  if (!spec.title.empty()) script += "fig.suptitle(" + py(spec.title) + ")\n";
-  script += "fig.tight_layout()\nfig.savefig('delamination.png', dpi=120)\n";
-  add_plot(folder, script, "delamination.png", r);
+  Json args = Json::object();
+  args["panels"] = panel_args;
+  args["title"] = spec.title;
+  add_plot(folder, "delamination", args, "delamination.png", r);
   return r;
 }
 

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sfrc/core/paths.hpp"
+
 namespace sfrc::post {
 
 std::string python_interpreter() {
@@ -11,10 +13,15 @@ std::string python_interpreter() {
   return "/usr/bin/python3";
 }
 
-bool run_plot_script(const std::string& folder, const std::string& script, std::string& why) {
+bool run_plot_script(const std::string& folder, const std::string& script, const Json& arguments, std::string& why) {
   namespace fs = std::filesystem;
-  const fs::path path = fs::path(folder) / "plot.py";
-  std::ofstream(path) << script;
+  const std::string source = find_data_file(script, "scripts", "", ".py");
+  if (source.empty()) {
+    why = "scripts/" + script + ".py not found in the data directories";
+    return false;
+  }
+  fs::copy_file(source, fs::path(folder) / "plot.py", fs::copy_options::overwrite_existing);
+  std::ofstream(fs::path(folder) / "plot.json") << arguments.dump(2) << "\n";
   const std::string python = python_interpreter();
   if (!fs::exists(python)) {
     why = python + " not found (install python3-matplotlib)";

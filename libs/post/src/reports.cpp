@@ -74,12 +74,6 @@ std::string unit_label(const std::string& q) {
   return q.rfind("nu", 0) == 0 ? q : q + " (GPa)";
 }
 
-std::string python_list(const std::vector<std::string>& v) {
-  std::string out = "[";
-  for (const auto& s : v) out += (out.size() > 1 ? ", " : "") + std::string("'") + s + "'";
-  return out + "]";
-}
-
 // --- effective-table ---------------------------------------------------------------------------
 ReportResult effective_report(const ReportSpec& spec, const std::vector<std::string>& inputs, const std::string& folder) {
   ReportResult r;
@@ -215,32 +209,13 @@ ReportResult convergence_report(const ReportSpec& spec, const std::vector<std::s
   write_report_file(folder, "convergence.md", t.markdown(), r);
   r.text = t.text();
   // The plot: one panel per quantity, error bars over seeds, reference lines dashed.
-  std::ostringstream py;
-  py << "import csv\nimport matplotlib\nmatplotlib.use('Agg')\nimport matplotlib.pyplot as plt\n"
-     << "quantities = " << python_list(spec.quantities) << "\n"
-     << "rows = list(csv.DictReader(open('convergence.csv')))\n"
-     << "lines = list(csv.DictReader(open('reference_lines.csv')))\n"
-     << "group_key = list(rows[0].keys())[0] if rows else 'group'\n"
-     << "x_key = '" << spec.x << "'\n"
-     << "fig, axes = plt.subplots(1, len(quantities), figsize=(5 * len(quantities), 4), squeeze=False)\n"
-     << "for ax, q in zip(axes[0], quantities):\n"
-     << "    scale = 1.0 if q.startswith('nu') or q.startswith('@') else 1e-9\n"
-     << "    for g in sorted(set(r[group_key] for r in rows)):\n"
-     << "        pts = [r for r in rows if r[group_key] == g]\n"
-     << "        xs = [float(r[x_key]) for r in pts]\n"
-     << "        ys = [float(r[q + '_mean']) * scale for r in pts]\n"
-     << "        es = [float(r[q + '_sd']) * scale if r[q + '_sd'] else 0.0 for r in pts]\n"
-     << "        ax.errorbar(xs, ys, yerr=es, marker='o', capsize=3, label=(g or 'sfrc'))\n"
-     << "    for i, l in enumerate(lines):\n"
-     << "        if l[q]:\n"
-     << "            ax.axhline(float(l[q]) * scale, linestyle='--', color='C%d' % (i + 3), label=l['label'])\n"
-     << "    ax.set_xlabel(x_key)\n"
-     << "    ax.set_ylabel(q.lstrip('@') if q.startswith('nu') or q.startswith('@') else q + ' (GPa)')\n"
-     << "    ax.grid(True, alpha=0.3)\n"
-     << "    ax.legend(fontsize=8)\n"
-     << "fig.suptitle('" << (spec.title.empty() ? std::string("convergence") : spec.title) << "')\n"
-     << "fig.tight_layout()\nfig.savefig('convergence.png', dpi=120)\n";
-  add_plot(folder, py.str(), "convergence.png", r);
+  Json args = Json::object();
+  Json quantities = Json::array();
+  for (const auto& q : spec.quantities) quantities.push_back(q);
+  args["quantities"] = quantities;
+  args["x"] = spec.x;
+  args["title"] = spec.title.empty() ? std::string("convergence") : spec.title;
+  add_plot(folder, "convergence", args, "convergence.png", r);
   return r;
 }
 
@@ -267,8 +242,7 @@ std::vector<double> read_column(const io::File& f, const std::string& spec) {
 
 ReportResult series_report(const ReportSpec& spec, const std::vector<std::string>& inputs, const std::string& folder) {
   ReportResult r;
-  std::string py = "import csv\nimport matplotlib\nmatplotlib.use('Agg')\nimport matplotlib.pyplot as plt\n"
-                   "fig, ax = plt.subplots(figsize=(6, 4))\n";
+  Json files = Json::array();
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const io::File f = io::File::open_read(inputs[i]);
     const auto x = read_column(f, spec.series_x);
@@ -289,14 +263,15 @@ ReportResult series_report(const ReportSpec& spec, const std::vector<std::string
     }
     const std::string name = "series_" + std::to_string(i) + ".csv";
     write_report_file(folder, name, csv, r);
-    py += "rows = list(csv.reader(open('" + name + "')))\nhead, rows = rows[0], rows[1:]\n"
-          "for k in range(1, len(head)):\n"
-          "    ax.plot([float(r[0]) for r in rows], [float(r[k]) if r[k] else float('nan') for r in rows], label='" +
-          fs::path(inputs[i]).filename().string() + " ' + head[k])\n";
+    Json file = Json::object();
+    file["csv"] = name;
+    file["label"] = fs::path(inputs[i]).filename().string();
+    files.push_back(file);
   }
-  py += "ax.set_xlabel('" + spec.series_x + "')\nax.grid(True, alpha=0.3)\nax.legend(fontsize=8)\nfig.tight_layout()\n"
-        "fig.savefig('series.png', dpi=120)\n";
-  add_plot(folder, py, "series.png", r);
+  Json args = Json::object();
+  args["x"] = spec.series_x;
+  args["files"] = files;
+  add_plot(folder, "series", args, "series.png", r);
   return r;
 }
 
@@ -307,13 +282,15 @@ void write_report_file(const std::string& folder, const std::string& name, const
   r.files.push_back(name);
 }
 
-void add_plot(const std::string& folder, const std::string& script, const std::string& png, ReportResult& r) {
+void add_plot(const std::string& folder, const std::string& script, const Json& arguments, const std::string& png,
+              ReportResult& r) {
   std::string why;
-  if (run_plot_script(folder, script, why))
+  if (run_plot_script(folder, script, arguments, why))
     r.files.push_back(png);
   else
     r.warnings.push_back("no plot: " + why);
-  r.files.push_back("plot.py");
+  // The script and its arguments stay beside the data (re-plotted by `python3 plot.py` there).
+  if (fs::exists(fs::path(folder) / "plot.py")) r.files.insert(r.files.end(), {"plot.py", "plot.json"});
 }
 
 ReportSpec read_report(const Config& c) {

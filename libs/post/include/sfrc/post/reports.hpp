@@ -55,9 +55,11 @@ struct ReportResult {
 };
 
 // Helpers of the reports' implementations: a file written into the folder and listed in r.files;
-// plot.py run into `png` (listed), or a warning saying why there is no plot.
+// the plot script `script` (data/scripts/) run with `arguments` into `png` (listed, with plot.py
+// and plot.json), or a warning saying why there is no plot.
 void write_report_file(const std::string& folder, const std::string& name, const std::string& text, ReportResult& r);
-void add_plot(const std::string& folder, const std::string& script, const std::string& png, ReportResult& r);
+void add_plot(const std::string& folder, const std::string& script, const Json& arguments, const std::string& png,
+              ReportResult& r);
 
 // Writes the report into `folder` (which must exist).
 ReportResult make_report(const ReportSpec& spec, const std::vector<std::string>& inputs, const std::string& folder);
