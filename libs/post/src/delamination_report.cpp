@@ -10,6 +10,7 @@
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/units.hpp"
 #include "sfrc/io/h5.hpp"
+#include "sfrc/io/run_schema.hpp"
 #include "sfrc/io/schema.hpp"
 
 namespace fs = std::filesystem;
@@ -20,6 +21,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// The series a comparison reads (io::run_schema gives their units).
 const std::vector<std::string> kSeries{"time", "displacement", "force", "crack_length", "dissipated", "external_work"};
 
 double relative(double value, double reference) {
@@ -170,16 +172,17 @@ std::vector<std::string> summary_row(const std::string& name, const std::string&
 
 DelaminationRun read_delamination_run(const std::string& path) {
   const io::File f = io::open_kind(path, "run");
+  namespace attr = io::run_schema::delamination;
   DelaminationRun run;
   run.file = path;
-  if (!f.exists("delamination"))
+  if (!f.exists(attr::group))
     throw Error(ErrorContext{path, "/delamination", "", "a run of sfrc-dem's delamination scene (DCB, ELS or MMB)"},
                 "missing group: this run is not a delamination test (the group holds the specimen's attributes)");
-  const io::Group g = f.group("delamination");
-  if (!g.has_attribute("test"))
+  const io::Group g = f.group(attr::group);
+  if (!g.has_attribute(attr::test))
     throw Error(ErrorContext{path, "/delamination/@test", "", "DCB, ELS or MMB"}, "missing attribute");
   DelaminationSpecimen& s = run.specimen;
-  s.test = g.attribute_string("test");
+  s.test = g.attribute_string(attr::test);
   if (s.test != "DCB" && s.test != "ELS" && s.test != "MMB")
     throw Error(ErrorContext{path, "/delamination/@test", s.test, "DCB, ELS or MMB"}, "unknown delamination test");
   auto required = [&](const char* name) {
@@ -191,44 +194,51 @@ DelaminationRun read_delamination_run(const std::string& path) {
   auto optional = [&](const char* name, double fallback) {
     return g.has_attribute(name) ? g.attribute_number(name) : fallback;
   };
-  s.width = required("width");
-  s.thickness = required("thickness");
-  s.crack_length = required("crack_length");
-  s.E = required("E");
-  s.nu = optional("nu", kNaN);  // needed by the isotropic correction only (delamination_model)
+  s.width = required(attr::width);
+  s.thickness = required(attr::thickness);
+  s.crack_length = required(attr::crack_length);
+  s.E = required(attr::E);
+  s.nu = optional(attr::nu, kNaN);  // needed by the isotropic correction only (delamination_model)
   if (s.test == "DCB") {
-    s.G_Ic = required("G_Ic");
-    s.length = required("length");
+    s.G_Ic = required(attr::G_Ic);
+    s.length = required(attr::length);
   } else if (s.test == "ELS") {
-    s.G_IIc = required("G_IIc");
-    s.free_length = required("free_length");
-    s.shear_modulus = required("shear_modulus");
+    s.G_IIc = required(attr::G_IIc);
+    s.free_length = required(attr::free_length);
+    s.shear_modulus = required(attr::shear_modulus);
   } else {
-    s.G_Ic = required("G_Ic");
-    s.G_IIc = required("G_IIc");
-    s.power = required("power");
-    const std::string law = g.has_attribute("law") ? g.attribute_string("law") : "power";
+    s.G_Ic = required(attr::G_Ic);
+    s.G_IIc = required(attr::G_IIc);
+    s.power = required(attr::power);
+    const std::string law = g.has_attribute(attr::law) ? g.attribute_string(attr::law) : "power";
     if (law != "power" && law != "benzeggagh-kenane")
       throw Error(ErrorContext{path, "/delamination/@law", law, "power or benzeggagh-kenane"},
                   "unknown mixed-mode law");
     if (law == "benzeggagh-kenane") {
       s.benzeggagh_kenane = true;
-      s.eta = required("eta_bk");
+      s.eta = required(attr::eta_bk);
     }
-    s.half_span = required("half_span");
-    s.lever_arm = required("lever_arm");
+    s.half_span = required(attr::half_span);
+    s.lever_arm = required(attr::lever_arm);
   }
-  // The series, 1-D and of one length, in SI units.
-  const std::vector<std::string> units{"s", "m", "N", "m", "J", "J"};
+  // The series, 1-D and of one length, in SI units: /series/time and those of the run schema
+  // the comparison needs.
+  auto units_of = [](const std::string& name) -> std::string {
+    if (name == "time") return "s";
+    for (const auto& [n, u] : io::run_schema::kDelaminationSeries)
+      if (name == n) return u;
+    return "";
+  };
   std::vector<std::vector<double>*> into{&run.series.time,         &run.series.displacement, &run.series.force,
                                          &run.series.crack_length, &run.series.dissipated,   &run.series.external_work};
   for (std::size_t k = 0; k < kSeries.size(); ++k) {
     const std::string name = "series/" + kSeries[k];
+    const std::string units = units_of(kSeries[k]);
     if (!f.exists(name))
-      throw Error(ErrorContext{path, "/" + name, "", "a 1-d float64 dataset [t] in " + units[k]},
+      throw Error(ErrorContext{path, "/" + name, "", "a 1-d float64 dataset [t] in " + units},
                   "missing series: a delamination run needs /series/time, displacement, force, crack_length, "
                   "dissipated and external_work");
-    *into[k] = f.read<double>(name, {0}, units[k]);
+    *into[k] = f.read<double>(name, {0}, units);
     if (into[k]->size() != run.series.time.size())
       throw Error(ErrorContext{path, "/" + name, std::to_string(into[k]->size()) + " values",
                                std::to_string(run.series.time.size()) + " values, as /series/time"},

@@ -12,6 +12,7 @@
 #include "sfrc/dem/measure/sensors.hpp"
 #include "sfrc/dem/solvers/explicit.hpp"
 #include "sfrc/io/h5.hpp"
+#include "sfrc/io/run_schema.hpp"
 
 namespace sfrc::dem {
 namespace {
@@ -25,10 +26,11 @@ class DelaminationSetup final : public SceneSetup {
   DelaminationGeometry geometry;
 
   // The measurements in the conventions of libs/post/delamination.hpp (docs/validation.md,
-  // "Which length is which"); the run file's series of these names (docs/file-formats.md).
+  // "Which length is which"), as io::run_schema::kDelaminationSeries declares them.
   std::vector<SeriesName> series() const override {
-    return {{"displacement", "m"}, {"force", "N"},   {"crack_length", "m"}, {"dissipated", "J"},         {"external_work", "J"},
-            {"force_1", "N"},      {"force_2", "N"}, {"opening", "m"},      {"midspan_deflection", "m"}};
+    std::vector<SeriesName> out;
+    for (const auto& [name, units] : io::run_schema::kDelaminationSeries) out.push_back({name, units});
+    return out;
   }
   void record(const RecordPoint& point, double* values) const override {
     const DelaminationGeometry& g = geometry;
@@ -67,27 +69,28 @@ class DelaminationSetup final : public SceneSetup {
     return fmt::format(", F = {:.4g} N, a = {:.4g} mm", rec.get("force").values.back(), 1e3 * rec.get("crack_length").values.back());
   }
   void write_run(io::File& f) const override {
-    io::Group g = f.create_group("delamination");
+    namespace attr = io::run_schema::delamination;
+    io::Group g = f.create_group(attr::group);
     const DelaminationSpec& s = spec;
     const InterfaceSpec& i = links;
     const DelaminationGeometry& d = geometry;
-    g.set_attribute("test", s.test);
-    g.set_attribute("length", d.length);
-    g.set_attribute("width", d.width);
-    g.set_attribute("thickness", d.thickness);
-    g.set_attribute("crack_length", d.crack_length);
-    g.set_attribute("E", s.E);
-    g.set_attribute("nu", s.nu);
-    g.set_attribute("G_Ic", i.G_Ic);
-    g.set_attribute("G_IIc", i.G_IIc);
-    g.set_attribute("power", i.alpha);
-    g.set_attribute("law", i.benzeggagh_kenane ? "benzeggagh-kenane" : "power");
-    g.set_attribute("eta_bk", i.eta_bk);
-    g.set_attribute("free_length", d.free_length);
-    g.set_attribute("shear_modulus", s.shear_modulus);
-    g.set_attribute("half_span", s.half_span);
-    g.set_attribute("lever_arm", s.lever_arm);
-    g.set_attribute("velocity_ratio", s.velocity_ratio);
+    g.set_attribute(attr::test, s.test);
+    g.set_attribute(attr::length, d.length);
+    g.set_attribute(attr::width, d.width);
+    g.set_attribute(attr::thickness, d.thickness);
+    g.set_attribute(attr::crack_length, d.crack_length);
+    g.set_attribute(attr::E, s.E);
+    g.set_attribute(attr::nu, s.nu);
+    g.set_attribute(attr::G_Ic, i.G_Ic);
+    g.set_attribute(attr::G_IIc, i.G_IIc);
+    g.set_attribute(attr::power, i.alpha);
+    g.set_attribute(attr::law, i.benzeggagh_kenane ? "benzeggagh-kenane" : "power");
+    g.set_attribute(attr::eta_bk, i.eta_bk);
+    g.set_attribute(attr::free_length, d.free_length);
+    g.set_attribute(attr::shear_modulus, s.shear_modulus);
+    g.set_attribute(attr::half_span, s.half_span);
+    g.set_attribute(attr::lever_arm, s.lever_arm);
+    g.set_attribute(attr::velocity_ratio, s.velocity_ratio);
   }
 };
 
