@@ -31,6 +31,8 @@ struct PathResult {
   double dissipated = 0;        // sum of the law's increments
   double work = 0;              // work of the link forces (trapezoid), must equal dissipated at the end
   double mode_I = 0, mode_II = 0;  // dissipation split in the ratio Kn un^2 : Ks us^2 (the springs' shares)
+  double work_n = 0, work_s = 0;   // work on the normal and on the shear spring (trapezoid)
+  double stored_n = 0, stored_s = 0;  // what each spring still stores at the end, 1/2 f u (secant)
   double damage = 0;
 };
 
@@ -50,13 +52,17 @@ PathResult proportional(const CohesiveParameters& p, double cn, double cs, doubl
     }
     r.dissipated += c.dissipated;
     const double fs = c.ks * us;
-    r.work += 0.5 * (c.fn + fn_prev) * (un - un_prev) + 0.5 * (fs + fs_prev) * (us - us_prev);
+    r.work_n += 0.5 * (c.fn + fn_prev) * (un - un_prev);
+    r.work_s += 0.5 * (fs + fs_prev) * (us - us_prev);
+    r.stored_n = 0.5 * c.fn * un;
+    r.stored_s = 0.5 * fs * us;
     fn_prev = c.fn;
     fs_prev = fs;
     un_prev = un;
     us_prev = us;
     d = c.damage;
   }
+  r.work = r.work_n + r.work_s;
   r.damage = d;
   return r;
 }
@@ -93,9 +99,9 @@ TEST(CohesiveLaw, PureModeIIDissipatesAGIIcInEitherSlidingDirectionAndUnderCompr
   }
 }
 
-// Along a proportional path the dissipated energies per mode satisfy the power law (eq. 26) with
-// the Gs of eq. 25, for Kn != Ks too (the single damage variable splits the energy in the ratio
-// of eq. 25).
+// Along a proportional path to failure the energy each spring dissipates (its work less what it
+// still stores) satisfies the power law (eq. 26) with the law's GIc, GIIc and alpha, for Kn != Ks
+// too, and splits as eq. 25 says.
 class MixedMode : public ::testing::TestWithParam<std::tuple<double, double>> {};
 
 TEST_P(MixedMode, PowerLawHoldsAlongProportionalPaths) {
@@ -105,13 +111,16 @@ TEST_P(MixedMode, PowerLawHoldsAlongProportionalPaths) {
   const double cn = 1, cs = eta;
   const PathResult r = proportional(p, cn, cs, failure_scale(p, cn, cs), 40000);
   ASSERT_EQ(r.damage, 1.0);
-  const double GI = r.mode_I / p.area, GII = r.mode_II / p.area;
+  EXPECT_EQ(r.stored_n, 0.0);  // broken: both springs fully softened
+  EXPECT_EQ(r.stored_s, 0.0);
+  const double GI = (r.work_n - r.stored_n) / p.area, GII = (r.work_s - r.stored_s) / p.area;
+  // Catches a failure opening (eq. 27) from the wrong mode's toughness, or springs softened unequally.
   const double criterion = std::pow(GI / p.GIc, alpha) + std::pow(GII / p.GIIc, alpha);
-  EXPECT_NEAR(criterion, 1.0, 2e-3) << "alpha " << alpha << " eta " << eta;
-  EXPECT_NEAR(r.mode_I + r.mode_II, r.dissipated, 1e-9 * r.dissipated);
+  EXPECT_NEAR(criterion, 1.0, 1e-6) << "alpha " << alpha << " eta " << eta;
   // eq. 25: G_II / G_I = eta^2 Ks / Kn.
   EXPECT_NEAR(GII / GI, eta * eta * p.Ks / p.Kn, 1e-6 * (GII / GI));
-  EXPECT_NEAR(r.work, r.dissipated, 1e-3 * r.dissipated);
+  // The law's own accounting of the dissipation agrees with the work.
+  EXPECT_NEAR(p.area * (GI + GII), r.dissipated, 1e-6 * r.dissipated);
 }
 
 INSTANTIATE_TEST_SUITE_P(AlphaEta, MixedMode,
