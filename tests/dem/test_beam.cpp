@@ -131,9 +131,30 @@ TEST(Beam, ElementMatrixIsTheTextbookEulerBernoulliBeam) {
   EXPECT_NEAR(at(4, 4), 4 * EI / L, tol * EI / L);
   EXPECT_NEAR(at(3, 3), GJ / L, tol * GJ / L);
   EXPECT_NEAR(at(3, 9), -GJ / L, tol * GJ / L);
-  // Symmetric, and the six rigid-body modes are in its null space.
+  // Symmetric.
   for (int r = 0; r < 12; ++r)
     for (int c = 0; c < 12; ++c) EXPECT_NEAR(at(r, c), at(c, r), 1e-9 * EA / L);
+  // The six rigid-body modes are in its null space: three translations, and three small
+  // rotations w about the midpoint c (u_i = w x (x_i - c), theta_i = w at both nodes).
+  // Catches a wrong sign or factor in an entry not pinned above (e.g. the 6EI/L^2 of K(2,10) or K(5,7)).
+  const V3 x0 = load3(&m.particles.x[0]), x1 = load3(&m.particles.x[3]), c = 0.5 * (x0 + x1);
+  for (int mode = 0; mode < 6; ++mode) {
+    double v[12] = {};
+    if (mode < 3) {
+      v[mode] = v[6 + mode] = 1;
+    } else {
+      const V3 w{mode == 3 ? 1.0 : 0.0, mode == 4 ? 1.0 : 0.0, mode == 5 ? 1.0 : 0.0};
+      const V3 u0 = cross(w, x0 - c), u1 = cross(w, x1 - c);
+      const double node[2][6] = {{u0.x, u0.y, u0.z, w.x, w.y, w.z}, {u1.x, u1.y, u1.z, w.x, w.y, w.z}};
+      for (int d = 0; d < 6; ++d) v[d] = node[0][d], v[6 + d] = node[1][d];
+    }
+    // Each row of K v against the size of the terms that cancel in it (rows mix N and N m).
+    for (int r = 0; r < 12; ++r) {
+      double kv = 0, size = 0;
+      for (int col = 0; col < 12; ++col) kv += at(r, col) * v[col], size += std::abs(at(r, col) * v[col]);
+      EXPECT_LE(std::abs(kv), 1e-12 * size) << "mode " << mode << " row " << r;
+    }
+  }
 }
 
 TEST(Beam, RigidMotionGivesNoForce) {
