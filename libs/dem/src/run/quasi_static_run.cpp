@@ -20,7 +20,7 @@ Json increment_json(const IncrementReport& ir, bool path_following, int k, int i
   j["residual"] = ir.residual;
   j["reaction_balance"] = ir.balance;
   if (path_following) {
-    const char* control = !ir.tip_control ? "load-factor" : ir.dissipation_control ? "dissipation" : "crack-tip";
+    const char* control = !ir.constrained ? "load-factor" : ir.dissipation_control ? "dissipation" : "crack-tip";
     j["load_factor"] = ir.load_factor;
     j["control"] = control;
     j["tip_opening_m"] = ir.tip_opening;
@@ -30,7 +30,7 @@ Json increment_json(const IncrementReport& ir, bool path_following, int k, int i
     j["line_searches"] = ir.line_searches;
     spdlog::info("increment {} ({}): load factor {:.4f}, {} Newton iterations ({} linear), out-of-balance {:.2e}, "
                  "reaction balance {:.2e}{}",
-                 k, !ir.tip_control ? "load factor" : ir.dissipation_control ? "dissipation" : "crack tip", ir.load_factor,
+                 k, !ir.constrained ? "load factor" : ir.dissipation_control ? "dissipation" : "crack tip", ir.load_factor,
                  ir.iterations, ir.linear_iterations, ir.residual, ir.balance,
                  ir.cutbacks ? fmt::format(", step halved {} times", ir.cutbacks) : "");
   } else {
@@ -87,7 +87,7 @@ SolveResult run_quasi_static(RunContext& c) {
                               qss.max_increments));
     const IncrementReport ir = path_following ? qs.follow(duration) : qs.advance_to(duration * k / qss.increments);
     newton += ir.iterations;
-    constrained += ir.tip_control;
+    constrained += ir.constrained;
     Energies e = qs.energies();
     c.rec.record(ir.time, static_cast<std::uint64_t>(k), c.model, qs.reactions(), &e);
     increments.push_back(increment_json(ir, path_following, k, qss.increments));

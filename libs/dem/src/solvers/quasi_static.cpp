@@ -11,7 +11,7 @@
 #include "sfrc/dem/bonds/interface_links.hpp"
 #include "sfrc/dem/model/state.hpp"
 #include "sfrc/io/h5.hpp"
-#include "sfrc/dem/solvers/updated_system.hpp"
+#include "sfrc/dem/solvers/woodbury_system.hpp"
 
 namespace sfrc::dem {
 
@@ -131,7 +131,7 @@ QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const Quas
       if (mo.kind == Motion::Kind::velocity)
         throw Error(ErrorContext{"", "quasi_static.control", name, "displacement, or prescribed displacements"},
                     name + " control scales prescribed displacements, and a motion is an imposed velocity");
-    if (s.matrix_updates && solves_directly(linear_, model_.size())) updated_ = std::make_unique<UpdatedSystem>(boundary_, linear_, links_);
+    if (s.matrix_updates && solves_directly(linear_, model_.size())) updated_ = std::make_unique<WoodburySystem>(boundary_, linear_, links_);
   }
 }
 
@@ -409,11 +409,11 @@ void QuasiStaticSolver::prepare_newton_matrix(IncrementReport& rep, bool with_ta
   if (fresh || !updated_->ready()) updated_->refactor(model_, kMatrixFloor);
   auto update = [&](bool t) {
     auto status = updated_->update(model_, t, kMatrixFloor, settings_.max_updated_links);
-    if (status == UpdatedSystem::Status::full) {
+    if (status == WoodburySystem::Status::full) {
       updated_->refactor(model_, kMatrixFloor);
       status = updated_->update(model_, t, kMatrixFloor, settings_.max_updated_links);
     }
-    return status == UpdatedSystem::Status::ok;
+    return status == WoodburySystem::Status::ok;
   };
   const bool ok = with_tangent && update(true);
   spdlog::trace("lambda = {:.6g}: updated matrix, {} links changed, {} column solves, {} factorisations so far", lambda_,
@@ -483,10 +483,10 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
   // the constraint whenever the load factor changes it noticeably (then lambda is solved for and
   // may decrease: a linearised load step would fail at a local snap-back); a retry after a failed
   // increment always keeps to the constraint.
-  rep.tip_control = !to_end && slope > 0 && (retry || slope * step_lambda > 1e-3 * step);
-  if (rep.tip_control) step = std::min(step, slope * step_lambda);
-  const double target = rep.tip_control ? constraint() + step : 0.0;
-  const char* driver = !rep.tip_control ? "load-factor" : by_dissipation ? "dissipation" : "crack-tip";
+  rep.constrained = !to_end && slope > 0 && (retry || slope * step_lambda > 1e-3 * step);
+  if (rep.constrained) step = std::min(step, slope * step_lambda);
+  const double target = rep.constrained ? constraint() + step : 0.0;
+  const char* driver = !rep.constrained ? "load-factor" : by_dissipation ? "dissipation" : "crack-tip";
   if (by_dissipation)
     spdlog::debug("lambda = {:.6g}: dissipation rate {:.3e} J per unit load factor, step {:.3e} J -> {} control", lambda_,
                   slope, step, driver);
@@ -523,7 +523,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
     std::vector<double> r = evaluate();
     if (it > 1) {
       rep.iterations = it - 1;
-      const double miss = rep.tip_control ? std::fabs(constraint() - target) / step : 0.0;
+      const double miss = rep.constrained ? std::fabs(constraint() - target) / step : 0.0;
       spdlog::debug("lambda = {:.6g}, Newton iteration {}: out-of-balance {:.3e}, reaction balance {:.3e}, tip {:.2e}",
                     lambda_, it - 1, rep.residual, rep.balance, miss);
       // Diverging (an out-of-balance force ten times the reactions past the first iterations, or
@@ -565,7 +565,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
     rep.linear_iterations += a.report.iterations + unit.report.iterations;
     last_linear_ = a.report;
     double dl = it == 1 ? step_lambda : 0.0;
-    if (rep.tip_control) {
+    if (rep.constrained) {
       const double ga = constraint_change(a), gb = constraint_change(unit);
       if (std::fabs(gb) > 0) {
         dl = (target - constraint() - ga) / gb;
@@ -573,7 +573,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
         // No link on its damage surface any more (the bottom of a snap-back: the model reloads
         // elastically): the rest of the increment is the load-factor step.
         spdlog::debug("lambda = {:.6g}: nothing dissipates; the increment goes on by the load factor", lambda_);
-        rep.tip_control = false;
+        rep.constrained = false;
         dl = lambda0 + step_lambda - lambda_;
       } else {
         throw Error("the path-following constraint does not change with the load factor");
@@ -611,11 +611,11 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
       load_motion[k] += alpha * (l.dof < 3 ? u[3 * l.particle + l.dof] : theta[3 * l.particle + l.dof - 3]);
     }
   }
-  if (rep.tip_control && kind != FollowStep::past_the_end && lambda_ > 1.0 + 1e-12) throw PastTheEnd{};
+  if (rep.constrained && kind != FollowStep::past_the_end && lambda_ > 1.0 + 1e-12) throw PastTheEnd{};
   add_external_work(previous_reaction, moved, load_motion, lambda0, end, lever_F0, lever_d0);
   rep.load_factor = lambda_;
   rep.tip_opening = tip ? tip->effective_opening(p, tb) : 0.0;
-  rep.dissipation_control = by_dissipation && rep.tip_control;
+  rep.dissipation_control = by_dissipation && rep.constrained;
   model_.commit();
   t_ = lambda_ * end;
   rep.time = t_;

@@ -71,11 +71,12 @@ struct IncrementReport {
   int linear_iterations = 0;
   double residual = 0;     // out-of-balance force / reaction scale
   double balance = 0;
-  // follow(): the load factor reached, whether the crack-tip opening drove the increment (else a
-  // load-factor step), the tip link's effective opening at the end (m), halvings of the step.
+  // follow(): the load factor reached, whether the path-following constraint (the crack-tip
+  // opening or the dissipated energy) drove the increment (else a load-factor step) and which,
+  // the tip link's effective opening at the end (m), halvings of the step.
   double load_factor = 0;
-  bool tip_control = false;          // the path-following constraint drove the increment
-  bool dissipation_control = false;  // ... and it was the dissipated energy
+  bool constrained = false;
+  bool dissipation_control = false;
   double tip_opening = 0;
   int cutbacks = 0;
   int tangent_matrices = 0, secant_matrices = 0;  // follow(): Newton matrices with the links' tangent / secant
@@ -83,7 +84,7 @@ struct IncrementReport {
 };
 
 class InterfaceLinks;
-class UpdatedSystem;
+class WoodburySystem;
 
 class QuasiStaticSolver {
  public:
@@ -168,7 +169,7 @@ class QuasiStaticSolver {
   std::vector<InterfaceLinks*> links_;
   std::vector<double> pattern_, unit_loads_;
   double lambda_ = 0;
-  std::unique_ptr<UpdatedSystem> updated_;  // crack-tip with a direct solver and matrix_updates
+  std::unique_ptr<WoodburySystem> updated_;  // crack-tip with a direct solver and matrix_updates
   int factorisations_ = 0;
   int factorisations_before_ = 0, column_solves_before_ = 0;  // counted before a resume
   std::optional<Lever> lever_;

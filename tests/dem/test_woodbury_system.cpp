@@ -7,7 +7,7 @@
 
 #include "dem_test_util.hpp"
 #include "sfrc/dem/bonds/interface_links.hpp"
-#include "sfrc/dem/solvers/updated_system.hpp"
+#include "sfrc/dem/solvers/woodbury_system.hpp"
 
 using namespace sfrc;
 using namespace sfrc::dem;
@@ -88,7 +88,7 @@ LinearSettings direct() {
 }
 
 // Solutions of the two systems for the prescribed pattern and for random loads.
-void expect_same_solutions(const UpdatedSystem& updated, const LinearSystem& fresh, const Specimen& sp) {
+void expect_same_solutions(const WoodburySystem& updated, const LinearSystem& fresh, const Specimen& sp) {
   Rng rng(7);
   const std::size_t n = sp.model.size();
   std::vector<double> loads(6 * n);
@@ -110,19 +110,19 @@ void expect_same_solutions(const UpdatedSystem& updated, const LinearSystem& fre
 
 }  // namespace
 
-TEST(UpdatedSystem, SolvesAsTheMatrixFactorisedAfreshForSecantAndTangent) {
+TEST(WoodburySystem, SolvesAsTheMatrixFactorisedAfreshForSecantAndTangent) {
   for (bool tangent : {false, true}) {
     Specimen sp;
     sp.evaluate_forces();
     sp.open_end(1.5e-6);  // beyond the onset opening at i = 0 and 1
-    UpdatedSystem updated(sp.boundary, direct(), {sp.links});
+    WoodburySystem updated(sp.boundary, direct(), {sp.links});
     updated.refactor(sp.model, 1e-9);  // K0: the links as they were (undamaged)
     EXPECT_EQ(updated.factorisations(), 1);
     sp.evaluate_forces();  // the links at the end soften
     int softening = 0;
     for (std::size_t b = 0; b < sp.links->size(); ++b) softening += sp.links->effective_opening(sp.model.particles, b) > 8e-7;
     ASSERT_GT(softening, 0);
-    ASSERT_EQ(updated.update(sp.model, tangent, 1e-9, 1000), UpdatedSystem::Status::ok);
+    ASSERT_EQ(updated.update(sp.model, tangent, 1e-9, 1000), WoodburySystem::Status::ok);
     // Only the links whose stiffness changed joined, three solves each, no factorisation.
     EXPECT_EQ(updated.changed(), static_cast<std::size_t>(softening));
     EXPECT_EQ(updated.column_solves(), 3 * static_cast<int>(updated.changed()));
@@ -141,18 +141,18 @@ void damage_by(Specimen& sp, double dz) {
   sp.evaluate_forces();
 }
 
-TEST(UpdatedSystem, GrowsWithTheChangesAndAsksForRefactorisationPastItsLimit) {
+TEST(WoodburySystem, GrowsWithTheChangesAndAsksForRefactorisationPastItsLimit) {
   Specimen sp;
   sp.evaluate_forces();
-  UpdatedSystem updated(sp.boundary, direct(), {sp.links});
+  WoodburySystem updated(sp.boundary, direct(), {sp.links});
   updated.refactor(sp.model, 1e-9);
   damage_by(sp, 1.0e-6);  // the links at i = 0 (opened past the onset 8e-7 m)
-  ASSERT_EQ(updated.update(sp.model, false, 1e-9, 1000), UpdatedSystem::Status::ok);
+  ASSERT_EQ(updated.update(sp.model, false, 1e-9, 1000), WoodburySystem::Status::ok);
   const std::size_t first = updated.changed();
   ASSERT_GT(first, 0u);
   expect_same_solutions(updated, *sp.factorised(false), sp);
   damage_by(sp, 2.0e-6);  // i = 0 further, i = 1 now: the set grows, its members are updated
-  ASSERT_EQ(updated.update(sp.model, false, 1e-9, 1000), UpdatedSystem::Status::ok);
+  ASSERT_EQ(updated.update(sp.model, false, 1e-9, 1000), WoodburySystem::Status::ok);
   EXPECT_GT(updated.changed(), first);
   EXPECT_EQ(updated.column_solves(), 3 * static_cast<int>(updated.changed()));
   expect_same_solutions(updated, *sp.factorised(false), sp);
@@ -160,10 +160,10 @@ TEST(UpdatedSystem, GrowsWithTheChangesAndAsksForRefactorisationPastItsLimit) {
   // empty and the solves are again those of the fresh matrix.
   damage_by(sp, 3.0e-6);  // i = 2 now
   const std::size_t before = updated.changed();
-  ASSERT_EQ(updated.update(sp.model, false, 1e-9, before), UpdatedSystem::Status::full);
+  ASSERT_EQ(updated.update(sp.model, false, 1e-9, before), WoodburySystem::Status::full);
   EXPECT_EQ(updated.changed(), before);
   updated.refactor(sp.model, 1e-9);
-  EXPECT_EQ(updated.update(sp.model, false, 1e-9, before), UpdatedSystem::Status::ok);
+  EXPECT_EQ(updated.update(sp.model, false, 1e-9, before), WoodburySystem::Status::ok);
   EXPECT_EQ(updated.changed(), 0u);
   expect_same_solutions(updated, *sp.factorised(false), sp);
 }

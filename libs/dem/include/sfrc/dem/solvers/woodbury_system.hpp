@@ -22,9 +22,9 @@ namespace sfrc::dem {
 
 class InterfaceLinks;
 
-class UpdatedSystem {
+class WoodburySystem {
  public:
-  UpdatedSystem(const Boundary& boundary, const LinearSettings& settings, std::vector<InterfaceLinks*> links);
+  WoodburySystem(const Boundary& boundary, const LinearSettings& settings, std::vector<InterfaceLinks*> links);
   // K0 := the secant matrix of the model now (broken links at `floor` of their stiffness), the
   // changed set emptied.
   void refactor(const Model& model, double floor);

@@ -1,4 +1,4 @@
-#include "sfrc/dem/solvers/updated_system.hpp"
+#include "sfrc/dem/solvers/woodbury_system.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -46,12 +46,12 @@ void lu_solve(const std::vector<double>& a, const std::vector<int>& piv, std::si
 
 }  // namespace
 
-UpdatedSystem::UpdatedSystem(const Boundary& boundary, const LinearSettings& settings, std::vector<InterfaceLinks*> links)
+WoodburySystem::WoodburySystem(const Boundary& boundary, const LinearSettings& settings, std::vector<InterfaceLinks*> links)
     : boundary_(boundary), settings_(settings), links_(std::move(links)) {
   settings_.indefinite = false;
 }
 
-void UpdatedSystem::refactor(const Model& model, double floor) {
+void WoodburySystem::refactor(const Model& model, double floor) {
   k0_.reset();
   members_.clear();
   z_.clear();
@@ -72,8 +72,8 @@ void UpdatedSystem::refactor(const Model& model, double floor) {
   }
 }
 
-UpdatedSystem::Status UpdatedSystem::update(const Model& model, bool tangent, double floor, std::size_t max_changed) {
-  if (!k0_) throw Error("UpdatedSystem::update before refactor");
+WoodburySystem::Status WoodburySystem::update(const Model& model, bool tangent, double floor, std::size_t max_changed) {
+  if (!k0_) throw Error("WoodburySystem::update before refactor");
   const Particles& p = model.particles;
   const LinkMatrixScope scope(links_, tangent, floor);
   // The links' stiffness now; those that differ from K0's join the changed set.
@@ -167,7 +167,7 @@ UpdatedSystem::Status UpdatedSystem::update(const Model& model, bool tangent, do
   return lu_factorise(lu_, piv_, r) ? Status::ok : Status::singular;
 }
 
-LinearSolution UpdatedSystem::solve(const std::vector<double>& prescribed, const std::vector<double>& loads) const {
+LinearSolution WoodburySystem::solve(const std::vector<double>& prescribed, const std::vector<double>& loads) const {
   LinearSolution x = k0_->solve(prescribed, loads);
   x.reactions.clear();
   const std::size_t m = members_.size(), r = 3 * m, n6 = 6 * n_;
