@@ -195,20 +195,13 @@ EnergyRelease DelaminationModel::energy_release(double a, double F) const {
 
 double DelaminationModel::failure_index(double a, double F) const {
   const EnergyRelease g = energy_release(a, F);
-  if (benzeggagh_kenane) {
-    // Benzeggagh & Kenane (1996): G_c(psi) = G_Ic + (G_IIc - G_Ic) psi^eta, psi = G_II / G.
-    const double G = g.total();
-    if (!(G > 0)) return 0.0;
-    return G / (G_Ic + (G_IIc - G_Ic) * std::pow(g.G_II / G, eta));
-  }
-  // Power law, eq. 26; a mode that is absent has an infinite toughness and contributes 0.
-  return std::pow(g.G_I / G_Ic, power) + std::pow(g.G_II / G_IIc, power);
+  return sfrc::failure_index(mixed_mode(), g.G_I, g.G_II, G_Ic, G_IIc);
 }
 
 double DelaminationModel::critical_force(double a) const {
   // The index is homogeneous in F, of degree 2 alpha (power law) or 2 (B-K: psi does not
   // depend on F): index(F) = F^degree index(1).
-  const double degree = benzeggagh_kenane ? 2.0 : 2.0 * power;
+  const double degree = 2.0 * failure_index_degree(mixed_mode());
   return std::pow(failure_index(a, 1.0), -1 / degree);
 }
 

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "sfrc/core/mixed_mode.hpp"
 #include "sfrc/post/table.hpp"
 
 namespace sfrc::post {
@@ -114,6 +115,9 @@ struct DelaminationModel {
   double power = 1;                   // alpha
   bool benzeggagh_kenane = false;     // instead of the power law: G = G_Ic + (G_IIc - G_Ic) psi^eta
   double eta = 1;
+  MixedModeLaw mixed_mode() const {
+    return benzeggagh_kenane ? MixedModeLaw{BenzeggaghKenane{eta}} : MixedModeLaw{PowerLaw{power}};
+  }
   double k_I = 0, k_II = 0;           // P_I / F, P_II / F
   CubicCompliance C_I, C_II;          // displacement conjugate to P_I (opening) and P_II, per load
   double reported_per_conjugate = 1;  // reported displacement / delta (DCB arm displacement: 1/2)

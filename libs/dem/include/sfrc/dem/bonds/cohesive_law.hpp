@@ -27,6 +27,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sfrc/core/mixed_mode.hpp"
+
 namespace sfrc::dem {
 
 struct CohesiveParameters {
@@ -37,6 +39,10 @@ struct CohesiveParameters {
   double alpha = 1.0;         // power-law exponent (eq. 26): 1 or 2
   bool benzeggagh_kenane = false;
   double eta_bk = 1.45;       // Benzeggagh-Kenane exponent (when selected)
+
+  MixedModeLaw mixed_mode() const {
+    return benzeggagh_kenane ? MixedModeLaw{BenzeggaghKenane{eta_bk}} : MixedModeLaw{PowerLaw{alpha}};
+  }
 };
 
 struct CohesiveResponse {
@@ -63,17 +69,7 @@ inline CohesiveOpenings cohesive_openings(const CohesiveParameters& p, double un
   }
   const double eta = us / un, eta2 = eta * eta;
   o.onset = ucn * ucs * std::sqrt((1 + eta2) / (ucs * ucs + eta2 * ucn * ucn));
-  if (!p.benzeggagh_kenane) {
-    const double a = p.alpha;
-    const double sum = std::pow(p.Kn / p.GIc, a) + std::pow(eta2 * p.Ks / p.GIIc, a);
-    o.failure = 2 * p.area * (1 + eta2) / o.onset * std::pow(sum, -1.0 / a);
-  } else {
-    // Energy split of eq. 25: G_II / G = eta^2 Ks / (Kn + eta^2 Ks).
-    const double B = eta2 * p.Ks / (p.Kn + eta2 * p.Ks);
-    const double Gc = p.GIc + (p.GIIc - p.GIc) * std::pow(B, p.eta_bk);
-    const double k_eff = (p.Kn + eta2 * p.Ks) / (1 + eta2);  // G = k_eff Uce Ume / (2A)
-    o.failure = 2 * p.area * Gc / (k_eff * o.onset);
-  }
+  o.failure = failure_opening(p.mixed_mode(), p.area, p.Kn, p.Ks, eta2, o.onset, p.GIc, p.GIIc);
   o.failure = std::max(o.failure, o.onset);  // brittle: breaks at onset
   return o;
 }
