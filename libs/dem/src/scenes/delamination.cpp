@@ -139,19 +139,19 @@ std::shared_ptr<SceneSetup> DelaminationKind::resolve(SceneResolution& r) const 
   setup->spec = d;
   setup->links = links;
   DelaminationGeometry& s = setup->geometry;
-  const int ax = 0, na = links.axis, wa = 3 - ax - na;
-  if (na == ax)
+  const int length_axis = 0, normal_axis = links.axis, width_axis = 3 - length_axis - normal_axis;
+  if (normal_axis == length_axis)
     throw Error(ErrorContext{scene.source, "interface_links.axis", "x", "y or z"},
                 "the delamination scene runs along x: the interface normal must be another axis");
-  s.length_axis = ax;
-  s.normal_axis = na;
-  s.x_min = ext.lo[ax];
-  s.length = ext.hi[ax] - ext.lo[ax];
-  s.width = ext.hi[wa] - ext.lo[wa];
-  s.thickness = ext.hi[na] - ext.lo[na];
+  s.length_axis = length_axis;
+  s.normal_axis = normal_axis;
+  s.x_min = ext.lo[length_axis];
+  s.length = ext.hi[length_axis] - ext.lo[length_axis];
+  s.width = ext.hi[width_axis] - ext.lo[width_axis];
+  s.thickness = ext.hi[normal_axis] - ext.lo[normal_axis];
   s.crack_length = links.precrack_length;
   s.bin = 2 * ext.mean_radius;
-  const double mid = ext.lo[na] + links.at * s.thickness;
+  const double mid = ext.lo[normal_axis] + links.at * s.thickness;
   // Supports (ELS clamp) are layers of load_depth diameters; load lines and hinges are lines: the
   // particles whose centres lie within load_depth mean radii / 2 of the outermost centres, so
   // that a loaded arm end rotates (a layer one diameter deep held at one displacement acts as a
@@ -160,9 +160,9 @@ std::shared_ptr<SceneSetup> DelaminationKind::resolve(SceneResolution& r) const 
   const double line = d.load_depth * 0.5 * ext.mean_radius;
   double c_lo = std::numeric_limits<double>::infinity(), c_hi = -c_lo, z_hi = -c_lo;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    c_lo = std::min(c_lo, p.x0[3 * i + ax]);
-    c_hi = std::max(c_hi, p.x0[3 * i + ax]);
-    z_hi = std::max(z_hi, p.x0[3 * i + na]);
+    c_lo = std::min(c_lo, p.x0[3 * i + length_axis]);
+    c_hi = std::max(c_hi, p.x0[3 * i + length_axis]);
+    z_hi = std::max(z_hi, p.x0[3 * i + normal_axis]);
   }
   auto pick = [&](auto&& in) {
     std::vector<std::uint32_t> out;
@@ -170,9 +170,9 @@ std::shared_ptr<SceneSetup> DelaminationKind::resolve(SceneResolution& r) const 
       if (in(&p.x0[3 * i], p.radius[i])) out.push_back(static_cast<std::uint32_t>(i));
     return out;
   };
-  auto at_start = [&](const double* x, double) { return x[ax] <= c_lo + line; };
-  auto at_end = [&](const double* x, double) { return x[ax] >= c_hi - line; };
-  auto upper = [&](const double* x, double) { return x[na] > mid; };
+  auto at_start = [&](const double* x, double) { return x[length_axis] <= c_lo + line; };
+  auto at_end = [&](const double* x, double) { return x[length_axis] >= c_hi - line; };
+  auto upper = [&](const double* x, double) { return x[normal_axis] > mid; };
   auto require = [&](const std::vector<std::uint32_t>& g, const std::string& name) {
     if (g.empty())
       throw Error(ErrorContext{scene.source, "delamination.load_depth", std::to_string(d.load_depth),
@@ -200,7 +200,7 @@ std::shared_ptr<SceneSetup> DelaminationKind::resolve(SceneResolution& r) const 
     return b.add_motion(m);
   };
   auto impose = [&](const std::vector<std::uint32_t>& g, std::uint16_t m) {
-    for (auto i : g) r.constrain(i, na, m, "delamination");
+    for (auto i : g) r.constrain(i, normal_axis, m, "delamination");
   };
   if (d.test == "DCB") {
     const auto top = pick([&](const double* x, double r) { return at_start(x, r) && upper(x, r); });
@@ -209,12 +209,12 @@ std::shared_ptr<SceneSetup> DelaminationKind::resolve(SceneResolution& r) const 
     require(bottom, "lower_arm_load");
     impose(top, motion(d.displacement));
     impose(bottom, motion(-d.displacement));
-    pin(top, na, fixed);
-    pin(bottom, na, fixed);
+    pin(top, normal_axis, fixed);
+    pin(bottom, normal_axis, fixed);
     // The two pins lie on one line along the normal: the far end holds the rotation about it.
     const auto far = pick(at_end);
     require(far, "far_end");
-    pin(far, na, fixed, wa);
+    pin(far, normal_axis, fixed, width_axis);
     s.load = top;
   } else if (d.test == "ELS") {
     const double free = d.free_length > 0 ? d.free_length : s.length - depth;
@@ -223,7 +223,7 @@ std::shared_ptr<SceneSetup> DelaminationKind::resolve(SceneResolution& r) const 
       throw Error(ErrorContext{scene.source, "delamination.free_length", std::to_string(free) + " m",
                                "(0, " + std::to_string(s.length) + ") m"},
                   "the free length leaves no clamped part");
-    const auto clamp = pick([&](const double* x, double) { return x[ax] >= s.x_min + free; });
+    const auto clamp = pick([&](const double* x, double) { return x[length_axis] >= s.x_min + free; });
     const auto load = pick(at_start);
     require(clamp, "clamp");
     require(load, "load");
@@ -241,7 +241,7 @@ std::shared_ptr<SceneSetup> DelaminationKind::resolve(SceneResolution& r) const 
     const auto lower = pick([&](const double* x, double r) { return at_start(x, r) && !upper(x, r); });
     const auto far = pick([&](const double* x, double r) { return at_end(x, r) && !upper(x, r); });
     const auto roller = pick([&](const double* x, double r) {
-      return x[na] + r >= z_hi + r - depth && std::fabs(x[ax] - (s.x_min + L)) <= line;
+      return x[normal_axis] + r >= z_hi + r - depth && std::fabs(x[length_axis] - (s.x_min + L)) <= line;
     });
     require(hinge, "load");
     require(lower, "lower_hinge");
@@ -255,7 +255,7 @@ std::shared_ptr<SceneSetup> DelaminationKind::resolve(SceneResolution& r) const 
       Lever l;
       l.a = hinge;
       l.b = roller;
-      l.axis = na;
+      l.axis = normal_axis;
       l.wa = d.lever_arm / L;
       l.wb = (d.lever_arm + L) / L;
       l.motion = motion(d.displacement);
@@ -264,9 +264,9 @@ std::shared_ptr<SceneSetup> DelaminationKind::resolve(SceneResolution& r) const 
       impose(hinge, motion(d.displacement));
       impose(roller, motion(-d.velocity_ratio * d.displacement));
     }
-    pin(hinge, na, fixed);
-    pin(lower, na, fixed);
-    pin(far, na, fixed, wa);  // the rotation about the hinges' line
+    pin(hinge, normal_axis, fixed);
+    pin(lower, normal_axis, fixed);
+    pin(far, normal_axis, fixed, width_axis);  // the rotation about the hinges' line
     s.load = hinge;
     s.roller = roller;
   }
