@@ -8,6 +8,7 @@
 #include "sfrc/app/tool.hpp"
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/log.hpp"
+#include "sfrc/post/report_folder.hpp"
 #include "sfrc/post/reports.hpp"
 
 namespace fs = std::filesystem;
@@ -23,7 +24,7 @@ int main(int argc, char** argv) {
   return app::run_tool(argc, argv, info, [](app::Invocation& inv) {
     const post::ReportSpec spec = post::read_report(inv.config);
     inv.config_complete();
-    // Built in a temporary folder, renamed when complete: a folder under the final name is whole.
+    post::check_report_folder(inv.output, inv.inputs);
     const fs::path final_dir(inv.output);
     const fs::path temp = final_dir.parent_path() / ("." + final_dir.filename().string() + ".tmp." + std::to_string(getpid()));
     fs::remove_all(temp);
@@ -35,8 +36,7 @@ int main(int argc, char** argv) {
       fs::remove_all(temp);
       throw;
     }
-    fs::remove_all(final_dir);
-    fs::rename(temp, final_dir);
+    post::commit_report_folder(temp.string(), final_dir.string());
     if (!r.text.empty()) spdlog::info("\n{}", r.text);
     for (const auto& w : r.warnings) spdlog::warn("{}", w);
     for (const auto& f : r.files) spdlog::info("wrote {}", (final_dir / f).string());

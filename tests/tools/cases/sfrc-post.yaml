@@ -35,3 +35,40 @@
   exit: 1
   stderr: [correction, williams, isotropic]
   absent: ["{tmp}/report"]
+
+# The output folder: only a new, an empty or an earlier sfrc-post report folder is replaced.
+- name: post_output_is_the_working_folder
+  files: {t.yaml: "report: effective-table\n", keep.txt: "data"}
+  run: sfrc-meanfield {data}/examples/pa6-gf30-meanfield.yaml -o mf.h5 -q && {bin}/sfrc-post t.yaml mf.h5 -o .
+  exit: 1
+  stderr: ["-o", working folder, earlier sfrc-post report]
+  creates: ["{tmp}/keep.txt", "{tmp}/mf.h5", "{tmp}/t.yaml"]
+
+- name: post_output_is_a_file
+  files: {t.yaml: "report: effective-table\n", notes.txt: "my notes"}
+  run: sfrc-meanfield {data}/examples/pa6-gf30-meanfield.yaml -o mf.h5 -q && {bin}/sfrc-post t.yaml mf.h5 -o notes.txt
+  exit: 1
+  stderr: [notes.txt, not a folder]
+  creates: ["{tmp}/notes.txt"]
+
+- name: post_output_holds_other_files
+  files: {t.yaml: "report: effective-table\n"}
+  run: sfrc-meanfield {data}/examples/pa6-gf30-meanfield.yaml -o mf.h5 -q && mkdir mine && echo 1,2 > mine/data.csv && {bin}/sfrc-post t.yaml mf.h5 -o mine
+  exit: 1
+  stderr: [mine, not an sfrc-post report]
+  creates: ["{tmp}/mine/data.csv"]
+  absent: ["{tmp}/mine/table.csv"]
+
+- name: post_output_holds_an_input
+  files: {t.yaml: "report: effective-table\n"}
+  run: sfrc-meanfield {data}/examples/pa6-gf30-meanfield.yaml -o mf.h5 -q && mkdir out && mv mf.h5 out/ && {bin}/sfrc-post t.yaml out/mf.h5 -o out
+  exit: 1
+  stderr: [out, holds the input]
+  creates: ["{tmp}/out/mf.h5"]
+
+- name: post_replaces_its_own_report
+  files: {t.yaml: "report: effective-table\n"}
+  run: >-
+    sfrc-meanfield {data}/examples/pa6-gf30-meanfield.yaml -o mf.h5 -q && {bin}/sfrc-post t.yaml mf.h5 -o report -q &&
+    echo stale > report/table.md && {bin}/sfrc-post t.yaml mf.h5 -o report -q && ! grep -q stale report/table.md
+  creates: ["{tmp}/report/table.md", "{tmp}/report/.sfrc-post-report"]
