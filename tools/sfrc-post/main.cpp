@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   info.inputs_help = "files to report on (kind effective, or run for series and delamination)";
   info.min_inputs = 1;
   info.max_inputs = 100000;
+  info.output_is_folder = true;
   return app::run_tool(argc, argv, info, [](app::Invocation& inv) {
     const post::ReportSpec spec = post::read_report(inv.config);
     inv.config_complete();

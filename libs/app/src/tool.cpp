@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "sfrc/core/error.hpp"
@@ -40,6 +41,35 @@ std::string quote(const std::string& arg) {
   return out + "'";
 }
 }  // namespace
+
+void check_output_file(const std::string& output, const std::vector<std::string>& inputs,
+                       const std::string& config_path) {
+  namespace fs = std::filesystem;
+  auto refuse = [&](const std::string& problem) {
+    throw Error(ErrorContext{"(command line)", "-o", output, "a new file or a regular file that is no input"}, problem);
+  };
+  // The same file: one path resolved through ".." and symbolic links, or one inode (a hard link).
+  auto same = [](const fs::path& a, const fs::path& b) {
+    std::error_code ea, eb;
+    const fs::path ca = fs::weakly_canonical(a, ea), cb = fs::weakly_canonical(b, eb);
+    if (!ea && !eb && ca == cb) return true;
+    return fs::exists(a, ea) && fs::exists(b, eb) && fs::equivalent(a, b, ea);
+  };
+  const fs::path out(output);
+  std::error_code ec;
+  const fs::file_status st = fs::status(out, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    refuse(fs::is_directory(st) ? "it is a folder" : "it exists and is not a regular file (a device?): nothing is written there");
+  const fs::path companion = fs::path(output).replace_extension(".xdmf");
+  if (same(companion, out)) refuse("its ParaView companion (.xdmf) would overwrite it: give the output another extension (.h5)");
+  if (!config_path.empty() && same(out, config_path)) refuse("it is the configuration file " + config_path);
+  for (const auto& in : inputs) {
+    if (same(out, in)) refuse("it is the input " + in + ": the input would be lost");
+    const fs::path in_companion = fs::path(in).replace_extension(".xdmf");
+    if (same(companion, in) || same(companion, in_companion))
+      refuse("its ParaView companion " + companion.string() + " is the input " + in + " or its companion: choose another name");
+  }
+}
 
 int run_tool(int argc, char** argv, const ToolInfo& info, const ToolMain& main) {
   CLI::App cli{info.summary, info.name};
@@ -98,6 +128,9 @@ int run_tool(int argc, char** argv, const ToolInfo& info, const ToolMain& main) 
     if (info.needs_output && !inv.check_only && inv.output.empty() && out_opt->count() == 0) {
       std::fprintf(stderr, "%s: error: an output file is required: -o OUTPUT (see --help)\n", info.name.c_str());
       return 2;
+    }
+    if (info.needs_output && !inv.check_only && !info.output_is_folder) {
+      check_output_file(inv.output, inv.inputs, inv.config_path);
     }
     Json summary;
     try {

@@ -15,7 +15,7 @@ namespace {
 const char* const kAllowed = "a new folder, an empty one, or an earlier sfrc-post report folder";
 
 [[noreturn]] void refuse(const std::string& output, const std::string& problem) {
-  throw Error(ErrorContext{"", "-o", output, kAllowed}, problem);
+  throw Error(ErrorContext{"(command line)", "-o", output, kAllowed}, problem);
 }
 
 // Whether `path` lies inside `folder` (both resolved; `folder` itself counts).

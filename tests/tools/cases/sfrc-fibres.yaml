@@ -47,3 +47,19 @@
   stderr: [k.yaml, seeed, "did you mean 'seed'"]
   absent: ["{tmp}/f.h5"]
 
+
+- name: fibres_output_is_a_device
+  run: sfrc-fibres -o /dev/full
+  exit: 1
+  stderr: ["-o", /dev/full, not a regular file]
+
+- name: fibres_output_is_an_xdmf
+  run: sfrc-fibres -o x.xdmf
+  exit: 1
+  stderr: ["-o", x.xdmf, companion]
+  absent: ["{tmp}/x.xdmf"]
+
+- name: fibres_output_is_a_folder
+  run: sfrc-fibres -o .
+  exit: 1
+  stderr: ["-o", folder]

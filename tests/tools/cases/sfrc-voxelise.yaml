@@ -30,3 +30,22 @@
   exit: 1
   stderr: [voxels, "[1, 4096]"]
   absent: ["{tmp}/grid.h5"]
+
+# No output destroys data (the guard of every tool's -o, libs/app).
+- name: voxelise_output_is_its_input
+  run: >-
+    sfrc-fibres -o f.h5 -q && sh -c 'sha256sum f.h5 > before.txt; {bin}/sfrc-voxelise f.h5 -o f.h5; a=$?;
+    {bin}/sfrc-voxelise f.h5 -o ./o/../f.h5; b=$?; sha256sum -c before.txt >/dev/null && test $a -eq 1 && test $b -eq 1'
+  stderr: ["-o", "./o/../f.h5", "is the input f.h5"]
+
+- name: voxelise_output_is_a_hard_link_of_its_input
+  run: sfrc-fibres -o f.h5 -q && ln f.h5 g.h5 && {bin}/sfrc-voxelise f.h5 -o g.h5
+  exit: 1
+  stderr: ["-o", g.h5, "is the input f.h5"]
+
+- name: voxelise_companion_is_the_inputs_companion
+  run: >-
+    sfrc-fibres -o ff.h5 -q && sh -c 'sha256sum ff.xdmf > before.txt; {bin}/sfrc-voxelise ff.h5 -o ff.hdf5; a=$?;
+    sha256sum -c before.txt >/dev/null && test $a -eq 1'
+  stderr: ["-o", ff.hdf5, companion]
+  absent: ["{tmp}/ff.hdf5"]

@@ -20,6 +20,10 @@ struct ToolInfo {
   int max_inputs = 0;
   bool needs_output = true;  // -o required
   std::string default_output;
+  // What -o names: a file (checked by check_output_file before the tool runs: never an input,
+  // nothing but a regular file overwritten, its .xdmf companion colliding with nothing), or a
+  // folder the tool checks itself (sfrc-post).
+  bool output_is_folder = false;
   std::vector<std::pair<std::string, std::string>> flags;  // extra boolean flags: name, help
 };
 
@@ -40,6 +44,15 @@ struct Invocation {
 };
 
 using ToolMain = std::function<Json(Invocation&)>;
+
+// Refuses an output file that would destroy data: one that resolves to an input or the
+// configuration file (the same path through ".." or links, or a hard link of it), an existing
+// path that is not a regular file (a folder, a device), or one whose ParaView companion (.xdmf)
+// is the output itself, an input or an input's companion. Errors name -o, the value and why.
+void check_output_file(const std::string& output, const std::vector<std::string>& inputs,
+                       const std::string& config_path = "");
+
+
 
 // Returns the process exit code: 0 on success, 1 on an sfrc::Error, 2 on a usage error.
 int run_tool(int argc, char** argv, const ToolInfo& info, const ToolMain& main);
