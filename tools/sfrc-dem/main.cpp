@@ -14,6 +14,7 @@ using namespace sfrc;
 int main(int argc, char** argv) {
   app::ToolInfo info;
   info.name = "sfrc-dem";
+  info.estimate = dem::run_cost;
   info.summary =
       "Cohesive-beam DEM: scenes (tensile, delamination: DCB, ELS, MMB; custom) with interface links and explicit, "
       "linear-static or quasi-static solvers";

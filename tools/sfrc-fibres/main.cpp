@@ -9,6 +9,7 @@ using namespace sfrc;
 int main(int argc, char** argv) {
   app::ToolInfo info;
   info.name = "sfrc-fibres";
+  info.estimate = micro::fibres_cost;
   info.summary = "Random aligned short fibres (shape factor, volume fraction, scale ratio) in a periodic box";
   return app::run_tool(argc, argv, info, [](app::Invocation& inv) {
     const micro::GeneratorSettings settings = micro::read_generator_settings(inv.config);

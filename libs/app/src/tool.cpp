@@ -88,6 +88,11 @@ int run_tool(int argc, char** argv, const ToolInfo& info, const ToolMain& main) 
   cli.add_flag("-q,--quiet", quiet, "only warnings and errors");
   cli.add_flag("--version", show_version, "print the version and exit");
   cli.add_flag("--check", inv.check_only, "validate the configuration (keys, values, units) and exit");
+  bool estimate = false;
+  InputSizes sizes;
+  cli.add_flag("--estimate", estimate, "with --check: print the expected wall time and memory as JSON");
+  cli.add_option("--input-particles", sizes.particles, "with --estimate: particles of the specimen input");
+  cli.add_option("--input-voxels", sizes.voxels, "with --estimate: voxels per edge of the grid input");
   std::vector<std::unique_ptr<bool>> flag_storage;
   for (const auto& [name, help] : info.flags) {
     flag_storage.push_back(std::make_unique<bool>(false));
@@ -98,6 +103,7 @@ int run_tool(int argc, char** argv, const ToolInfo& info, const ToolMain& main) 
   } catch (const CLI::ParseError& e) {
     return cli.exit(e);
   }
+  if (estimate) inv.check_only = true;  // an estimate checks the configuration and runs nothing
   if (show_version) {
     std::cout << creator(info.name) << "\n";
     return 0;
@@ -136,6 +142,13 @@ int run_tool(int argc, char** argv, const ToolInfo& info, const ToolMain& main) 
     try {
       summary = main(inv);
     } catch (const CheckedOnly&) {
+      if (estimate) {
+        const CostEstimate cost = info.estimate ? info.estimate(inv.config, sizes) : CostEstimate{};
+        Json j = Json::object();
+        j["seconds"] = cost.seconds;
+        j["bytes"] = cost.bytes;
+        std::cout << j.dump() << std::endl;
+      }
       std::fprintf(stderr, "%s: configuration ok\n", info.name.c_str());
       return 0;
     }

@@ -223,4 +223,12 @@ void write_calibration(const std::string& path, const CalibrationResult& r, cons
   out.commit();
 }
 
+CostEstimate calibration_cost(const Config& config, const InputSizes& inputs) {
+  const double n = inputs.particles;
+  const double solves =
+      static_cast<double>(std::max<std::size_t>(1, config.has("r_mu") ? config.strings("r_mu").size() : 10)) *
+      static_cast<double>(std::max<std::size_t>(1, config.has("axes") ? config.strings("axes").size() : 3));
+  return {solves * 6.5e-5 * n, 14.5e3 * n};
+}
+
 }  // namespace sfrc::calib

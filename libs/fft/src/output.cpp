@@ -1,6 +1,7 @@
 #include "sfrc/fft/output.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include <fmt/format.h>
@@ -138,6 +139,17 @@ void write_local_fields_xdmf(const std::string& output, const MaterialGrid& mg) 
   x.arrays.push_back({"strain", "/fields/strain", "Float", 4, 6, "Cell"});
   x.arrays.push_back({"stress", "/fields/stress", "Float", 4, 6, "Cell"});
   io::write_xdmf(io::xdmf_companion(output), output, x);
+}
+
+CostEstimate homogenisation_cost(const Config& c, const InputSizes& inputs) {
+  const double voxels = inputs.voxels * inputs.voxels * inputs.voxels;
+  const std::string load = c.has("load") ? c.string("load") : "all";
+  const double cases = load == "all" ? 6 : load == "normal" ? 3 : 1;
+  const double per_iteration = 2.2e-9 * voxels * std::log2(std::max(voxels, 2.0));
+  CostEstimate e;
+  e.seconds = cases * (load == "uniaxial" ? 90 : 65) * per_iteration;
+  e.bytes = voxels * (c.has("memory") && c.string("memory") == "one-field" ? 50.0 : 100.0);
+  return e;
 }
 
 }  // namespace sfrc::fft

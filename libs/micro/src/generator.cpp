@@ -475,4 +475,10 @@ double minimum_surface_distance(const FibreSet& f) {
   return best;
 }
 
+CostEstimate fibres_cost(const Config& config, const InputSizes& inputs) {
+  (void)config;
+  (void)inputs;
+  return {0.1, 1e7};
+}
+
 }  // namespace sfrc::micro

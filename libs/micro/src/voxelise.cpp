@@ -190,4 +190,13 @@ Grid read_grid(const std::string& path) {
   return g;
 }
 
+CostEstimate voxelise_cost(const Config& config, const InputSizes& inputs) {
+  (void)inputs;
+  const double n = cost_number(config, "voxels", 128);
+  CostEstimate e;
+  e.seconds = 3e-9 * n * n * n + 2e-8 * n * n * n;
+  e.bytes = n * n * n * (config.has("composite") && config.string("composite") == "true" ? 5.0 : 1.0);
+  return e;
+}
+
 }  // namespace sfrc::micro

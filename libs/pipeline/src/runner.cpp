@@ -121,90 +121,42 @@ double input_particles(const Plan& plan, const Job& job) {
   return 10000;
 }
 
-Estimate estimate(const Plan& plan, const Job& job) {
-  Estimate e;
-  Config c = Config::empty("");
-  try {
-    c = Config::from_text(job.config_yaml, job.step);
-  } catch (const Error&) {
-    return e;
-  }
-  auto number = [&](const std::string& key, double fallback) {
-    if (!c.has(key)) return fallback;
+// Voxels per edge of a job's grid: the `voxels` of the voxelise step among its inputs, or 128.
+double input_voxels(const Plan& plan, const Job& job) {
+  for (std::size_t j : job.inputs) {
     try {
-      return parse_quantity(c.string(key)).value;
-    } catch (const Error&) {
-      return fallback;
-    }
-  };
-  if (job.tool == "sfrc-voxelise") {
-    const double n = number("voxels", 128);
-    e.seconds = 3e-9 * n * n * n + 2e-8 * n * n * n;
-    e.bytes = n * n * n * (c.has("composite") && c.string("composite") == "true" ? 5.0 : 1.0);
-  } else if (job.tool == "sfrc-fft") {
-    // Grid size from the input is unknown here: taken from the voxelise step's setting when it
-    // is a member parameter; otherwise 128^3. An iteration costs ~0.95 FFT pairs with the fused
-    // sweeps, 0.87 s at 256^3 on one core here (docs/benchmarks.md): 2.2e-9 s x V log2 V.
-    double n = 128;
-    for (std::size_t j : job.inputs) {
       const Config in = Config::from_text(plan.jobs[j].config_yaml, plan.jobs[j].step);
-      if (in.has("voxels")) n = parse_quantity(in.string("voxels")).value;
+      if (in.has("voxels")) return parse_quantity(in.string("voxels")).value;
+    } catch (const Error&) {
     }
-    const double voxels = n * n * n;
-    const std::string load = c.has("load") ? c.string("load") : "all";
-    const double cases = load == "all" ? 6 : load == "normal" ? 3 : 1;
-    const double per_iteration = 2.2e-9 * voxels * std::log2(std::max(voxels, 2.0));
-    e.seconds = cases * (load == "uniaxial" ? 90 : 65) * per_iteration;  // iterations at 1e-5..1e-6
-    e.bytes = voxels * (c.has("memory") && c.string("memory") == "one-field" ? 50.0 : 100.0);
-  } else if (job.tool == "sfrc-pack") {
-    // docs/benchmarks.md: 89-243 s for 1e6 particles on 2 cores, ~290 bytes per particle.
-    const double n = number("particles", 10000);
-    e.seconds = 2e-4 * n;
-    e.bytes = 290.0 * n;
-  } else if (job.tool == "sfrc-phases") {
-    const double n = input_particles(plan, job);
-    e.seconds = 0.2 + 2e-6 * n;
-    e.bytes = 120.0 * n;
-  } else if (job.tool == "sfrc-calibrate") {
-    // docs/benchmarks.md: ~1.3 s per linear-static solve at 20,000 particles, 14.5 kB per particle.
-    const double n = input_particles(plan, job);
-    const double solves = static_cast<double>(std::max<std::size_t>(1, c.has("r_mu") ? c.strings("r_mu").size() : 10)) *
-                          static_cast<double>(std::max<std::size_t>(1, c.has("axes") ? c.strings("axes").size() : 3));
-    e.seconds = solves * 6.5e-5 * n;
-    e.bytes = 14.5e3 * n;
-  } else if (job.tool == "sfrc-dem") {
-    // linear-static: one solve (6.5e-5 s and 14.5 kB per particle); quasi-static: ~3 per
-    // increment; explicit: ~4e6 particle-steps/s, 852 B per particle, and a rough 8e4 steps per
-    // loading period (the delamination runs of docs/validation.md: the true count depends on T1/dt).
-    const double n = input_particles(plan, job);
-    const std::string solver = c.has("solver") ? c.string("solver") : "linear-static";
-    if (solver == "explicit") {
-      const double periods = c.has("loading") && c.section("loading").has("periods")
-                                 ? parse_quantity(c.section("loading").string("periods")).value
-                                 : 20.0;
-      e.seconds = n * periods * 8e4 / 4e6;
-      e.bytes = 852.0 * n;
-    } else if (solver == "quasi-static" && c.has("quasi_static") && c.section("quasi_static").has("control") &&
-               c.section("quasi_static").string("control") != "displacement") {
-      // Path following through a delamination (docs/validation.md): 6 s at 600
-      // particles, 42 s at 1,500 (DCB), 85 s at 2,000 (MMB), 760 s at 4,000 (ELS): ~2.5e-5 n^2 s,
-      // within a factor of 2 to 3 (the increments follow the crack, the factorisations grow with n).
-      e.seconds = 2.5e-5 * n * n;
-      e.bytes = 14.5e3 * n;
-    } else {
-      const double increments = solver == "quasi-static" && c.has("quasi_static") && c.section("quasi_static").has("increments")
-                                    ? parse_quantity(c.section("quasi_static").string("increments")).value
-                                    : 5.0;
-      e.seconds = 6.5e-5 * n * (solver == "quasi-static" ? 3 * increments : 1.0);
-      e.bytes = 14.5e3 * n;
-    }
-  } else if (job.tool == "sfrc-fibres") {
-    e.seconds = 0.1;
-    e.bytes = 1e7;
-  } else {
-    e.seconds = 0.5;
-    e.bytes = 5e7;
   }
+  return 128;
+}
+
+// A job's cost as its tool estimates it (`--check --estimate`: the tool checks the configuration
+// and answers from it and the sizes of the inputs its steps will make); an invalid configuration
+// is an error naming the step, as when the plan runs.
+Estimate estimate(const Plan& plan, const RunOptions& o, const Job& job) {
+  char pattern[] = "/tmp/sfrc-estimate-XXXXXX";
+  const char* made = mkdtemp(pattern);
+  if (!made) throw Error("cannot make a temporary folder for the estimates");
+  const fs::path dir(made);
+  io::write_text_atomic((dir / "config.yaml").string(), job.config_yaml);
+  const std::vector<std::string> argv{(fs::path(o.tools_dir) / job.tool).string(), "config.yaml", "--check", "--estimate",
+                                      "--input-particles", std::to_string(input_particles(plan, job)),
+                                      "--input-voxels", std::to_string(input_voxels(plan, job))};
+  const pid_t pid = spawn(argv, (dir / "estimate.out").string(), (dir / "estimate.log").string(), dir.string(), job.key);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const std::string out = slurp((dir / "estimate.out").string()), log = slurp((dir / "estimate.log").string());
+  fs::remove_all(dir);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw Error(ErrorContext{plan.source, "steps." + job.step + ".with", "", ""},
+                "the configuration of step '" + job.label() + "' is not valid for " + job.tool + ":\n" + tail(log, 5));
+  Estimate e;
+  const Json j = Json::parse(out);
+  e.seconds = j.find("seconds")->number();
+  e.bytes = j.find("bytes")->number();
   return e;
 }
 
@@ -214,9 +166,14 @@ std::string describe_plan(const Plan& plan, const RunOptions& o) {
   int cached = 0;
   s << "plan " << plan.name << " (" << plan.source << "): " << plan.jobs.size() << " jobs in " << o.workdir << "\n";
   std::set<std::string> counted;  // jobs with the same key share one folder and run once
+  std::map<std::string, Estimate> estimates;
   for (const auto& job : plan.jobs) {
     const bool done = fs::exists(fs::path(job_folder(o, job)) / "done.json");
-    const Estimate e = estimate(plan, job);
+    if (!fs::exists(fs::path(o.tools_dir) / job.tool))
+      throw Error(ErrorContext{plan.source, "steps." + job.step + ".tool", job.tool, "an sfrc tool in " + o.tools_dir},
+                  "unknown tool");
+    if (!estimates.count(job.key)) estimates[job.key] = estimate(plan, o, job);
+    const Estimate& e = estimates[job.key];
     if (!done && counted.insert(job.key).second) total += e.seconds;
     peak = std::max(peak, e.bytes);
     cached += done;

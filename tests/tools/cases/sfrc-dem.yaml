@@ -115,3 +115,9 @@
       material: {E_mu: 10 GPa, r_mu: 0.5}
   run: sfrc-dem tensile.yaml --check
   stderr: [configuration ok]
+
+- name: dem_estimate_of_an_explicit_run
+  # The cost model beside the solver (dem::run_cost): 8e4 steps per period at 4e6
+  # particle-steps/s, 852 B per particle: 1,000 particles over 5 periods, 100 s and 852 kB.
+  run: sfrc-dem --check --estimate --input-particles 1000 --set scene=tensile --set solver=explicit --set material.E_mu="1 GPa" --set material.r_mu=0.5 --set material.density="1000 kg/m^3" --set loading.periods=5
+  values: {seconds: [100, 1e-9], bytes: [852000, 1e-6]}

@@ -31,3 +31,11 @@
   exit: 1
   stderr: [periods, only the keys of a step or the sweep can be removed]
   absent: ["{tmp}/runs"]
+
+- name: run_dry_run_checks_the_tools_configurations
+  # --dry-run asks every job's tool (--check --estimate): a configuration the run would refuse
+  # is refused before anything runs.
+  run: sfrc-run {data}/../pipelines/quickstart.yaml --dry-run --workdir w --set steps.fft.with.scheme=eyre-miltn
+  exit: 1
+  stderr: [steps.fft.with, eyre-miltn, "did you mean 'eyre-milton'"]
+  absent: ["{tmp}/w"]

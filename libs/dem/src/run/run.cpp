@@ -21,6 +21,20 @@ std::string work_folder(const std::string& output) {
   return (p.parent_path() / ("." + p.filename().string() + ".work")).string();
 }
 
+CostEstimate run_cost(const Config& c, const InputSizes& inputs) {
+  const double n = inputs.particles;
+  const std::string solver = c.has("solver") ? c.string("solver") : "linear-static";
+  if (solver == "explicit") {
+    const double periods = c.has("loading") ? cost_number(c.section("loading"), "periods", 20.0) : 20.0;
+    return {n * periods * 8e4 / 4e6, 852.0 * n};
+  }
+  const std::optional<Config> qs = c.optional_section("quasi_static");
+  if (solver == "quasi-static" && qs && qs->has("control") && qs->string("control") != "displacement")
+    return {2.5e-5 * n * n, 14.5e3 * n};
+  const double increments = solver == "quasi-static" && qs ? cost_number(*qs, "increments", 5.0) : 5.0;
+  return {6.5e-5 * n * (solver == "quasi-static" ? 3 * increments : 1.0), 14.5e3 * n};
+}
+
 // Inputs -> model (the beams, then each bond physics' sets) -> loading -> the scene on the model
 // -> the solver's run -> the scene kind's result -> the output file.
 Json run_scene(const Scene& scene, const RunOptions& o) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sfrc/core/config.hpp"
+#include "sfrc/core/cost.hpp"
 #include "sfrc/core/json.hpp"
 
 namespace sfrc::app {
@@ -24,6 +25,8 @@ struct ToolInfo {
   // nothing but a regular file overwritten, its .xdmf companion colliding with nothing), or a
   // folder the tool checks itself (sfrc-post).
   bool output_is_folder = false;
+  // The tool's cost model (--check --estimate prints its answer as JSON); none: a small job.
+  CostModel estimate;
   std::vector<std::pair<std::string, std::string>> flags;  // extra boolean flags: name, help
 };
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sfrc/core/cost.hpp"
 #include "sfrc/core/config.hpp"
 #include "sfrc/dem/model/build.hpp"
 #include "sfrc/dem/model/material.hpp"
@@ -78,5 +79,9 @@ std::vector<double> fit_polynomial(const std::vector<double>& x, const std::vect
 // Writes a file of kind `calibration` (docs/file-formats.md).
 void write_calibration(const std::string& path, const CalibrationResult& result, const std::string& tool,
                        const std::string& command_line, const std::string& config_yaml, const std::string& source);
+
+// sfrc-calibrate's cost: one linear-static tensile solve per r_mu and axis, ~1.3 s and
+// 14.5 kB per particle at 20,000 particles (docs/benchmarks.md).
+CostEstimate calibration_cost(const Config& config, const InputSizes& inputs);
 
 }  // namespace sfrc::calib

@@ -4,6 +4,7 @@
 // the first load case; and the memory a homogenisation needs per voxel.
 #include <string>
 
+#include "sfrc/core/cost.hpp"
 #include "sfrc/core/json.hpp"
 #include "sfrc/fft/settings.hpp"
 
@@ -28,5 +29,10 @@ Json write_effective_fft(io::File& file, const Homogenisation& h, const FftSetti
 // components, float32, [nz][ny][nx][6]) and their XDMF companion beside `output`.
 void write_local_fields(io::File& file, const MaterialGrid& mg, const FftSettings& s);
 void write_local_fields_xdmf(const std::string& output, const MaterialGrid& mg);
+
+// sfrc-fft's cost on a grid of inputs.voxels per edge: an iteration costs ~0.95 FFT pairs with
+// the fused sweeps, 0.87 s at 256^3 on one core here (docs/benchmarks.md): 2.2e-9 s x V log2 V;
+// 65 iterations per strain case at 1e-5..1e-6 (90 under stress loading).
+CostEstimate homogenisation_cost(const Config& config, const InputSizes& inputs);
 
 }  // namespace sfrc::fft

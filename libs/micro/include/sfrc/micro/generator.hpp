@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "sfrc/core/cost.hpp"
 #include "sfrc/core/config.hpp"
 #include "sfrc/micro/fibres.hpp"
 
@@ -65,5 +66,8 @@ FibreSet cut_subvolume(const FibreSet& periodic, const std::array<double, 3>& or
 
 // Smallest surface distance between any two fibres (periodic images included); +inf for < 2.
 double minimum_surface_distance(const FibreSet& fibres);
+
+// sfrc-fibres's cost: a fraction of a second and a few MB at any of the paper's sizes.
+CostEstimate fibres_cost(const Config& config, const InputSizes& inputs);
 
 }  // namespace sfrc::micro

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sfrc/core/cost.hpp"
 #include "sfrc/micro/fibres.hpp"
 
 namespace sfrc::micro {
@@ -42,5 +43,8 @@ struct GridFileInfo {
 };
 void write_grid(const std::string& path, const Grid& grid, const GridFileInfo& info);
 Grid read_grid(const std::string& path);
+
+// sfrc-voxelise's cost: centre sampling and, with composite voxels, the fraction per voxel.
+CostEstimate voxelise_cost(const Config& config, const InputSizes& inputs);
 
 }  // namespace sfrc::micro

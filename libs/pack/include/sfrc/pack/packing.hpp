@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "sfrc/core/cost.hpp"
 #include "sfrc/core/config.hpp"
 #include "sfrc/core/error.hpp"
 
@@ -104,5 +105,9 @@ Packing pack(const PackSettings& settings, PackReport* report = nullptr);
 // free to: a rattler has no overlap in its cage); `moved` counts them. Replaces pairs.
 void bond(Packing& packing, std::optional<double> coordination, std::optional<double> epsilon,
           int threads = 0, std::size_t* moved = nullptr);
+
+// sfrc-pack's cost: 89-243 s for 10^6 particles on 2 cores, ~290 bytes per particle
+// (docs/benchmarks.md).
+CostEstimate pack_cost(const Config& config, const InputSizes& inputs);
 
 }  // namespace sfrc::pack

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sfrc/core/cost.hpp"
 #include "sfrc/micro/fibres.hpp"
 #include "sfrc/pack/packing.hpp"
 #include "sfrc/pack/packing_file.hpp"
@@ -50,5 +51,8 @@ Model assign_phases(const Packing& packing, const micro::FibreSet& fibres, const
 
 // Bond kinds from phases: 0 if both matrix, 1 if both glass, 2 otherwise.
 std::vector<std::uint8_t> bond_kinds(const std::vector<std::uint32_t>& pairs, const std::vector<std::uint8_t>& phase);
+
+// sfrc-phases's cost: the distance of every particle to the nearest fibre axis.
+CostEstimate phases_cost(const Config& config, const InputSizes& inputs);
 
 }  // namespace sfrc::pack

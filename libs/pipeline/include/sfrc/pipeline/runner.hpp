@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sfrc/core/cost.hpp"
 #include "sfrc/pipeline/pipeline.hpp"
 
 namespace sfrc::pipeline {
@@ -17,12 +18,10 @@ struct RunOptions {
   bool dry_run = false;
 };
 
-struct Estimate {
-  double seconds = 0;
-  double bytes = 0;
-};
-// A rough cost of a job from its tool and configuration (docs/benchmarks.md figures).
-Estimate estimate(const Plan& plan, const Job& job);
+using Estimate = CostEstimate;
+// A job's cost as its tool estimates it (`TOOL config.yaml --check --estimate`, with the input
+// sizes its steps give: sfrc/core/cost.hpp); an invalid configuration is an error naming the step.
+Estimate estimate(const Plan& plan, const RunOptions& options, const Job& job);
 
 struct JobStatus {
   std::string folder;
