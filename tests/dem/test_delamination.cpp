@@ -133,7 +133,7 @@ TEST(Delamination, CrackTipControlFollowsPropagationWhereDisplacementControlStal
   const Json* report = j.find("solver_report");
   ASSERT_TRUE(report);
   const double tip_iterations = report->find("newton_iterations")->number();
-  EXPECT_GT(report->find("crack_tip_increments")->number(), 0.0);
+  EXPECT_GT(report->find("constrained_increments")->number(), 0.0);
 
   const DcbRun r = read_dcb(out);
   const auto& [d, F, a, diss, work, balance, w, h, a0, test] = r;
@@ -231,7 +231,7 @@ TEST(Delamination, QuasiStaticMmbWithTheLeverReachesTheEndAndBalancesItsEnergy) 
   const io::File f = io::File::open_read(out);
   const auto t = f.read<double>("series/time");
   EXPECT_DOUBLE_EQ(t.back(), 1.0);  // the final lever displacement, not past it
-  EXPECT_GT(number(j, "solver_report", "crack_tip_increments"), 10.0);
+  EXPECT_GT(number(j, "solver_report", "constrained_increments"), 10.0);
   ASSERT_GT(r.a.back(), r.a0 + 0.5e-3);
   EXPECT_GT(r.diss.back(), 0.0);
   EXPECT_LT(std::fabs(r.balance.back()), 0.005 * r.work.back());  // trapezoid rule over the increments

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "sfrc/core/rng.hpp"
-#include "sfrc/fft/material.hpp"
+#include "sfrc/fft/material_grid.hpp"
 
 namespace sfrc::fft::testing {
 

@@ -115,7 +115,7 @@ SolveResult run_quasi_static(RunContext& c) {
   report["increments"] = increments;
   report["newton_iterations"] = newton;
   if (path_following) {
-    report["crack_tip_increments"] = constrained;
+    report["constrained_increments"] = constrained;
     report["factorisations"] = qs.factorisations();
     report["column_solves"] = qs.column_solves();
     spdlog::info("path following: {} increments, {} Newton iterations, {} factorisations, {} solves for updates",

@@ -12,7 +12,7 @@
 #include "sfrc/core/cost.hpp"
 #include "sfrc/core/config.hpp"
 #include "sfrc/dem/model/build.hpp"
-#include "sfrc/dem/model/material.hpp"
+#include "sfrc/dem/model/phase_laws.hpp"
 #include "sfrc/dem/scenes/scene.hpp"
 
 namespace sfrc::calib {

@@ -20,7 +20,7 @@
 #include "sfrc/core/elasticity.hpp"
 #include "sfrc/fft/engine.hpp"
 #include "sfrc/fft/green.hpp"
-#include "sfrc/fft/material.hpp"
+#include "sfrc/fft/material_grid.hpp"
 #include "sfrc/fft/split_transforms.hpp"
 
 namespace sfrc::fft {

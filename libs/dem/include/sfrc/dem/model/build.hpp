@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "sfrc/dem/model/material.hpp"
+#include "sfrc/dem/model/phase_laws.hpp"
 #include "sfrc/dem/model/model.hpp"
 
 namespace sfrc::dem {

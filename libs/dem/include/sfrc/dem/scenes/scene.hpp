@@ -17,7 +17,7 @@
 #include "sfrc/dem/solvers/explicit.hpp"
 #include "sfrc/dem/solvers/linear_static.hpp"
 #include "sfrc/dem/solvers/quasi_static.hpp"
-#include "sfrc/dem/model/material.hpp"
+#include "sfrc/dem/model/phase_laws.hpp"
 #include "sfrc/dem/model/model.hpp"
 #include "sfrc/dem/scenes/scene_kind.hpp"
 

@@ -1,4 +1,4 @@
-#include "sfrc/fft/material.hpp"
+#include "sfrc/fft/material_grid.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "fft_test_grids.hpp"
-#include "sfrc/fft/material.hpp"
+#include "sfrc/fft/material_grid.hpp"
 
 using namespace sfrc;
 using namespace sfrc::fft;

@@ -1,4 +1,4 @@
-#include "sfrc/dem/model/material.hpp"
+#include "sfrc/dem/model/phase_laws.hpp"
 
 #include <algorithm>
 #include <cmath>
