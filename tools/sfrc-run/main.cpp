@@ -71,6 +71,10 @@ int main(int argc, char** argv) {
       return tool_version(options.tools_dir, tool);
     });
     if (options.workdir.empty()) options.workdir = (fs::path("runs") / plan.name).string();
+    std::error_code ec;
+    if (fs::exists(options.workdir, ec) && !fs::is_directory(options.workdir, ec))
+      throw Error(ErrorContext{"(command line)", "--workdir", options.workdir, "a folder (made when missing)"},
+                  "it exists and is not a folder");
     if (options.dry_run) {
       std::printf("%s", pipeline::describe_plan(plan, options).c_str());
       return 0;
@@ -96,6 +100,9 @@ int main(int argc, char** argv) {
     }
     return 0;
   } catch (const Error& e) {
+    std::fprintf(stderr, "sfrc-run: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {  // a file system or allocation failure: reported, never an abort
     std::fprintf(stderr, "sfrc-run: error: %s\n", e.what());
     return 1;
   }

@@ -1,9 +1,12 @@
 #include "sfrc/micro/generator.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <numeric>
 #include <sstream>
 
@@ -117,6 +120,23 @@ GeneratorSettings read_generator_settings(const Config& c) {
   }
   if (box < 2 * (s.fibre_diameter + s.min_gap))
     c.fail("scale_ratio", "the box is narrower than two fibre diameters");
+  // The box volume and a fibre's must be numbers (not 0 or infinite in double precision), and the
+  // fibres the box holds at the target fraction must fit this machine's memory (~200 B each with
+  // the packing's cell lists) before anything is allocated.
+  const double box_volume = box * box * box;
+  const double fibre_volume = std::numbers::pi / 4 * s.fibre_diameter * s.fibre_diameter * s.lengths.mean();
+  if (!(std::isfinite(box_volume) && box_volume > 0 && std::isfinite(fibre_volume) && fibre_volume > 0))
+    c.fail("fibre_diameter", "the box or a fibre has no volume in double precision at this size", "(1e-90, 1e90) m");
+  const double fibres = s.volume_fraction * box_volume / fibre_volume;
+  constexpr double kBytesPerFibre = 200;
+  const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  if (fibres * kBytesPerFibre > 0.5 * memory) {
+    std::ostringstream m;
+    m << "about " << fibres << " fibres (volume_fraction x box / fibre volume, box = (scale_ratio x length)^3) need "
+      << fibres * kBytesPerFibre / 1e9 << " GB, more than half of this machine's " << memory / 1e9 << " GB";
+    c.fail(c.has("shape_factor") ? "shape_factor" : "scale_ratio", m.str(),
+           "at most " + std::to_string(static_cast<long long>(0.5 * memory / kBytesPerFibre)) + " fibres");
+  }
   return s;
 }
 

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <set>
@@ -107,6 +108,8 @@ const std::set<std::string> kPipelineKeys{"name", "description", "parameters", "
 
 YAML::Node read_document(const std::string& path) {
   YAML::Node doc;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail(path, "", "", "a folder, not a pipeline file", "a YAML pipeline file");
   try {
     doc = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
@@ -243,6 +246,11 @@ std::vector<Step> read_steps(const YAML::Node& doc, const std::string& path, std
     }
     if (!n["tool"]) fail(path, where + ".tool", "", "missing tool");
     s.tool = n["tool"].as<std::string>();
+    // A tool by its name, found beside sfrc-run: a path would run anything, and write outside the
+    // work folder (job folders are named after the tool).
+    const bool name_ok = s.tool.rfind("sfrc-", 0) == 0 && s.tool.size() > 5 &&
+                         s.tool.find_first_not_of("abcdefghijklmnopqrstuvwxyz-", 5) == std::string::npos;
+    if (!name_ok) fail(path, where + ".tool", s.tool, "not a tool name", "the name of an sfrc tool (sfrc-fft, sfrc-dem, ...)");
     s.with = n["with"] ? n["with"] : YAML::Node(YAML::NodeType::Map);
     if (n["inputs"])
       for (const auto& i : n["inputs"]) s.inputs.push_back(i.as<std::string>());

@@ -63,3 +63,16 @@
   run: sfrc-fibres -o .
   exit: 1
   stderr: ["-o", folder]
+
+- name: fibres_too_many_for_the_memory
+  # shape_factor 1e6: about 7e11 fibres in the box, refused before anything is allocated.
+  run: sfrc-fibres -o f.h5 --set shape_factor=1e6
+  exit: 1
+  stderr: [shape_factor, fibres, "GB"]
+  absent: ["{tmp}/f.h5"]
+
+- name: fibres_diameter_without_volume
+  run: sfrc-fibres -o f.h5 --set fibre_diameter=1e-300
+  exit: 1
+  stderr: [fibre_diameter, no volume]
+  absent: ["{tmp}/f.h5"]

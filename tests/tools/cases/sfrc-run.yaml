@@ -39,3 +39,22 @@
   exit: 1
   stderr: [steps.fft.with, eyre-miltn, "did you mean 'eyre-milton'"]
   absent: ["{tmp}/w"]
+
+# Bad paths end in a clear error, never an abort, and create nothing.
+- name: run_tool_is_a_path
+  files: {p.yaml: "name: t\nsteps:\n  a: {tool: /bin/sh}\n"}
+  run: sfrc-run p.yaml --workdir w
+  exit: 1
+  stderr: [steps.a.tool, /bin/sh, not a tool name]
+  absent: ["{tmp}/w", "/bin/sh/"]
+
+- name: run_workdir_is_a_file
+  files: {wf: "x"}
+  run: sfrc-run {data}/../pipelines/quickstart.yaml --workdir wf
+  exit: 1
+  stderr: ["--workdir", wf, not a folder]
+
+- name: run_pipeline_is_a_folder
+  run: sfrc-run {tmp}
+  exit: 1
+  stderr: [a folder, not a pipeline file]
