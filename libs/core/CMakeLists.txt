@@ -9,7 +9,7 @@ add_custom_target(sfrc_git_revision
 
 sfrc_add_library(core
   SOURCES src/error.cpp src/units.cpp src/config.cpp src/log.cpp src/progress.cpp src/rng.cpp
-          src/hash.cpp src/json.cpp src/elasticity.cpp src/paths.cpp src/materials.cpp ${SFRC_VERSION_CPP}
+          src/hash.cpp src/json.cpp src/elasticity.cpp src/paths.cpp src/materials.cpp src/lock.cpp ${SFRC_VERSION_CPP}
   PUBLIC_DEPS spdlog::spdlog fmt::fmt
   PRIVATE_DEPS yaml-cpp)
 add_dependencies(sfrc_core sfrc_git_revision)

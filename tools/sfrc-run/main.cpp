@@ -7,10 +7,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/json.hpp"
+#include "sfrc/core/lock.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/core/version.hpp"
 #include "sfrc/pipeline/runner.hpp"
@@ -79,6 +81,13 @@ int main(int argc, char** argv) {
       std::printf("%s", pipeline::describe_plan(plan, options).c_str());
       return 0;
     }
+    // One sfrc-run per work folder: a second one would run every job again beside the first.
+    fs::create_directories(options.workdir);
+    const std::string lock_file = (fs::path(options.workdir) / ".sfrc-run.lock").string();
+    const std::optional<FileLock> lock = FileLock::try_lock(lock_file);
+    if (!lock)
+      throw Error(ErrorContext{"(command line)", "--workdir", options.workdir, "a folder no other sfrc-run works in"},
+                  "another sfrc-run is running in this folder (it holds " + lock_file + "): wait for it");
     const pipeline::RunReport report = pipeline::run_plan(plan, options);
     // Final outputs: jobs that no other job consumes.
     std::set<std::size_t> consumed;

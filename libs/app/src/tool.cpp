@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "sfrc/core/error.hpp"
+#include "sfrc/core/lock.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/core/version.hpp"
 
@@ -138,6 +140,14 @@ int run_tool(int argc, char** argv, const ToolInfo& info, const ToolMain& main) 
     if (info.needs_output && !inv.check_only && !info.output_is_folder) {
       check_output_file(inv.output, inv.inputs, inv.config_path);
     }
+    // One process per output: a second one refuses instead of sharing its work folder.
+    const std::filesystem::path parent = std::filesystem::path(inv.output).parent_path();
+    const bool locks = info.needs_output && !inv.check_only && !inv.output.empty() &&
+                       (parent.empty() || std::filesystem::is_directory(parent));
+    const std::optional<FileLock> lock = locks ? FileLock::try_lock(lock_path_of(inv.output)) : std::nullopt;
+    if (locks && !lock)
+      throw Error(ErrorContext{"(command line)", "-o", inv.output, "an output no other running sfrc tool writes"},
+                  "another process is writing this output (it holds " + lock_path_of(inv.output) + "): wait for it");
     Json summary;
     try {
       summary = main(inv);

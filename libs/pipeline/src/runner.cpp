@@ -106,6 +106,20 @@ std::string job_output(const RunOptions& o, const Job& job) {
   return (fs::path(job_folder(o, job)) / (writes_folder(job.tool) ? "report" : short_name(job.tool) + ".h5")).string();
 }
 
+// Whether a job's recorded result can be reused: done.json, and an output that is whole (an HDF5
+// file with its root `kind`, or a report folder of sfrc-post); a broken one runs again.
+bool cached_and_whole(const RunOptions& o, const Job& job) {
+  if (!fs::exists(fs::path(job_folder(o, job)) / "done.json")) return false;
+  const std::string out = job_output(o, job);
+  if (writes_folder(job.tool)) return fs::exists(fs::path(out) / ".sfrc-post-report");
+  try {
+    return io::File::open_read(out).has_attribute("kind");
+  } catch (const Error&) {
+    spdlog::warn("{}: the recorded output {} is not a whole sfrc file: the step runs again", job.label(), out);
+    return false;
+  }
+}
+
 // Particles of a job's specimen: the `particles` of the packing step among its inputs (through a
 // phases step), or 10,000.
 double input_particles(const Plan& plan, const Job& job) {
@@ -168,7 +182,7 @@ std::string describe_plan(const Plan& plan, const RunOptions& o) {
   std::set<std::string> counted;  // jobs with the same key share one folder and run once
   std::map<std::string, Estimate> estimates;
   for (const auto& job : plan.jobs) {
-    const bool done = fs::exists(fs::path(job_folder(o, job)) / "done.json");
+    const bool done = cached_and_whole(o, job);
     if (!fs::exists(fs::path(o.tools_dir) / job.tool))
       throw Error(ErrorContext{plan.source, "steps." + job.step + ".tool", job.tool, "an sfrc tool in " + o.tools_dir},
                   "unknown tool");
@@ -198,7 +212,7 @@ RunReport run_plan(const Plan& plan, const RunOptions& o) {
     JobStatus& st = report.jobs[i];
     st.folder = job_folder(o, job);
     st.output = job_output(o, job);
-    st.cached = fs::exists(fs::path(st.folder) / "done.json");
+    st.cached = cached_and_whole(o, job);
     if (!fs::exists(fs::path(o.tools_dir) / job.tool))
       throw Error(ErrorContext{plan.source, "steps." + job.step + ".tool", job.tool,
                                "an sfrc tool in " + o.tools_dir},

@@ -121,3 +121,20 @@
   # particle-steps/s, 852 B per particle: 1,000 particles over 5 periods, 100 s and 852 kB.
   run: sfrc-dem --check --estimate --input-particles 1000 --set scene=tensile --set solver=explicit --set material.E_mu="1 GPa" --set material.r_mu=0.5 --set material.density="1000 kg/m^3" --set loading.periods=5
   values: {seconds: [100, 1e-9], bytes: [852000, 1e-6]}
+
+- name: dem_two_runs_on_one_output
+  # The first run holds the output's lock; the second, started while it runs, refuses at once
+  # (before, both shared one work folder and the file kept 1 of 4 snapshots); the first ends well.
+  files:
+    slow.yaml: |
+      scene: tensile
+      solver: explicit
+      material: {E_mu: 10 GPa, r_mu: 0.5, density: 1000 kg/m^3}
+      loading: {periods: 100}
+      output: {frames: 4}
+  run: >-
+    sfrc-pack -o pack.h5 --set particles=400 --set compacity=0.55 -q && sh -c '{bin}/sfrc-dem slow.yaml pack.h5 -o run.h5 -q & first=$!;
+    sleep 0.5; {bin}/sfrc-dem slow.yaml pack.h5 -o run.h5 -q; second=$?; wait $first; test $? -eq 0 && test $second -eq 1'
+  stderr: ["-o", run.h5, another process is writing this output]
+  creates: ["{tmp}/run.h5"]
+  absent: ["{tmp}/.run.h5.lock", "{tmp}/.run.h5.work"]

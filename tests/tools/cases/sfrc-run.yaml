@@ -58,3 +58,18 @@
   run: sfrc-run {tmp}
   exit: 1
   stderr: [a folder, not a pipeline file]
+
+- name: run_two_runs_on_one_folder
+  # A second sfrc-run on the work folder of a running one refuses (before, both ran every job).
+  files: {p.yaml: "name: t\nsteps:\n  pack: {tool: sfrc-pack, with: {particles: 10000, periodic: true}}\n"}
+  run: >-
+    sfrc-run --version > /dev/null && sh -c '{bin}/sfrc-run p.yaml --workdir w -q & first=$!; sleep 0.3;
+    {bin}/sfrc-run p.yaml --workdir w -q; second=$?; wait $first; test $? -eq 0 && test $second -eq 1'
+  stderr: ["--workdir", another sfrc-run is running in this folder]
+
+- name: run_broken_cached_output_runs_again
+  # A recorded output that is not a whole file (here truncated) is not served from the cache.
+  files: {p.yaml: "name: t\nsteps:\n  fibres: {tool: sfrc-fibres}\n"}
+  run: >-
+    sfrc-run p.yaml --workdir w -q && sh -c 'for f in w/fibres/*/fibres.h5; do : > "$f"; done; {bin}/sfrc-run p.yaml --workdir w'
+  stderr: [not a whole sfrc file, "1 steps ran, 0 were cached"]
