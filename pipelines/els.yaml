@@ -11,7 +11,7 @@
 # d = 0.82 mm, the paper's 2.5e3 MPa at its 10 particles across the thickness being 0.25 mm.
 #   sfrc-run pipelines/els.yaml                                       (reduced: 4,000 particles)
 #   sfrc-run pipelines/els.yaml --set width="20 mm" --set particles=198000 --set strength="2.5e3 MPa" --dry-run
-#   sfrc-run pipelines/els.yaml --set sweep=~ --set steps.dem.with.solver=quasi-static --set steps.dem.with.explicit=~ --set steps.dem.with.loading=~ \
+#   sfrc-run pipelines/els.yaml --set 'sweep=~' --set steps.dem.with.solver=quasi-static --set 'steps.dem.with.explicit=~' --set 'steps.dem.with.loading=~' \
 #     --set 'steps.dem.with.linear={solver: direct}' \
 #     --set 'steps.dem.with.quasi_static={control: dissipation, increments: 5, dissipation_step: 4, tolerance: 1e-4, max_iterations: 60}'
 #                     (the rate-independent answer by path following: about 13 min, RMS of F 14 % against 34 %; docs/validation.md)

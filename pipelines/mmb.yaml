@@ -12,7 +12,7 @@
 # about 3 mean diameters (sigma ~ 306 MPa, tau ~ 430 MPa at d = 0.7 mm; the paper: 1.4e4 / 3.5e3 MPa).
 #   sfrc-run pipelines/mmb.yaml                                        (reduced: 5,000 particles)
 #   sfrc-run pipelines/mmb.yaml --set width="10 mm" --set particles=237000 --set normal_strength="1.4e4 MPa" --set shear_strength="3.5e3 MPa" --dry-run
-#   sfrc-run pipelines/mmb.yaml --set sweep=~ --set steps.dem.with.solver=quasi-static --set steps.dem.with.explicit=~ --set steps.dem.with.loading=~ \
+#   sfrc-run pipelines/mmb.yaml --set 'sweep=~' --set steps.dem.with.solver=quasi-static --set 'steps.dem.with.explicit=~' --set 'steps.dem.with.loading=~' \
 #     --set 'steps.dem.with.linear={solver: direct}' \
 #     --set 'steps.dem.with.quasi_static={control: dissipation, increments: 5, dissipation_step: 4, tolerance: 1e-4, max_iterations: 60}'
 #                     (the rate-independent answer by path following; docs/validation.md)

@@ -31,6 +31,9 @@ CalibrationSettings read_calibration_settings(const Config& c) {
     c.mark_used("r_mu");
   }
   std::sort(s.r_mu.begin(), s.r_mu.end());
+  // The fits need distinct grid points: a repeated r_mu adds a point that says nothing new.
+  if (std::adjacent_find(s.r_mu.begin(), s.r_mu.end()) != s.r_mu.end())
+    c.fail("r_mu", "a value is given twice: the fits need distinct grid points", "3 or more distinct values in (0, 1]");
   s.nu_mu = c.number("nu_mu", 0.3, Range::open(-1.0, 0.5));
   s.E_mu = c.quantity("E_mu", "1 GPa", dim::pressure, Range::positive());
   s.axes.clear();

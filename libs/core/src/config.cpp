@@ -26,6 +26,25 @@ struct Config::Node {
 
 namespace {
 
+// The dotted path of the first key that a mapping of `n` repeats, "" when none (YAML parsers
+// keep the first and drop the other silently).
+std::string repeated_key(const YAML::Node& n, const std::string& path) {
+  if (n.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : YAML::Dump(kv.first);
+      const std::string at = path.empty() ? key : path + "." + key;
+      if (!seen.insert(key).second) return at;
+      if (const std::string r = repeated_key(kv.second, at); !r.empty()) return r;
+    }
+  } else if (n.IsSequence()) {
+    std::size_t i = 0;
+    for (const auto& item : n)
+      if (const std::string r = repeated_key(item, path + "[" + std::to_string(i++) + "]"); !r.empty()) return r;
+  }
+  return "";
+}
+
 std::string format_number(double x) {
   std::ostringstream s;
   s.precision(10);
@@ -77,6 +96,8 @@ Config Config::from_text(const std::string& text, const std::string& source) {
                 "malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
                     std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
+  if (const std::string twice = repeated_key(state->root, ""); !twice.empty())
+    throw Error(ErrorContext{source, twice, "", "each key once in a mapping"}, "the key is given twice");
   if (state->root.IsNull()) state->root = YAML::Node(YAML::NodeType::Map);
   if (!state->root.IsMap())
     throw Error(ErrorContext{source, "", "", "a YAML mapping of keys to values"},

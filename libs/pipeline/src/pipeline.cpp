@@ -110,6 +110,7 @@ YAML::Node read_document(const std::string& path) {
   YAML::Node doc;
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) fail(path, "", "", "a folder, not a pipeline file", "a YAML pipeline file");
+  if (std::filesystem::exists(path, ec)) Config::from_file(path);  // refuses a key given twice, naming it
   try {
     doc = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
@@ -211,6 +212,7 @@ Sweep read_sweep(const YAML::Node& doc, const std::map<std::string, YAML::Node>&
     dims.push_back(d);
   };
   if (const YAML::Node sweep = doc["sweep"]) {
+    if (!sweep.IsMap()) fail(path, "sweep", YAML::Dump(sweep), "a sweep is a mapping", "sweep: {matrix: [...], zip: [[...]]}");
     for (const auto& kv : sweep) {
       const std::string k = kv.first.as<std::string>();
       if (k == "matrix") {
@@ -405,6 +407,10 @@ Plan load_plan(const std::string& path, const std::vector<std::string>& override
   Plan plan;
   plan.source = path;
   plan.name = doc["name"] ? doc["name"].as<std::string>() : "pipeline";
+  // The name is a folder under runs/: one plain component.
+  if (plan.name.empty() || plan.name == "." || plan.name == ".." ||
+      plan.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") != std::string::npos)
+    fail(path, "name", plan.name, "not a plain folder name", "letters, digits, '_', '.', '-' (no '/')");
   std::map<std::string, YAML::Node> params;
   for (const auto& kv : doc["parameters"]) params[kv.first.as<std::string>()] = kv.second;
   Sweep sweep = read_sweep(doc, params, path);

@@ -51,3 +51,9 @@
   exit: 1
   stderr: [fibres.h5, wrong kind]
   absent: ["{tmp}/cal.h5"]
+
+- name: calibrate_repeated_grid_points
+  run: sfrc-pack -o pack.h5 --set particles=300 --set compacity=0.55 -q && {bin}/sfrc-calibrate pack.h5 -o cal.h5 --set r_mu=[0.5,0.5,0.5,0.5]
+  exit: 1
+  stderr: [r_mu, given twice, distinct]
+  absent: ["{tmp}/cal.h5"]

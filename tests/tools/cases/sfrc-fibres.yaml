@@ -76,3 +76,10 @@
   exit: 1
   stderr: [fibre_diameter, no volume]
   absent: ["{tmp}/f.h5"]
+
+- name: fibres_key_given_twice
+  files: {f.yaml: "volume_fraction: 0.1\nseed: 3\nvolume_fraction: 0.2\n"}
+  run: sfrc-fibres f.yaml -o f.h5
+  exit: 1
+  stderr: [f.yaml, volume_fraction, given twice]
+  absent: ["{tmp}/f.h5"]

@@ -73,3 +73,22 @@
   run: >-
     sfrc-run p.yaml --workdir w -q && sh -c 'for f in w/fibres/*/fibres.h5; do : > "$f"; done; {bin}/sfrc-run p.yaml --workdir w'
   stderr: [not a whole sfrc file, "1 steps ran, 0 were cached"]
+
+- name: run_pipeline_name_is_a_path
+  files: {p.yaml: "name: ../../../x\nsteps:\n  fibres: {tool: sfrc-fibres}\n"}
+  run: sfrc-run p.yaml
+  exit: 1
+  stderr: [name, ../../../x, not a plain folder name]
+  absent: ["{tmp}/runs", "{tmp}/../../x"]
+
+- name: run_sweep_is_not_a_mapping
+  files: {p.yaml: "name: t\nparameters: {seed: [1, 2]}\nsweep: seed\nsteps:\n  fibres: {tool: sfrc-fibres, with: {seed: \"${seed}\"}}\n"}
+  run: sfrc-run p.yaml --dry-run
+  exit: 1
+  stderr: [sweep, a sweep is a mapping]
+
+- name: run_step_given_twice
+  files: {p.yaml: "name: t\nsteps:\n  fibres: {tool: sfrc-fibres}\n  fibres: {tool: sfrc-fibres, with: {seed: 2}}\n"}
+  run: sfrc-run p.yaml --dry-run
+  exit: 1
+  stderr: [steps.fibres, given twice]
