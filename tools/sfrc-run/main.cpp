@@ -92,7 +92,9 @@ int main(int argc, char** argv) {
     // Final outputs: jobs that no other job consumes.
     std::set<std::size_t> consumed;
     for (const auto& j : plan.jobs) consumed.insert(j.inputs.begin(), j.inputs.end());
-    spdlog::info("{}: {} steps ran, {} were cached, {:.1f} s", plan.name, report.ran, report.cached, report.seconds);
+    const std::size_t shared = plan.jobs.size() - static_cast<std::size_t>(report.ran + report.cached);
+    spdlog::info("{}: {} steps ran, {} were cached{}, {:.1f} s", plan.name, report.ran, report.cached,
+                 shared ? fmt::format(", {} shared the run of an identical step", shared) : "", report.seconds);
     for (std::size_t i = 0; i < plan.jobs.size(); ++i) {
       if (consumed.count(i)) continue;
       // Reports print their table.

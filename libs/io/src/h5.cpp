@@ -1,8 +1,10 @@
 #include "sfrc/io/h5.hpp"
 
 #include <hdf5.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -432,7 +434,16 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
   const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) fs::create_directories(dir, ec);
-  temp_ = (dir / ("." + p.filename().string() + ".tmp." + std::to_string(getpid()))).string();
+  const std::string stem = "." + p.filename().string() + ".tmp.";
+  // Temporaries of this output left by processes that no longer live (killed before commit).
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(stem, 0) != 0) continue;
+    const std::string pid = name.substr(stem.size());
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (::kill(static_cast<pid_t>(std::stol(pid)), 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
+  }
+  temp_ = (dir / (stem + std::to_string(getpid()))).string();
   file_ = File::create(temp_);
   file_.file_ = path_;  // errors name the final file
 }

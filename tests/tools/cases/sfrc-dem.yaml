@@ -138,3 +138,10 @@
   stderr: ["-o", run.h5, another process is writing this output]
   creates: ["{tmp}/run.h5"]
   absent: ["{tmp}/.run.h5.lock", "{tmp}/.run.h5.work"]
+
+- name: dem_failed_linear_static_run_leaves_no_work_folder
+  # A linear-static run that fails after its first snapshot (a model with no boundary cannot be
+  # solved) leaves neither output nor work folder (it has nothing to resume).
+  run: sfrc-pack -o pack.h5 --set particles=300 --set compacity=0.55 -q && {bin}/sfrc-dem pack.h5 -o run.h5 --set material.E_mu="1 GPa" --set material.r_mu=0.5 --set linear.solver=direct
+  exit: 1
+  absent: ["{tmp}/run.h5", "{tmp}/.run.h5.work"]

@@ -83,3 +83,9 @@
   exit: 1
   stderr: [f.yaml, volume_fraction, given twice]
   absent: ["{tmp}/f.h5"]
+
+- name: fibres_stale_temporary_of_a_dead_process_is_removed
+  # A temporary of this output whose process is gone (no process has pid 2147483646: Linux's
+  # pid_max is at most 2^22) is removed by the next writer; a live process's (this shell's) is kept.
+  run: sfrc-fibres -o f.h5 -q && sh -c 'touch .g.h5.tmp.2147483646 .g.h5.tmp.$$ && {bin}/sfrc-fibres -o g.h5 -q && test ! -e .g.h5.tmp.2147483646 && test -e .g.h5.tmp.$$ && rm .g.h5.tmp.$$'
+  creates: ["{tmp}/g.h5"]

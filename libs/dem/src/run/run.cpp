@@ -97,9 +97,17 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
                want_effective ? 0 : scene.output.frames};
   c.checkpoint = (fs::path(c.work) / "checkpoint.h5").string();
   const double t_solve = now();
-  SolveResult solved = scene.solver == SolverKind::linear_static ? run_linear_static(c)
-                       : scene.solver == SolverKind::quasi_static ? run_quasi_static(c)
-                                                                  : run_explicit(c);
+  SolveResult solved;
+  try {
+    solved = scene.solver == SolverKind::linear_static  ? run_linear_static(c)
+             : scene.solver == SolverKind::quasi_static ? run_quasi_static(c)
+                                                        : run_explicit(c);
+  } catch (...) {
+    // The explicit and quasi-static runs keep their work folder for --resume; a linear-static
+    // run has nothing to resume: its snapshots go with it.
+    if (scene.solver == SolverKind::linear_static) fs::remove_all(c.work);
+    throw;
+  }
   Json& solver_json = solved.report;
   if (!solver_json.find("seconds")) solver_json["seconds"] = now() - t_solve;
   if (dynamic) {
