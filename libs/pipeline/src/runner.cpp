@@ -293,10 +293,14 @@ RunReport run_plan(const Plan& plan, const RunOptions& o) {
     JobStatus& st = report.jobs[i];
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
       stop_children();
+      // Ctrl-C reaches the steps too (one process group): an interruption, not a failure.
+      if (g_interrupted) throw Error("interrupted: finished jobs are kept; run the same command again to resume");
       const std::string log = (fs::path(st.folder) / "log.txt").string();
+      const std::string how = WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
+                              : WIFSIGNALED(status) ? std::string("killed by signal ") + std::to_string(WTERMSIG(status))
+                                                    : std::string("stopped");
       throw Error(ErrorContext{plan.source, "steps." + plan.jobs[i].step, plan.jobs[i].label(), ""},
-                  "step failed (exit " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + "); log " + log +
-                      ":\n" + tail(slurp(log), 8) + "finished steps are kept");
+                  "step failed (" + how + "); log " + log + ":\n" + tail(slurp(log), 8) + "finished steps are kept");
     }
     Json done = Json::object();
     done["step"] = plan.jobs[i].step;

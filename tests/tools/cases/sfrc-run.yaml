@@ -92,3 +92,12 @@
   run: sfrc-run p.yaml --dry-run
   exit: 1
   stderr: [steps.fibres, given twice]
+
+- name: run_ctrl_c_is_an_interruption
+  # Ctrl-C signals the whole process group (setsid gives sfrc-run one of its own here): the step
+  # it was running dies by the signal too, and that is an interruption, not "step failed".
+  files: {p.yaml: "name: t\nsteps:\n  pack: {tool: sfrc-pack, with: {particles: 40000, periodic: true}}\n"}
+  run: >-
+    sfrc-run --version > /dev/null && sh -c 'setsid {bin}/sfrc-run p.yaml --workdir w -q & pid=$!; sleep 1;
+    /bin/kill -INT -- -$pid; wait $pid; test $? -eq 1'
+  stderr: [interrupted, run the same command again to resume]
