@@ -57,6 +57,7 @@ void check_output_file(const std::string& output, const std::vector<std::string>
     if (!ea && !eb && ca == cb) return true;
     return fs::exists(a, ea) && fs::exists(b, eb) && fs::equivalent(a, b, ea);
   };
+  if (output.empty()) refuse("an empty path");
   const fs::path out(output);
   std::error_code ec;
   const fs::file_status st = fs::status(out, ec);

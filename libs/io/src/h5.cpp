@@ -417,6 +417,8 @@ File File::open_read(const std::string& path) {
   silence();
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(ErrorContext{path, "", "", ""}, "no such file");
+  if (fs::is_directory(path, ec))
+    throw Error(ErrorContext{path, "", "", "an HDF5 file written by sfrc"}, "a folder, not a file");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw Error(ErrorContext{path, "", "", "an HDF5 file written by sfrc"}, "not an HDF5 file");
   Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), close_file);
   if (!f.valid()) throw Error(ErrorContext{path, "", "", ""}, "cannot open the HDF5 file (corrupt or truncated?)");

@@ -52,7 +52,8 @@ File open_kind(const std::string& path, const std::string& kind) {
   const std::string actual = f.has_attribute("kind") ? f.attribute_string("kind") : "";
   if (actual != kind)
     throw Error(ErrorContext{path, "@kind", actual, kind},
-                "wrong kind of file: this input must be a '" + kind + "' file");
+                std::string("wrong kind of file: this input must be ") + (kind.find_first_of("aeiou") == 0 ? "an" : "a") +
+                    " '" + kind + "' file");
   return f;
 }
 

@@ -57,3 +57,9 @@
   exit: 1
   stderr: [r_mu, given twice, distinct]
   absent: ["{tmp}/cal.h5"]
+
+- name: calibrate_wrong_kind_does_not_name_another_tool
+  run: sfrc-fibres -o f.h5 -q && {bin}/sfrc-calibrate f.h5 -o cal.h5
+  exit: 1
+  stderr: [f.h5, "the specimen is a 'packing'"]
+  absent: ["{tmp}/cal.h5"]

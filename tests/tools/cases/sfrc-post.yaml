@@ -72,3 +72,9 @@
     sfrc-meanfield {data}/examples/pa6-gf30-meanfield.yaml -o mf.h5 -q && {bin}/sfrc-post t.yaml mf.h5 -o report -q &&
     echo stale > report/table.md && {bin}/sfrc-post t.yaml mf.h5 -o report -q && ! grep -q stale report/table.md
   creates: ["{tmp}/report/table.md", "{tmp}/report/.sfrc-post-report"]
+
+- name: post_wrong_kind_names_it_with_its_article
+  run: sfrc-fibres -o f.h5 -q && {bin}/sfrc-post f.h5 -o report --set report=effective-table
+  exit: 1
+  stderr: ["must be an 'effective' file"]
+  absent: ["{tmp}/report"]

@@ -49,3 +49,14 @@
     sha256sum -c before.txt >/dev/null && test $a -eq 1'
   stderr: ["-o", ff.hdf5, companion]
   absent: ["{tmp}/ff.hdf5"]
+
+- name: voxelise_input_is_a_folder
+  run: sfrc-voxelise {tmp} -o grid.h5
+  exit: 1
+  stderr: [a folder, not a file]
+  absent: ["{tmp}/grid.h5"]
+
+- name: voxelise_empty_output
+  run: sfrc-fibres -o f.h5 -q && {bin}/sfrc-voxelise f.h5 -o ''
+  exit: 1
+  stderr: ["-o", an empty path]

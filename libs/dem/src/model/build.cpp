@@ -28,7 +28,7 @@ Specimen read_specimen(const std::string& path) {
     s.phase.assign(p.size(), 0);
     s.kind.assign(p.bonds(), 0);
   } else {
-    throw Error(ErrorContext{path, "@kind", kind, "packing or model"}, "wrong kind of input file: sfrc-dem needs a "
+    throw Error(ErrorContext{path, "@kind", kind, "packing or model"}, "wrong kind of input file: the specimen is a "
                                                                         "'packing' (sfrc-pack) or 'model' (sfrc-phases) file");
   }
   s.box.origin = p.box.origin;
