@@ -112,6 +112,24 @@ TEST(Config, IntegerRejectsFractions) {
   EXPECT_THROW(c.integer("n", Range::any()), Error);
 }
 
+// 1e12 is a whole number in exponent form: taken as the integer it is; beyond int64 or a
+// fraction is refused (a reader that casts would make 1e20 a wrapped value, 2.5 a 2).
+TEST(Config, IntegerTakesWholeNumbersInExponentForm) {
+  const Config c = Config::from_text("n: 1e12\nbig: 1e20\nhalf: 2.5e0\nkey: 1\nkey2: x\n", "i.yaml");
+  EXPECT_EQ(c.integer("n", Range::any()), 1000000000000);
+  EXPECT_TRUE(contains(message_of([&] { c.integer("big", Range::any()); }), "too large"));
+  EXPECT_TRUE(contains(message_of([&] { c.integer("half", Range::any()); }), "whole number"));
+  EXPECT_TRUE(contains(message_of([&] { c.integer("key2", Range::any()); }), "expected an integer"));
+}
+
+// A key given twice is refused with its dotted path (YAML keeps the first silently).
+TEST(Config, KeyGivenTwiceIsRefused) {
+  const std::string msg = message_of([] { Config::from_text("a: 1\nm: {x: 1, y: 2, x: 3}\n", "d.yaml"); });
+  EXPECT_TRUE(contains(msg, "d.yaml")) << msg;
+  EXPECT_TRUE(contains(msg, "m.x")) << msg;
+  EXPECT_TRUE(contains(msg, "given twice")) << msg;
+}
+
 TEST(Config, EditDistance) {
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
   EXPECT_EQ(edit_distance("", "abc"), 3u);

@@ -301,7 +301,17 @@ std::int64_t Config::integer(const std::string& key, const Range& allowed) const
   try {
     v = n.as<std::int64_t>();
   } catch (const YAML::Exception&) {
-    fail(key, "expected an integer", allowed.text());
+    // 1e12 is an integer too: a whole number in exponent form is taken; its range is checked.
+    double d = 0;
+    try {
+      d = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected an integer", allowed.text());
+    }
+    if (!(std::isfinite(d) && d == std::floor(d))) fail(key, "expected a whole number", allowed.text());
+    if (std::fabs(d) >= 9.2e18) fail(key, "too large for an integer", allowed.text());
+    checked(*this, key, d, allowed, "");
+    v = static_cast<std::int64_t>(d);
   }
   checked(*this, key, static_cast<double>(v), allowed, "");
   return v;
