@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "sfrc/core/error.hpp"
 #include "sfrc/io/schema.hpp"
@@ -141,9 +142,10 @@ FibreSet read_fibres(const std::string& path) {
     if (axis != f.axis)
       throw Error(ErrorContext{path, "/fibres/direction", "row " + std::to_string(i), "unit vectors along one common axis"},
                   "only fibres aligned with a common coordinate axis are supported");
-    if (!(f.length[i] > 0) || !(f.radius[i] > 0))
-      throw Error(ErrorContext{path, "/fibres/length", "row " + std::to_string(i), "(0, inf) m"},
-                  "fibre length and radius must be positive");
+    for (const auto& [name, value] : {std::pair<const char*, double>{"/fibres/length", f.length[i]}, {"/fibres/radius", f.radius[i]}})
+      if (!(value > 0 && std::isfinite(value)))
+        throw Error(ErrorContext{path, name, "row " + std::to_string(i) + ": " + std::to_string(value), "(0, inf) m"},
+                    "a fibre's length and radius must be positive and finite");
   }
   return f;
 }

@@ -145,3 +145,17 @@
   run: sfrc-pack -o pack.h5 --set particles=300 --set compacity=0.55 -q && {bin}/sfrc-dem pack.h5 -o run.h5 --set material.E_mu="1 GPa" --set material.r_mu=0.5 --set linear.solver=direct
   exit: 1
   absent: ["{tmp}/run.h5", "{tmp}/.run.h5.work"]
+
+- name: dem_precrack_longer_than_the_specimen
+  # Names the pre-crack (before, the error blamed the boundary).
+  files:
+    dcb.yaml: |
+      scene: delamination
+      physics: [beams, interface_links]
+      material: {E_mu: 50 GPa, r_mu: 0.5, density: 1500 kg/m^3}
+      interface_links: {normal_strength: 60 MPa, shear_strength: 60 MPa, G_Ic: 300 J/m^2, G_IIc: 300 J/m^2, precrack: {length: 20 mm}}
+      delamination: {test: DCB, displacement: 0.3 mm, E: 20 GPa}
+  run: sfrc-pack -o p.h5 -q --set particles=600 --set compacity=0.55 --set "box_size=[12 mm, 2 mm, 2 mm]" && {bin}/sfrc-dem dcb.yaml p.h5 -o run.h5
+  exit: 1
+  stderr: [interface_links.precrack.length, shorter than the specimen]
+  absent: ["{tmp}/run.h5"]

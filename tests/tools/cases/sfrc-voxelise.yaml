@@ -60,3 +60,11 @@
   run: sfrc-fibres -o f.h5 -q && {bin}/sfrc-voxelise f.h5 -o ''
   exit: 1
   stderr: ["-o", an empty path]
+
+- name: voxelise_nan_radius_names_the_radius
+  run: >-
+    sfrc-fibres -o f.h5 -q && /usr/bin/python3 -c "import h5py; f = h5py.File('f.h5', 'r+'); f['fibres/radius'][0] = float('nan')" &&
+    {bin}/sfrc-voxelise f.h5 -o g.h5
+  exit: 1
+  stderr: [f.h5, /fibres/radius, row 0, positive and finite]
+  absent: ["{tmp}/g.h5"]

@@ -150,6 +150,10 @@ std::shared_ptr<SceneSetup> DelaminationKind::resolve(SceneResolution& r) const 
   s.width = ext.hi[width_axis] - ext.lo[width_axis];
   s.thickness = ext.hi[normal_axis] - ext.lo[normal_axis];
   s.crack_length = links.precrack_length;
+  if (!(s.crack_length < s.length))
+    throw Error(ErrorContext{scene.source, "interface_links.precrack.length", std::to_string(s.crack_length) + " m",
+                             "[0, " + std::to_string(s.length) + ") m, shorter than the specimen"},
+                "the pre-crack is as long as the specimen or longer");
   s.bin = 2 * ext.mean_radius;
   const double mid = ext.lo[normal_axis] + links.at * s.thickness;
   // Supports (ELS clamp) are layers of load_depth diameters; load lines and hinges are lines: the
