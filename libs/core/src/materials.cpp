@@ -5,11 +5,16 @@
 
 namespace sfrc {
 namespace {
+
+// The moduli of solids lie between ~1e3 Pa (gels) and 1.2e12 Pa (diamond); the range is wider,
+// for the extreme contrasts of studies (pores, rigid inclusions), and narrow enough that the
+// stiffness tensors and their inverses stay finite in double precision (1e308 made a singular one).
+Range modulus_range() { return Range::open(1e-3, 1e18); }
 Material read_block(const Config& c) {
   Material m;
   m.name = c.string("name", "");
   m.source = c.string("source", "");
-  m.elastic.E = c.quantity("E", dim::pressure, Range::positive());
+  m.elastic.E = c.quantity("E", dim::pressure, modulus_range());
   m.elastic.nu = c.number("nu", Range::open(-1.0, 0.5));
   m.density = c.has("density") ? c.quantity("density", dim::density, Range::positive()) : 0.0;
   return m;
@@ -38,7 +43,7 @@ Material read_material(const Config& config, const std::string& key) {
     const Config block = config.section(key);
     if (block.has("file")) {
       Material m = load_material_file(block.string("file"), parent_directory(config.source()));
-      if (block.has("E")) m.elastic.E = block.quantity("E", dim::pressure, Range::positive());
+      if (block.has("E")) m.elastic.E = block.quantity("E", dim::pressure, modulus_range());
       if (block.has("nu")) m.elastic.nu = block.number("nu", Range::open(-1.0, 0.5));
       return m;
     }

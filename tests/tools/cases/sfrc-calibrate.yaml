@@ -37,7 +37,7 @@
     sfrc-pack -o pack.h5 --set particles=300 --set compacity=0.55 -q &&
     {bin}/sfrc-calibrate pack.h5 -o cal.h5 --set 'targets.m={E: -2 GPa, nu: 0.3}'
   exit: 1
-  stderr: [targets.m.E, "(0, inf) Pa"]
+  stderr: [targets.m.E, "(0.001, 1e+18) Pa"]
   absent: ["{tmp}/cal.h5"]
 
 - name: calibrate_unknown_key

@@ -44,7 +44,7 @@
   files: {neg.yaml: "matrix: {E: -2.03 GPa, nu: 0.33}\nfibre: e-glass\nvolume_fraction: 0.157\n"}
   run: sfrc-meanfield neg.yaml -o x.h5
   exit: 1
-  stderr: [neg.yaml, matrix.E, "-2.03 GPa", "(0, inf) Pa"]
+  stderr: [neg.yaml, matrix.E, "-2.03 GPa", "(0.001, 1e+18) Pa"]
   absent: ["{tmp}/x.h5"]
 
 - name: meanfield_poisson_too_large
@@ -107,3 +107,10 @@
   exit: 0
   stdout: ["sfrc-meanfield 0.1.0 (git "]  # the project's version (CMakeLists.txt)
 
+
+- name: meanfield_modulus_out_of_range_names_it
+  files: {m.yaml: "matrix: {E: 1e308, nu: 0.33}\nfibre: e-glass\nvolume_fraction: 0.157\n"}
+  run: sfrc-meanfield m.yaml -o m.h5
+  exit: 1
+  stderr: [m.yaml, matrix.E, 1e308, "(0.001, 1e+18) Pa"]
+  absent: ["{tmp}/m.h5"]
