@@ -495,9 +495,7 @@ double minimum_surface_distance(const FibreSet& f) {
   return best;
 }
 
-CostEstimate fibres_cost(const Config& config, const InputSizes& inputs) {
-  (void)config;
-  (void)inputs;
+CostEstimate fibres_cost(const Config&, const InputSizes&) {
   return {0.1, 1e7};
 }
 

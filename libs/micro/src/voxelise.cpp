@@ -190,8 +190,7 @@ Grid read_grid(const std::string& path) {
   return g;
 }
 
-CostEstimate voxelise_cost(const Config& config, const InputSizes& inputs) {
-  (void)inputs;
+CostEstimate voxelise_cost(const Config& config, const InputSizes&) {
   const double n = cost_number(config, "voxels", 128);
   CostEstimate e;
   e.seconds = 3e-9 * n * n * n + 2e-8 * n * n * n;

@@ -649,8 +649,7 @@ Packing pack(const PackSettings& s, PackReport* report) {
   return p;
 }
 
-CostEstimate pack_cost(const Config& config, const InputSizes& inputs) {
-  (void)inputs;
+CostEstimate pack_cost(const Config& config, const InputSizes&) {
   const double n = cost_number(config, "particles", 10000);
   return {2e-4 * n, 290.0 * n};
 }

@@ -203,8 +203,7 @@ Model assign_phases(const Packing& p, const micro::FibreSet& fibres, const Phase
   return m;
 }
 
-CostEstimate phases_cost(const Config& config, const InputSizes& inputs) {
-  (void)config;
+CostEstimate phases_cost(const Config&, const InputSizes& inputs) {
   return {0.2 + 2e-6 * inputs.particles, 120.0 * inputs.particles};
 }
 
