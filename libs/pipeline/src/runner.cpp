@@ -151,9 +151,9 @@ double input_voxels(const Plan& plan, const Job& job) {
 // and answers from it and the sizes of the inputs its steps will make); an invalid configuration
 // is an error naming the step, as when the plan runs.
 Estimate estimate(const Plan& plan, const RunOptions& o, const Job& job) {
-  char pattern[] = "/tmp/sfrc-estimate-XXXXXX";
-  const char* made = mkdtemp(pattern);
-  if (!made) throw Error("cannot make a temporary folder for the estimates");
+  std::string pattern = (fs::temp_directory_path() / "sfrc-estimate-XXXXXX").string();
+  const char* made = mkdtemp(pattern.data());
+  if (!made) throw Error("cannot make a temporary folder for the estimates in " + fs::temp_directory_path().string());
   const fs::path dir(made);
   io::write_text_atomic((dir / "config.yaml").string(), job.config_yaml);
   const std::vector<std::string> argv{(fs::path(o.tools_dir) / job.tool).string(), "config.yaml", "--check", "--estimate",
