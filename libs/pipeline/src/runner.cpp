@@ -135,6 +135,22 @@ double input_particles(const Plan& plan, const Job& job) {
   return 10000;
 }
 
+// Runs a job's tool on its configuration (config.yaml, written into `folder`) with `argv`, a
+// check that stops after reading it; returns its standard output (NAME.out), or the error naming
+// the step with the tool's words (NAME.log) when the tool refuses the configuration.
+std::string check_configuration(const Plan& plan, const Job& job, const std::vector<std::string>& argv,
+                                const fs::path& folder, const std::string& name) {
+  io::write_text_atomic((folder / "config.yaml").string(), job.config_yaml);
+  const std::string out = (folder / (name + ".out")).string(), log = (folder / (name + ".log")).string();
+  const pid_t pid = spawn(argv, out, log, folder.string(), job.key);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw Error(ErrorContext{plan.source, "steps." + job.step + ".with", "", ""},
+                "the configuration of step '" + job.label() + "' is not valid for " + job.tool + ":\n" + tail(slurp(log), 5));
+  return slurp(out);
+}
+
 // Voxels per edge of a job's grid: the `voxels` of the voxelise step among its inputs, or 128.
 double input_voxels(const Plan& plan, const Job& job) {
   for (std::size_t j : job.inputs) {
@@ -155,18 +171,17 @@ Estimate estimate(const Plan& plan, const RunOptions& o, const Job& job) {
   const char* made = mkdtemp(pattern.data());
   if (!made) throw Error("cannot make a temporary folder for the estimates in " + fs::temp_directory_path().string());
   const fs::path dir(made);
-  io::write_text_atomic((dir / "config.yaml").string(), job.config_yaml);
   const std::vector<std::string> argv{(fs::path(o.tools_dir) / job.tool).string(), "config.yaml", "--check", "--estimate",
                                       "--input-particles", std::to_string(input_particles(plan, job)),
                                       "--input-voxels", std::to_string(input_voxels(plan, job))};
-  const pid_t pid = spawn(argv, (dir / "estimate.out").string(), (dir / "estimate.log").string(), dir.string(), job.key);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  const std::string out = slurp((dir / "estimate.out").string()), log = slurp((dir / "estimate.log").string());
+  std::string out;
+  try {
+    out = check_configuration(plan, job, argv, dir, "estimate");
+  } catch (...) {
+    fs::remove_all(dir);
+    throw;
+  }
   fs::remove_all(dir);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw Error(ErrorContext{plan.source, "steps." + job.step + ".with", "", ""},
-                "the configuration of step '" + job.label() + "' is not valid for " + job.tool + ":\n" + tail(log, 5));
   Estimate e;
   const Json j = Json::parse(out);
   e.seconds = j.find("seconds")->number();
@@ -225,15 +240,7 @@ RunReport run_plan(const Plan& plan, const RunOptions& o) {
     if (report.jobs[i].cached || checked.count(job.key)) continue;
     checked.insert(job.key);
     fs::create_directories(report.jobs[i].folder);
-    io::write_text_atomic((fs::path(report.jobs[i].folder) / "config.yaml").string(), job.config_yaml);
-    const std::string out = (fs::path(report.jobs[i].folder) / "check.out").string();
-    const std::string err = (fs::path(report.jobs[i].folder) / "check.log").string();
-    const pid_t pid = spawn(command(plan, o, job, true), out, err, report.jobs[i].folder, job.key);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-      throw Error(ErrorContext{plan.source, "steps." + job.step + ".with", "", ""},
-                  "the configuration of step '" + job.label() + "' is not valid for " + job.tool + ":\n" + tail(slurp(err), 5));
+    check_configuration(plan, job, command(plan, o, job, true), report.jobs[i].folder, "check");
   }
   // 2. Run, up to `parallel` jobs at a time, in dependency order.
   std::signal(SIGINT, on_signal);
