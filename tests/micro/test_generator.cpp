@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "sfrc/core/config.hpp"
 #include "sfrc/core/error.hpp"
@@ -235,4 +236,89 @@ TEST(SubVolume, PaperSlabAlongY) {
       for (std::size_t i = 10; i < 15; ++i) voxels += g.fibre_fraction[g.index(i, j, k)];
   const double slab = size[0] * size[1] * size[2];
   EXPECT_NEAR(sub.volume_fraction() * slab, voxels * g.spacing[0] * g.spacing[1] * g.spacing[2], 1e-5 * 0.157 * slab);
+}
+
+// The bending specimen of the paper's sec. 5.1: one fibre of D = 5 mm / 11 along x through a
+// 5 x 1 x 1 mm box. Vf = pi D^2 / 4 / (1 mm^2) = 0.1623 (the paper quotes 15.7 %).
+TEST(Generator, LayoutSingleIsOneCentredFibreInANonPeriodicBox) {
+  const Config c = Config::from_text("layout: single\nbox_size: [5 mm, 1 mm, 1 mm]\nfibre_diameter: 0.454545454545 mm\n",
+                                     "single.yaml");
+  const GeneratorSettings s = read_generator_settings(c);
+  const FibreSet f = generate_fibres(s);
+  const double d = 0.454545454545e-3, pi = std::numbers::pi;
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f.periodic, (std::array<bool, 3>{false, false, false}));
+  EXPECT_EQ(f.box_origin, (std::array<double, 3>{0, 0, 0}));
+  EXPECT_EQ(f.box_size, (std::array<double, 3>{5e-3, 1e-3, 1e-3}));
+  EXPECT_EQ(f.axis, 0);
+  EXPECT_EQ(f.centre, (std::vector<double>{2.5e-3, 0.5e-3, 0.5e-3}));
+  EXPECT_EQ(f.length[0], 5e-3);
+  EXPECT_EQ(f.radius[0], 0.5 * d);
+  const double vf = pi * d * d / 4 / (1e-3 * 1e-3);
+  EXPECT_NEAR(f.volume_fraction(), vf, 1e-12 * vf);
+  EXPECT_NEAR(f.volume_fraction(), 0.1623, 5e-5);
+  EXPECT_NEAR(f.volume_fraction_target, vf, 1e-12 * vf);
+  // Along y, shorter than the box: centred, caps inside.
+  const Config y = Config::from_text("layout: single\nbox_size: [1 mm, 4 mm, 2 mm]\nfibre_diameter: 0.5 mm\n"
+                                     "fibre_length: 3 mm\naxis: y\n",
+                                     "y.yaml");
+  const FibreSet g = generate_fibres(read_generator_settings(y));
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_EQ(g.axis, 1);
+  EXPECT_EQ(g.centre, (std::vector<double>{0.5e-3, 2e-3, 1e-3}));
+  EXPECT_EQ(g.length[0], 3e-3);
+  const double vg = pi * 0.25e-6 / 4 * 3e-3 / (8e-9);
+  EXPECT_NEAR(g.volume_fraction(), vg, 1e-12 * vg);
+}
+
+TEST(Generator, LayoutSingleRefusesKeysOfRandomSetsAndFibresWiderThanTheBox) {
+  const std::string base = "layout: single\nbox_size: [5 mm, 1 mm, 1 mm]\n";
+  for (const std::string key : {"shape_factor: 18", "volume_fraction: 0.1", "scale_ratio: 1.5", "seed: 3",
+                                "min_gap: 1 um", "rsa_attempts: 10", "relaxation_sweeps: 10",
+                                "subvolume: {origin: [0, 0, 0], size: [1, 1, 1]}",
+                                "length_distribution: {lengths: [1 mm], weights: [1]}"}) {
+    const std::string name = key.substr(0, key.find(':'));
+    const std::string msg = message_of([&] { read_generator_settings(Config::from_text(base + key + "\n", "s.yaml")); });
+    EXPECT_NE(msg.find("s.yaml"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'" + name + "'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("layout: single"), std::string::npos) << msg;
+  }
+  // The diameter must be below the smaller edge across the axis (1 mm).
+  std::string msg = message_of([&] { read_generator_settings(Config::from_text(base + "fibre_diameter: 1 mm\n", "s.yaml")); });
+  EXPECT_NE(msg.find("fibre_diameter"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("(0, 0.001) m"), std::string::npos) << msg;
+  EXPECT_NO_THROW(read_generator_settings(Config::from_text(base + "fibre_diameter: 0.999 mm\n", "s.yaml")));
+  // Along y the cross-section is x by z.
+  msg = message_of([&] {
+    read_generator_settings(Config::from_text("layout: single\nbox_size: [0.5 mm, 5 mm, 1 mm]\naxis: y\n"
+                                              "fibre_diameter: 0.6 mm\n", "s.yaml"));
+  });
+  EXPECT_NE(msg.find("(0, 0.0005) m"), std::string::npos) << msg;
+  // Not longer than the box; the box is required and has three edges.
+  msg = message_of([&] { read_generator_settings(Config::from_text(base + "fibre_length: 6 mm\n", "s.yaml")); });
+  EXPECT_NE(msg.find("fibre_length"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("(0, 0.005] m"), std::string::npos) << msg;
+  msg = message_of([&] { read_generator_settings(Config::from_text("layout: single\n", "s.yaml")); });
+  EXPECT_NE(msg.find("box_size"), std::string::npos) << msg;
+  msg = message_of([&] { read_generator_settings(Config::from_text("layout: single\nbox_size: [1 mm, 1 mm]\n", "s.yaml")); });
+  EXPECT_NE(msg.find("three lengths"), std::string::npos) << msg;
+  // box_size belongs to layout single.
+  msg = message_of([&] { read_generator_settings(Config::from_text("box_size: [1 mm, 1 mm, 1 mm]\n", "s.yaml")); });
+  EXPECT_NE(msg.find("box_size"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("layout: single"), std::string::npos) << msg;
+  msg = message_of([&] { read_generator_settings(Config::from_text("layout: grid\n", "s.yaml")); });
+  EXPECT_NE(msg.find("random"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("single"), std::string::npos) << msg;
+}
+
+TEST(Generator, LayoutRandomIsTheDefaultAndWritesNoLayoutKey) {
+  // The resolved configuration of a random set is what it was before layouts existed.
+  const Config c = Config::from_text("seed: 2\n", "r.yaml");
+  const GeneratorSettings s = read_generator_settings(c);
+  EXPECT_EQ(s.layout, GeneratorSettings::Layout::random);
+  EXPECT_EQ(c.dump().find("layout"), std::string::npos) << c.dump();
+  const Config explicit_random = Config::from_text("layout: random\nseed: 2\n", "r.yaml");
+  const FibreSet a = generate_fibres(s), b = generate_fibres(read_generator_settings(explicit_random));
+  EXPECT_EQ(a.centre, b.centre);
+  EXPECT_EQ(a.periodic, (std::array<bool, 3>{true, true, true}));
 }

@@ -67,7 +67,47 @@ std::array<double, 3> read_vector3(const Config& c, const std::string& key) {
 }
 }  // namespace
 
+namespace {
+
+// One fibre along `axis`, centred in a box of its own (not periodic).
+GeneratorSettings read_single_settings(const Config& c) {
+  GeneratorSettings s;
+  s.layout = GeneratorSettings::Layout::single;
+  for (const char* key : {"shape_factor", "length_distribution", "volume_fraction", "scale_ratio", "min_gap", "seed",
+                          "rsa_attempts", "relaxation_sweeps", "subvolume"})
+    if (c.has(key))
+      c.fail(key, std::string("'") + key + "' means nothing for layout: single (one fibre centred in box_size)",
+             "box_size, fibre_diameter, fibre_length, axis (or layout: random)");
+  const auto box = c.quantities("box_size", dim::length, Range::positive());
+  if (box.size() != 3) c.fail("box_size", "expected three lengths [x, y, z]");
+  s.box_size = {box[0], box[1], box[2]};
+  s.axis = axis_index(c.choice("axis", "x", {"x", "y", "z"}));
+  const int a = s.axis, b = (a + 1) % 3, cc = (a + 2) % 3;
+  s.fibre_diameter = c.quantity("fibre_diameter", "10 um", dim::length, Range::positive());
+  const double section = std::min(s.box_size[b], s.box_size[cc]);
+  if (!(s.fibre_diameter < section)) {
+    std::ostringstream m;
+    m << "the fibre is not thinner than the box's cross-section (" << section << " m, the smaller of the edges across "
+      << "the axis)";
+    c.fail("fibre_diameter", m.str(), Range::open(0, section).text("m"));
+  }
+  const double length = c.has("fibre_length")
+                            ? c.quantity("fibre_length", dim::length, Range::open_closed(0, s.box_size[a]))
+                            : s.box_size[a];
+  s.lengths.values = {length};
+  s.volume_fraction = std::numbers::pi / 4 * s.fibre_diameter * s.fibre_diameter * length /
+                      (s.box_size[0] * s.box_size[1] * s.box_size[2]);
+  return s;
+}
+
+}  // namespace
+
 GeneratorSettings read_generator_settings(const Config& c) {
+  // Read only when given: configurations of random sets stay as they were (no default written).
+  if (c.has("layout") && c.choice("layout", {"random", "single"}) == "single") return read_single_settings(c);
+  if (c.has("box_size"))
+    c.fail("box_size", "only for layout: single (the box of a random set is scale_ratio x the mean fibre length)",
+           "layout: single");
   GeneratorSettings s;
   s.fibre_diameter = c.quantity("fibre_diameter", "10 um", dim::length, Range::positive());
   const int given = c.has("shape_factor") + c.has("fibre_length") + c.has("length_distribution");
@@ -323,6 +363,21 @@ std::array<double, 3> random_point(Rng& rng, const std::array<double, 3>& box) {
 
 FibreSet generate_fibres(const GeneratorSettings& s, GeneratorReport* report) {
   const auto start = std::chrono::steady_clock::now();
+  if (s.layout == GeneratorSettings::Layout::single) {
+    FibreSet f;
+    f.box_size = s.box_size;
+    f.periodic = {false, false, false};
+    f.axis = s.axis;
+    f.seed = 0;
+    f.add({0.5 * s.box_size[0], 0.5 * s.box_size[1], 0.5 * s.box_size[2]}, s.lengths.values.at(0), 0.5 * s.fibre_diameter);
+    f.volume_fraction_target = f.volume_fraction();
+    if (report) {
+      *report = {};
+      report->fibres = 1;
+      report->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    return f;
+  }
   Rng rng(s.seed);
   const double r = 0.5 * s.fibre_diameter;
   const double edge = s.scale_ratio * s.lengths.mean();

@@ -89,3 +89,42 @@
   # pid_max is at most 2^22) is removed by the next writer; a live process's (this shell's) is kept.
   run: sfrc-fibres -o f.h5 -q && sh -c 'touch .g.h5.tmp.2147483646 .g.h5.tmp.$$ && {bin}/sfrc-fibres -o g.h5 -q && test ! -e .g.h5.tmp.2147483646 && test -e .g.h5.tmp.$$ && rm .g.h5.tmp.$$'
   creates: ["{tmp}/g.h5"]
+
+- name: fibres_single_fibre_of_the_bending_specimen
+  # Paper sec. 5.1: one fibre of D = 5 mm / 11 along x through a 5 x 1 x 1 mm box, not periodic:
+  # Vf = pi D^2 / 4 / (1 mm^2) = 0.16227 (the paper quotes 15.7 %).
+  files:
+    single.yaml: |
+      layout: single
+      box_size: [5 mm, 1 mm, 1 mm]
+      fibre_diameter: 0.45454545454545453 mm
+  run: sfrc-fibres single.yaml -o single.h5 --json
+  json: [fibres, volume_fraction, box_size]
+  values: {fibres: [1, 0], volume_fraction: [0.16227234780939015, 1e-12], box_size.0: [5e-3, 1e-15],
+           box_size.1: [1e-3, 1e-15]}
+  creates: ["{tmp}/single.h5", "{tmp}/single.xdmf"]
+
+- name: fibres_single_refuses_keys_of_random_sets
+  files: {s.yaml: "layout: single\nbox_size: [5 mm, 1 mm, 1 mm]\nseed: 3\n"}
+  run: sfrc-fibres s.yaml -o f.h5
+  exit: 1
+  stderr: [s.yaml, seed, "layout: single", box_size]
+  absent: ["{tmp}/f.h5"]
+
+- name: fibres_single_thicker_than_the_box
+  run: sfrc-fibres -o f.h5 --set layout=single --set "box_size=[5 mm, 1 mm, 2 mm]" --set "fibre_diameter=1 mm"
+  exit: 1
+  stderr: [fibre_diameter, 1 mm, cross-section, "(0, 0.001) m"]
+  absent: ["{tmp}/f.h5"]
+
+- name: fibres_single_longer_than_the_box
+  run: sfrc-fibres -o f.h5 --set layout=single --set "box_size=[5 mm, 1 mm, 1 mm]" --set "fibre_length=6 mm"
+  exit: 1
+  stderr: [fibre_length, 6 mm, "(0, 0.005] m"]
+  absent: ["{tmp}/f.h5"]
+
+- name: fibres_box_size_without_layout_single
+  run: sfrc-fibres -o f.h5 --set "box_size=[1 mm, 1 mm, 1 mm]"
+  exit: 1
+  stderr: [box_size, "layout: single"]
+  absent: ["{tmp}/f.h5"]

@@ -1,6 +1,7 @@
 #pragma once
 // Random aligned short fibres in a periodic cubic box (paper sec. 3.4): random sequential
-// addition, then, past the jamming of RSA, batches of overlapping fibres relaxed apart.
+// addition, then, past the jamming of RSA, batches of overlapping fibres relaxed apart. Or a
+// single straight fibre centred in a non-periodic box (the bending specimen of sec. 5.1).
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -29,6 +30,9 @@ struct LengthDistribution {
 };
 
 struct GeneratorSettings {
+  enum class Layout { random, single };
+  Layout layout = Layout::random;
+  std::array<double, 3> box_size{0, 0, 0};  // single: the box (m); random: scale_ratio x mean length
   double fibre_diameter = 10e-6;
   LengthDistribution lengths;  // default: constant shape_factor x diameter
   double volume_fraction = 0.157;
@@ -42,8 +46,10 @@ struct GeneratorSettings {
   std::optional<std::array<double, 3>> subvolume_origin, subvolume_size;
 };
 
-// Keys: fibre_diameter, shape_factor | fibre_length | length_distribution, volume_fraction,
-// scale_ratio, axis, min_gap, seed, rsa_attempts, relaxation_sweeps, subvolume{origin, size}.
+// Keys: layout (random | single). random: fibre_diameter, shape_factor | fibre_length |
+// length_distribution, volume_fraction, scale_ratio, axis, min_gap, seed, rsa_attempts,
+// relaxation_sweeps, subvolume{origin, size}. single: box_size, fibre_diameter, axis,
+// fibre_length (default the box edge along the axis); the keys of random are refused.
 GeneratorSettings read_generator_settings(const Config& config);
 
 struct GeneratorReport {
