@@ -80,7 +80,7 @@ TEST(PackingFile, RoundTrip) {
 
 TEST(PackingFile, ModelRoundTripAndConsistency) {
   const std::string path = temp_path("model.h5");
-  Model m{tiny(), {1, 1, 0}, {1, 2}};
+  Model m{tiny(), {1, 1, 0}, {1, 2}, {}, 0};
   write_model(path, m, {"test", "", ""});
   const Model r = read_model(path);
   EXPECT_EQ(r.phase, m.phase);
@@ -90,11 +90,111 @@ TEST(PackingFile, ModelRoundTripAndConsistency) {
   EXPECT_NE(msg.find("wrong kind"), std::string::npos) << msg;
   EXPECT_NE(msg.find("packing"), std::string::npos) << msg;
   // Kinds that contradict the phases.
-  Model bad{tiny(), {1, 1, 0}, {1, 1}};
+  Model bad{tiny(), {1, 1, 0}, {1, 1}, {}, 0};
   write_model(temp_path("bad_model.h5"), bad, {"test", "", ""});
   const std::string k = message_of([&] { read_model(temp_path("bad_model.h5")); });
   EXPECT_NE(k.find("/bonds/kind"), std::string::npos) << k;
   EXPECT_NE(k.find("row 1"), std::string::npos) << k;
+}
+
+namespace {
+
+// tiny() with particles 0 and 2 glass: both bonds are interface bonds.
+Model two_interfaces() {
+  Model m{tiny(), {1, 0, 1}, {2, 2}, {}, 0};
+  m.interface_normal = {0.6, 0.8, 0.0, 0.0, -1.0, 0.0};
+  m.interface_area = 1.2345678901234567e-7;
+  return m;
+}
+
+// A model file by hand, with `rows` rows of normals (one per interface bond is right).
+void write_model_by_hand(const std::string& path, std::size_t rows) {
+  const Model m = two_interfaces();
+  {
+    io::OutputFile out(path);
+    io::File& f = out.file();
+    io::write_header(f, "model", {"test", "", "", ""});
+    f.set_attribute("compacity", 0.1);
+    f.set_attribute("coordination", 1.0);
+    f.set_attribute("epsilon", 0.05);
+    f.set_attribute("seed", std::int64_t{7});
+    f.write("particles/position", m.packing.position, {3, 3}, "m");
+    f.write("particles/radius", m.packing.radius, {3}, "m");
+    f.write("particles/phase", m.phase, {3}, "1");
+    f.write("bonds/pairs", m.packing.pairs, {2, 2}, "1");
+    f.write("bonds/kind", m.kind, {2}, "1");
+    std::vector<double> normals(3 * rows, 0.0);
+    for (std::size_t r = 0; r < rows; ++r) normals[3 * r] = 1.0;
+    f.write("bonds/interface_normal", normals, {rows, 3}, "1");
+    f.write("box/size", m.packing.box.size.data(), {3}, "m");
+    f.write("box/origin", m.packing.box.origin.data(), {3}, "m");
+    const std::uint8_t per[3] = {1, 0, 0};
+    f.write("box/periodic", per, {3}, "1");
+    out.commit();
+  }
+}
+
+}  // namespace
+
+TEST(PackingFile, ModelKeepsInterfaceNormalsAndAreaBitForBit) {
+  const std::string path = temp_path("model_normals.h5");
+  const Model m = two_interfaces();
+  write_model(path, m, {"test", "", ""});
+  const Model r = read_model(path);
+  EXPECT_EQ(r.interface_normal, m.interface_normal);
+  EXPECT_EQ(r.interface_area, m.interface_area);
+  const io::File f = io::open_kind(path, "model");
+  EXPECT_EQ(f.info("bonds/interface_normal").shape, (io::Shape{2, 3}));
+  EXPECT_EQ(f.units("bonds/interface_normal"), "1");
+  // No interface bond: an empty [0, 3] dataset, read back empty.
+  const Model none{tiny(), {0, 0, 0}, {0, 0}, {}, 0};
+  write_model(path, none, {"test", "", ""});
+  EXPECT_EQ(io::open_kind(path, "model").info("bonds/interface_normal").shape, (io::Shape{0, 3}));
+  EXPECT_TRUE(read_model(path).interface_normal.empty());
+}
+
+TEST(PackingFile, ModelWithoutInterfaceNormalsStillReads) {
+  // A model without normals (as written before they existed): no dataset, no attribute.
+  const std::string path = temp_path("model_old.h5");
+  const Model m{tiny(), {1, 1, 0}, {1, 2}, {}, 0};
+  write_model(path, m, {"test", "", ""});
+  const io::File f = io::open_kind(path, "model");
+  EXPECT_FALSE(f.exists("bonds/interface_normal"));
+  EXPECT_FALSE(f.has_attribute("interface_area"));
+  const Model r = read_model(path);
+  EXPECT_TRUE(r.interface_normal.empty());
+  EXPECT_EQ(r.interface_area, 0.0);
+  EXPECT_EQ(r.kind, m.kind);
+}
+
+TEST(PackingFile, ModelWithBadInterfaceNormalsIsRefused) {
+  // A normal that is not a unit vector: the dataset and the row are named.
+  const std::string path = temp_path("model_bad_normal.h5");
+  Model m = two_interfaces();
+  m.interface_normal[5] = 1.00001;  // row 1: [0, -1, 1.00001]
+  write_model(path, m, {"test", "", ""});
+  std::string msg = message_of([&] { read_model(path); });
+  EXPECT_NE(msg.find("model_bad_normal.h5"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("/bonds/interface_normal"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("row 1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("unit vector"), std::string::npos) << msg;
+  m.interface_normal = {1.0, 0.0, 0.0, 0.0, 1.0 + 1e-7, 0.0};  // within 1e-6
+  write_model(path, m, {"test", "", ""});
+  EXPECT_EQ(read_model(path).interface_normal, m.interface_normal);
+  // Three rows for two interface bonds.
+  write_model_by_hand(path, 2);
+  EXPECT_EQ(read_model(path).interface_normal.size(), 6u);
+  write_model_by_hand(path, 3);
+  msg = message_of([&] { read_model(path); });
+  EXPECT_NE(msg.find("/bonds/interface_normal"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("3 rows"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("one per interface bond"), std::string::npos) << msg;
+  // The writer refuses normals that are not one per interface bond.
+  Model short_normals = two_interfaces();
+  short_normals.interface_normal.resize(3);
+  msg = message_of([&] { write_model(temp_path("never_normals.h5"), short_normals, {"test", "", ""}); });
+  EXPECT_NE(msg.find("/bonds/interface_normal"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("inconsistent model"), std::string::npos) << msg;
 }
 
 TEST(PackingFile, ReadSideValidation) {
@@ -140,7 +240,7 @@ TEST(PackingFile, NothingHalfWritten) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "never.h5").string();
-  Model m{tiny(), {1, 0}, {}};
+  Model m{tiny(), {1, 0}, {}, {}, 0};
   EXPECT_THROW(write_model(path, m, {"test", "", ""}), Error);
   EXPECT_FALSE(std::filesystem::exists(path));
   for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path()))

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "pack_test_util.hpp"
 #include "sfrc/core/rng.hpp"
@@ -159,4 +160,120 @@ TEST(Phases, ManyPointsAgainstManyFibresQuickly) {
   std::size_t glass = 0;
   for (auto v : phase) glass += v;
   EXPECT_NEAR(static_cast<double>(glass) / static_cast<double>(n), f.volume_fraction(), 4 * 0.0005);
+}
+
+namespace {
+
+// A fibre along x centred in a packing's box (not periodic).
+micro::FibreSet fibre_in(const Box& box, double length, double radius) {
+  micro::FibreSet f;
+  f.box_origin = box.origin;
+  f.box_size = box.size;
+  f.periodic = {false, false, false};
+  f.add({box.origin[0] + 0.5 * box.size[0], box.origin[1] + 0.5 * box.size[1], box.origin[2] + 0.5 * box.size[2]},
+        length, radius);
+  return f;
+}
+
+Packing no_particles(const micro::FibreSet& f) {
+  Packing p;
+  p.box.origin = f.box_origin;
+  p.box.size = f.box_size;
+  return p;
+}
+
+}  // namespace
+
+TEST(Phases, InterfaceNormalsAreUnitOutwardRadialOnTheMantleAndAxialAtTheCaps) {
+  const Packing p = pack::pack(pack::test::small(3000, false, 0.58));
+  const double radius = 0.2e-3;
+  for (const double length : {0.5e-3, 1e-3}) {  // caps inside the box; spanning it
+    const micro::FibreSet f = fibre_in(p.box, length, radius);
+    const double* c = f.centre.data();
+    const Model m = assign_phases(p, f);
+    std::size_t interface = 0, caps = 0, row = 0;
+    for (auto k : m.kind) interface += k == 2;
+    ASSERT_GT(interface, 100u) << length;
+    ASSERT_EQ(m.interface_normal.size(), 3 * interface);
+    for (std::size_t b = 0; b < m.kind.size(); ++b) {
+      if (m.kind[b] != 2) continue;
+      const double* n = &m.interface_normal[3 * row++];
+      const std::uint32_t i = p.pairs[2 * b], j = p.pairs[2 * b + 1];
+      double mid[3];
+      for (int k = 0; k < 3; ++k) mid[k] = 0.5 * (p.position[3 * i + k] + p.position[3 * j + k]);
+      EXPECT_NEAR(std::hypot(n[0], n[1], n[2]), 1.0, 1e-14) << "bond " << b;
+      if (std::abs(n[0]) == 1.0) {  // an end cap: +x beyond the right one, -x beyond the left
+        ++caps;
+        EXPECT_EQ(n[1], 0.0);
+        EXPECT_EQ(n[2], 0.0);
+        EXPECT_GT(n[0] * (mid[0] - c[0]), 0.5 * length) << "bond " << b;
+      } else {  // the mantle: across the axis, away from it
+        EXPECT_EQ(n[0], 0.0) << "bond " << b;
+        EXPECT_GT(n[1] * (mid[1] - c[1]) + n[2] * (mid[2] - c[2]), 0.0) << "bond " << b;
+      }
+    }
+    if (length < p.box.size[0]) EXPECT_GT(caps, 10u);
+    else EXPECT_EQ(caps, 0u);  // no midpoint lies beyond a cap on the box's faces
+  }
+}
+
+TEST(Phases, InterfaceNormalsOfHandBuiltBonds) {
+  // one_fibre: axis y = z = 1/2, x in [1/4, 3/4], radius 1/8. Rows in bond order.
+  const micro::FibreSet f = one_fibre(false);
+  Packing p;
+  p.box.size = {1, 1, 1};
+  p.position = {0.5,    0.5,    0.5,    0.5, 0.5,    0.75, 0.71875, 0.5, 0.5, 0.84375, 0.5, 0.5,
+                0.3125, 0.4375, 0.5,    0.1875, 0.5625, 0.5};
+  p.radius.assign(6, 0.05);
+  // glass 0 - matrix 1 across the mantle (+z); glass 2 - matrix 3 beyond the right cap (+x);
+  // glass 4 - matrix 5 with the midpoint on the axis at the left cap's rim: the bond's radial
+  // direction (+y).
+  p.pairs = {0, 1, 2, 3, 4, 5};
+  const Model m = assign_phases(p, f);
+  EXPECT_EQ(m.phase, (std::vector<std::uint8_t>{1, 0, 1, 0, 1, 0}));
+  EXPECT_EQ(m.interface_normal, (std::vector<double>{0, 0, 1, 1, 0, 0, 0, 1, 0}));
+}
+
+TEST(Phases, InterfaceNormalsAcrossAPeriodicFace) {
+  // The fibre's axis at y = 1/16 in a box periodic in y; the matrix particle at y = 7/8 is
+  // 1/8 below the glass particle at y = 0 across the face: the normal is -y (not +y, which the
+  // midpoint inside the box would give).
+  const micro::FibreSet f = one_fibre(true, {0.5, 0.0625, 0.5});
+  Packing p;
+  p.box.size = {1, 1, 1};
+  p.box.periodic = {true, true, true};
+  p.position = {0.5, 0.0, 0.5, 0.5, 0.875, 0.5};
+  p.radius = {0.05, 0.05};
+  p.pairs = {0, 1};
+  const Model m = assign_phases(p, f);
+  EXPECT_EQ(m.phase, (std::vector<std::uint8_t>{1, 0}));
+  EXPECT_EQ(m.interface_normal, (std::vector<double>{0, -1, 0}));
+}
+
+TEST(Phases, InterfaceAreaIsTheFibreSurfaceInsideTheBox) {
+  Box box;
+  box.size = {1e-3, 1e-3, 1e-3};
+  const double r = 0.2e-3, pi = std::numbers::pi;
+  // Inside: mantle and both caps.
+  const micro::FibreSet inside = fibre_in(box, 0.5e-3, r);
+  EXPECT_NEAR(assign_phases(no_particles(inside), inside).interface_area, 2 * pi * r * 0.5e-3 + 2 * pi * r * r,
+              1e-12 * (2 * pi * r * 0.5e-3 + 2 * pi * r * r));
+  // Spanning the box: the mantle only, its caps on the faces.
+  const micro::FibreSet spanning = fibre_in(box, 1e-3, r);
+  EXPECT_NEAR(assign_phases(no_particles(spanning), spanning).interface_area, 2 * pi * r * 1e-3,
+              1e-12 * 2 * pi * r * 1e-3);
+  // A periodic fibre across x = 1 and y = 0: its images add up to one whole fibre.
+  const micro::FibreSet across = one_fibre(true, {0.9375, 0.0625, 0.5});
+  const double whole = 2 * pi * 0.125 * 0.5 + 2 * pi * 0.125 * 0.125;
+  EXPECT_NEAR(assign_phases(no_particles(across), across).interface_area, whole, 1e-12 * whole);
+  // The paper's periodic REV (219 fibres, many across faces): every fibre counts once, whole.
+  micro::GeneratorSettings g;
+  g.lengths.values = {180e-6};
+  const micro::FibreSet rev = micro::generate_fibres(g);
+  Packing box_only;
+  box_only.box.size = rev.box_size;
+  double expected = 0;
+  for (std::size_t i = 0; i < rev.size(); ++i)
+    expected += 2 * pi * rev.radius[i] * rev.length[i] + 2 * pi * rev.radius[i] * rev.radius[i];
+  EXPECT_NEAR(assign_phases(box_only, rev).interface_area, expected, 1e-12 * expected);
 }

@@ -52,10 +52,11 @@ int main(int argc, char** argv) {
                        {"interface_bonds", static_cast<double>(r.bonds_interface)},
                        {"fibre_scale", r.scale}});
     spdlog::info("{} particles against {} fibres{}: {} glass, {} matrix; particle-based Vf {:.5f} by volume, {:.5f} by "
-                 "count (fibres {:.5f}); bonds: {} matrix, {} fibre, {} interface; assigned in {:.3f} s",
+                 "count (fibres {:.5f}); bonds: {} matrix, {} fibre, {} interface; fibre surface in the box {:.6g} m^2; "
+                 "assigned in {:.3f} s",
                  p.size(), f.size(), r.scale != 1.0 ? fmt::format(" (fibre box scaled by {:.6g})", r.scale) : "",
                  r.glass, r.matrix, r.volume_fraction, r.number_fraction, r.fibre_volume_fraction, r.bonds_matrix,
-                 r.bonds_fibre, r.bonds_interface, r.seconds);
+                 r.bonds_fibre, r.bonds_interface, m.interface_area, r.seconds);
     spdlog::info("wrote {}", inv.output);
     Json j = Json::object();
     j["particles"] = static_cast<std::uint64_t>(p.size());
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
     j["bonds"]["matrix"] = static_cast<std::uint64_t>(r.bonds_matrix);
     j["bonds"]["fibre"] = static_cast<std::uint64_t>(r.bonds_fibre);
     j["bonds"]["interface"] = static_cast<std::uint64_t>(r.bonds_interface);
+    j["interface_area"] = m.interface_area;
     j["fibre_scale"] = r.scale;
     j["seconds_assign"] = r.seconds;
     j["output"] = inv.output;

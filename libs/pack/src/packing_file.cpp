@@ -115,6 +115,14 @@ void write_model(const std::string& path, const Model& model, const FileInfo& in
   if (model.phase.size() != p.size() || model.kind.size() != p.bonds())
     throw Error(ErrorContext{path, "/particles/phase", "", "one phase per particle and one kind per bond"},
                 "inconsistent model");
+  std::size_t interface = 0;
+  for (auto k : model.kind) interface += k == 2;
+  // Normals are written when the model has them (a model built without them writes none).
+  const bool normals = model.interface_normal.size() == 3 * interface;
+  if (!normals && !model.interface_normal.empty())
+    throw Error(ErrorContext{path, "/bonds/interface_normal", std::to_string(model.interface_normal.size()) + " values",
+                             "3 per interface bond (" + std::to_string(3 * interface) + ")"},
+                "inconsistent model");
   {
     io::OutputFile out(path);
     io::File& file = out.file();
@@ -123,6 +131,8 @@ void write_model(const std::string& path, const Model& model, const FileInfo& in
     for (const auto& [name, value] : attributes) file.set_attribute(name, value);
     file.group("particles").write("phase", model.phase, {p.size()}, "1");
     file.group("bonds").write("kind", model.kind, {p.bonds()}, "1");
+    if (normals) file.group("bonds").write("interface_normal", model.interface_normal, {interface, 3}, "1");
+    if (normals || model.interface_area != 0) file.set_attribute("interface_area", model.interface_area);
     out.commit();
   }
   io::XdmfPoints x = points_view(p);
@@ -154,6 +164,29 @@ Model read_model(const std::string& path) {
       bad(path, "/bonds/kind", "row " + std::to_string(b) + ": " + std::to_string(m.kind[b]),
           std::to_string(want) + " for phases " + std::to_string(a) + ", " + std::to_string(c),
           "bond kind inconsistent with the phases of its particles");
+  }
+  std::size_t interface = 0;
+  for (auto k : m.kind) interface += k == 2;
+  if (file.exists("bonds/interface_normal")) {
+    io::Shape shape;
+    m.interface_normal = file.read<double>("bonds/interface_normal", {0, 3}, "1", &shape);
+    if (shape[0] != interface)
+      bad(path, "/bonds/interface_normal", std::to_string(shape[0]) + " rows",
+          std::to_string(interface) + " (one per interface bond, kind 2)", "wrong number of interface normals");
+    for (std::size_t r = 0; r < interface; ++r) {
+      const double* v = &m.interface_normal[3 * r];
+      const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      if (!(std::abs(len - 1) <= 1e-6))
+        bad(path, "/bonds/interface_normal",
+            "row " + std::to_string(r) + ": [" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " +
+                std::to_string(v[2]) + "], length " + std::to_string(len),
+            "a unit vector (length 1 within 1e-6)", "interface normal not a unit vector");
+    }
+  }
+  if (file.has_attribute("interface_area")) {
+    m.interface_area = file.attribute_number("interface_area");
+    if (!(m.interface_area >= 0) || !std::isfinite(m.interface_area))
+      bad(path, "@interface_area", std::to_string(m.interface_area), "[0, inf) m^2", "negative or infinite fibre surface");
   }
   return m;
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "sfrc/core/error.hpp"
@@ -65,20 +66,15 @@ micro::FibreSet map_fibres(const micro::FibreSet& f, const Box& box, const Phase
   return out;
 }
 
-std::vector<std::uint8_t> point_phases(const double* xyz, std::size_t n, const micro::FibreSet& f, int threads) {
-  threads = detail::thread_count(threads);
-  std::vector<std::uint8_t> phase(n, 0);
-  if (n == 0 || f.size() == 0) return phase;
+namespace {
+
+// Every image of every fibre whose bounding box reaches the fibre box (images across periodic
+// faces only).
+std::vector<Cylinder> fibre_images(const micro::FibreSet& f) {
   const int a = f.axis;
   const auto& O = f.box_origin;
   const auto& B = f.box_size;
-  // Fibre images reaching the box.
   std::vector<Cylinder> cyl;
-  double r_max = 0, l_max = 0;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    r_max = std::max(r_max, f.radius[i]);
-    l_max = std::max(l_max, f.length[i]);
-  }
   for (std::size_t i = 0; i < f.size(); ++i) {
     const double* c = &f.centre[3 * i];
     double ext[3];
@@ -102,6 +98,27 @@ std::vector<std::uint8_t> point_phases(const double* xyz, std::size_t n, const m
           }
           if (reaches) cyl.push_back(y);
         }
+  }
+  return cyl;
+}
+
+// The phase of each point and, in `holder` (when given), the index in `cyl` of the first image
+// that holds it (-1 for matrix points). A cell list over the box holds every image reaching
+// each cell.
+std::vector<std::uint8_t> classify_points(const double* xyz, std::size_t n, const micro::FibreSet& f,
+                                          const std::vector<Cylinder>& cyl, int threads,
+                                          std::vector<std::int32_t>* holder) {
+  threads = detail::thread_count(threads);
+  std::vector<std::uint8_t> phase(n, 0);
+  if (holder) holder->assign(n, -1);
+  if (n == 0 || f.size() == 0) return phase;
+  const int a = f.axis;
+  const auto& O = f.box_origin;
+  const auto& B = f.box_size;
+  double r_max = 0, l_max = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    r_max = std::max(r_max, f.radius[i]);
+    l_max = std::max(l_max, f.length[i]);
   }
   // Cells: about a fibre diameter across the axis, a quarter fibre length along it.
   int nc[3];
@@ -160,11 +177,86 @@ std::vector<std::uint8_t> point_phases(const double* xyz, std::size_t n, const m
       const double db = p[b] - y.c[b], dc = p[c] - y.c[c];
       if (db * db + dc * dc <= y.radius * y.radius && std::abs(p[a] - y.c[a]) <= y.half_length) {
         phase[static_cast<std::size_t>(i)] = 1;
+        if (holder) (*holder)[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(items[s]);
         break;
       }
     }
   }
   return phase;
+}
+
+// The unit normal of the fibre surface at each interface bond (kind 2), pointing out of the fibre
+// image `cyl[holder[g]]` that holds its glass particle g. With the bond's midpoint M (across
+// periodic faces of the packing), t = M_a - c_a along the axis and r = M - c without its axial
+// part: an end cap (sign(t) e_a) when M lies beyond the cap by more than it lies outside the
+// mantle, |t| - h > |r| - R; otherwise radial, r / |r|.
+std::vector<double> interface_normals(const Packing& p, const std::vector<std::uint8_t>& phase,
+                                      const std::vector<std::uint8_t>& kind, const std::vector<Cylinder>& cyl,
+                                      const std::vector<std::int32_t>& holder, int a) {
+  const int b = (a + 1) % 3, c = (a + 2) % 3;
+  const detail::Space space(p.box.size, p.box.periodic);
+  std::vector<double> normal;
+  for (std::size_t k = 0; k < kind.size(); ++k) {
+    if (kind[k] != 2) continue;
+    const std::uint32_t i = p.pairs[2 * k], j = p.pairs[2 * k + 1];
+    const std::uint32_t g = phase[i] ? i : j, o = phase[i] ? j : i;
+    const Cylinder& y = cyl[static_cast<std::size_t>(holder[g])];
+    double d[3], m[3];
+    for (int q = 0; q < 3; ++q) {
+      d[q] = space.image(p.position[3 * o + q] - p.position[3 * g + q], q);
+      m[q] = p.position[3 * g + q] + 0.5 * d[q];
+    }
+    const double t = m[a] - y.c[a], rb = m[b] - y.c[b], rc = m[c] - y.c[c];
+    const double rr = std::hypot(rb, rc);
+    double n[3] = {0, 0, 0};
+    if (std::abs(t) > y.half_length && std::abs(t) - y.half_length > rr - y.radius) {
+      n[a] = t > 0 ? 1.0 : -1.0;
+    } else if (rr > 1e-12 * y.radius) {
+      n[b] = rb / rr;
+      n[c] = rc / rr;
+    } else {  // midpoint on the axis: the bond's own radial direction, glass to matrix
+      const double dr = std::hypot(d[b], d[c]);
+      if (dr > 0) {
+        n[b] = d[b] / dr;
+        n[c] = d[c] / dr;
+      } else {
+        n[b] = 1.0;  // a bond along the axis inside the fibre's length: no direction is better
+      }
+    }
+    normal.insert(normal.end(), n, n + 3);
+  }
+  return normal;
+}
+
+// The fibre surface inside the box: for each image whose axis lies inside the box across the
+// axis (half-open along periodic directions, so that one image of each fibre counts), the
+// mantle 2 pi R times the length of [c - h, c + h] within the box along the axis, plus pi R^2
+// for each end cap strictly inside the box (farther than 1e-9 of the edge from its faces).
+// Neglected: the clipping of the cross-section by the side faces (a fibre that sticks out
+// sideways counts whole, one whose axis lies outside counts nothing).
+double fibre_surface(const micro::FibreSet& f, const std::vector<Cylinder>& cyl) {
+  const int a = f.axis;
+  const auto& O = f.box_origin;
+  const auto& B = f.box_size;
+  const double lo = O[a], hi = O[a] + B[a], tol = 1e-9 * B[a];
+  double area = 0;
+  for (const Cylinder& y : cyl) {
+    bool inside = true;
+    for (int k = 0; k < 3; ++k)
+      if (k != a) inside = inside && y.c[k] >= O[k] && (f.periodic[k] ? y.c[k] < O[k] + B[k] : y.c[k] <= O[k] + B[k]);
+    if (!inside) continue;
+    const double e0 = y.c[a] - y.half_length, e1 = y.c[a] + y.half_length;
+    area += 2 * std::numbers::pi * y.radius * micro::interval_overlap(e0, e1, lo, hi);
+    for (const double e : {e0, e1})
+      if (e > lo + tol && e < hi - tol) area += std::numbers::pi * y.radius * y.radius;
+  }
+  return area;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> point_phases(const double* xyz, std::size_t n, const micro::FibreSet& f, int threads) {
+  return classify_points(xyz, n, f, fibre_images(f), threads, nullptr);
 }
 
 std::vector<std::uint8_t> bond_kinds(const std::vector<std::uint32_t>& pairs, const std::vector<std::uint8_t>& phase) {
@@ -182,8 +274,12 @@ Model assign_phases(const Packing& p, const micro::FibreSet& fibres, const Phase
   const auto t0 = std::chrono::steady_clock::now();
   Model m;
   m.packing = p;
-  m.phase = point_phases(p.position.data(), p.size(), f, s.threads);
+  const std::vector<Cylinder> cyl = fibre_images(f);
+  std::vector<std::int32_t> holder;
+  m.phase = classify_points(p.position.data(), p.size(), f, cyl, s.threads, &holder);
   m.kind = bond_kinds(p.pairs, m.phase);
+  m.interface_normal = interface_normals(p, m.phase, m.kind, cyl, holder, f.axis);
+  m.interface_area = fibre_surface(f, cyl);
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   double v_glass = 0, v_all = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {

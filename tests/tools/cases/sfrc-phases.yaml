@@ -50,3 +50,17 @@
   exit: 1
   stderr: [box_maping, "did you mean 'box_mapping'"]
   absent: ["{tmp}/m.h5"]
+
+- name: phases_single_fibre_interface_area
+  # One fibre of radius 0.2 mm through the 1 mm packing box: its surface inside is the mantle,
+  # 2 pi r L = 1.2566e-6 m^2; half as long, centred: the mantle and both caps, 2 pi r L + 2 pi r^2.
+  run: sfrc-fibres -o f.h5 -q --set layout=single --set "box_size=[1 mm, 1 mm, 1 mm]" --set "fibre_diameter=0.4 mm" && {bin}/sfrc-pack -o p.h5 -q --set particles=1000 --set compacity=0.55 && {bin}/sfrc-phases p.h5 f.h5 -o m.h5 --json
+  json: [interface_area, bonds.interface]
+  values: {interface_area: [1.2566370614359173e-06, 1e-18]}
+  creates: ["{tmp}/m.h5"]
+
+- name: phases_short_single_fibre_interface_area
+  run: sfrc-fibres -o f.h5 -q --set layout=single --set "box_size=[1 mm, 1 mm, 1 mm]" --set "fibre_diameter=0.4 mm" --set "fibre_length=0.5 mm" && {bin}/sfrc-pack -o p.h5 -q --set particles=1000 --set compacity=0.55 && {bin}/sfrc-phases p.h5 f.h5 -o m.h5 --json
+  json: [interface_area]
+  values: {interface_area: [8.79645943005142e-07, 1e-18]}
+  creates: ["{tmp}/m.h5"]

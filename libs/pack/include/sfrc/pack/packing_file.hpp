@@ -14,6 +14,11 @@ struct Model {
   Packing packing;
   std::vector<std::uint8_t> phase;  // [n]: 0 matrix, 1 fibre (glass)
   std::vector<std::uint8_t> kind;   // [m]: 0 matrix-matrix, 1 fibre-fibre, 2 interface
+  // The fibre surface at each interface bond (kind 2, in bond order): the unit normal of the
+  // fibre's surface nearest the bond's midpoint, pointing out of the fibre (radial from the
+  // axis on the mantle, along the axis on an end cap). Empty in files written before it.
+  std::vector<double> interface_normal;  // [k][3]
+  double interface_area = 0;              // fibre surface inside the box, m^2 (0: unknown)
 };
 
 struct FileInfo {

@@ -46,6 +46,8 @@ std::vector<std::uint8_t> point_phases(const double* xyz, std::size_t n, const m
 micro::FibreSet map_fibres(const micro::FibreSet& fibres, const Box& box, const PhaseSettings& settings,
                            double* scale = nullptr);
 
+// Phases, bond kinds, the fibre surface's normal at each interface bond and the fibre surface
+// inside the box (Model::interface_normal, interface_area; docs/file-formats.md, kind model).
 Model assign_phases(const Packing& packing, const micro::FibreSet& fibres, const PhaseSettings& settings = {},
                     PhaseReport* report = nullptr);
 
