@@ -1,6 +1,6 @@
 sfrc_add_test(test_dem LABEL unit SOURCES test_beam.cpp test_cohesive_law.cpp test_interface_links.cpp test_woodbury_system.cpp test_explicit.cpp test_extremes.cpp DEPS sfrc::dem)
 # Scenes run end to end on small packings (seconds each).
-sfrc_add_test(test_dem_run LABEL validation SOURCES test_run.cpp test_delamination.cpp DEPS sfrc::dem)
+sfrc_add_test(test_dem_run LABEL validation SOURCES test_run.cpp test_delamination.cpp test_bending.cpp DEPS sfrc::dem)
 # The plugin mechanism: sfrc-dem's own main linked with a toy bond physics and a toy scene kind
 # (plugins/, one file each), run end to end by test_plugins.cpp.
 add_executable(sfrc-dem-toys ${PROJECT_SOURCE_DIR}/tools/sfrc-dem/main.cpp plugins/toy_springs.cpp plugins/toy_pull.cpp)

@@ -8,12 +8,25 @@
 
 namespace sfrc::dem {
 
+namespace {
+std::vector<double> repeated(V3 normal, std::size_t m) {
+  const V3 n = (1.0 / norm(normal)) * normal;
+  std::vector<double> out(3 * m);
+  for (std::size_t b = 0; b < m; ++b) store3(&out[3 * b], n);
+  return out;
+}
+}  // namespace
+
 InterfaceLinks::InterfaceLinks(std::vector<std::uint32_t> pairs, std::vector<double> kn, std::vector<double> ks, V3 normal,
                                const InterfaceLaw& law, const std::vector<std::uint8_t>& broken)
-    : ij_(std::move(pairs)), kn_(std::move(kn)), ks_(std::move(ks)), n_((1.0 / norm(normal)) * normal), law_(law) {
+    : InterfaceLinks(std::move(pairs), kn, std::move(ks), repeated(normal, kn.size()), law, broken) {}
+
+InterfaceLinks::InterfaceLinks(std::vector<std::uint32_t> pairs, std::vector<double> kn, std::vector<double> ks,
+                               std::vector<double> normals, const InterfaceLaw& law, const std::vector<std::uint8_t>& broken)
+    : ij_(std::move(pairs)), kn_(std::move(kn)), ks_(std::move(ks)), normals_(std::move(normals)), law_(law) {
   const std::size_t m = kn_.size();
-  if (ij_.size() != 2 * m || ks_.size() != m || (!broken.empty() && broken.size() != m))
-    throw Error("InterfaceLinks: pairs, stiffnesses and states of different lengths");
+  if (ij_.size() != 2 * m || ks_.size() != m || normals_.size() != 3 * m || (!broken.empty() && broken.size() != m))
+    throw Error("InterfaceLinks: pairs, stiffnesses, normals and states of different lengths");
   damage_.assign(m, 0.0);
   for (std::size_t b = 0; b < broken.size(); ++b)
     if (broken[b]) damage_[b] = 1.0;
@@ -30,8 +43,9 @@ InterfaceLinks::Openings InterfaceLinks::openings(const Particles& p, std::size_
   Openings o;
   const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
   o.u = (load3(&p.x[3 * j]) - load3(&p.x[3 * i])) - (lever(p, i, d0) + lever(p, j, d0));
-  o.un = dot(o.u, n_);
-  o.us = o.u - o.un * n_;
+  o.n = normal(b);
+  o.un = dot(o.u, o.n);
+  o.us = o.u - o.un * o.n;
   o.s = norm(o.us);
   return o;
 }
@@ -54,7 +68,7 @@ double InterfaceLinks::effective_opening_change(const Particles& p, std::size_t 
   const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
   const V3 du = (load3(&u[3 * j]) - load3(&u[3 * i])) + cross(lever(p, i, d0), load3(&theta[3 * i])) +
                 cross(lever(p, j, d0), load3(&theta[3 * j]));
-  const V3 dir = std::max(o.un, 0.0) * n_ + o.us;  // gradient of Ue in u, times Ue
+  const V3 dir = std::max(o.un, 0.0) * o.n + o.us;  // gradient of Ue in u, times Ue
   return dot(dir, du) / ue;
 }
 
@@ -142,7 +156,7 @@ void InterfaceLinks::add_forces(const Particles& p, double* f, double* m, BondEn
     } else if (fn == 0) {
       continue;
     }
-    const V3 fj = -(fn * n_ + ks * o.us);
+    const V3 fj = -(fn * o.n + ks * o.us);
     const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
     add3(&f[3 * j], fj);
     sub3(&f[3 * i], fj);
@@ -169,8 +183,9 @@ void InterfaceLinks::add_stiffness_product(const Particles& p, const double* u, 
     const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
     const V3 hi = lever(p, i, d0), hj = lever(p, j, d0);
     const V3 du = load3(&u[3 * j]) - load3(&u[3 * i]) + cross(hi, load3(&theta[3 * i])) + cross(hj, load3(&theta[3 * j]));
-    const double dn = dot(du, n_);
-    const V3 fj = (-scale) * ((kn * dn) * n_ + ks * (du - dn * n_));
+    const V3 n = normal(b);
+    const double dn = dot(du, n);
+    const V3 fj = (-scale) * ((kn * dn) * n + ks * (du - dn * n));
     add3(&f[3 * j], fj);
     sub3(&f[3 * i], fj);
     add3(&m[3 * i], cross(-1.0 * hi, fj));
@@ -205,7 +220,8 @@ bool InterfaceLinks::link_matrix(const Particles& p, std::size_t b, double* kl, 
   const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
   hi = lever(p, i, d0);
   hj = lever(p, j, d0);
-  const double n[3] = {n_.x, n_.y, n_.z};
+  const V3 nb = normal(b);
+  const double n[3] = {nb.x, nb.y, nb.z};
   for (int r = 0; r < 3; ++r)
     for (int q = 0; q < 3; ++q) kl[3 * r + q] = (kn - ks) * n[r] * n[q] + (r == q ? ks : 0.0);
   if (kn == 0 && ks == 0) return false;
@@ -216,8 +232,8 @@ bool InterfaceLinks::link_matrix(const Particles& p, std::size_t b, double* kl, 
     const CohesiveOpenings c = cohesive_openings(link(b), o.un, o.s);
     if (ue > c.onset && c.failure > c.onset) {
       const double dD = c.failure * c.onset / (ue * ue * (c.failure - c.onset));  // dD/dUe (eq. 28)
-      const V3 a = (kn_[b] * std::max(o.un, 0.0)) * n_ + ks_[b] * o.us;             // K0 u (tension)
-      const V3 g = (dD / ue) * (std::max(o.un, 0.0) * n_ + o.us);                  // dD/du
+      const V3 a = (kn_[b] * std::max(o.un, 0.0)) * o.n + ks_[b] * o.us;             // K0 u (tension)
+      const V3 g = (dD / ue) * (std::max(o.un, 0.0) * o.n + o.us);                  // dD/du
       const double av[3] = {a.x, a.y, a.z}, gv[3] = {g.x, g.y, g.z};
       for (int r = 0; r < 3; ++r)
         for (int q = 0; q < 3; ++q) kl[3 * r + q] -= 0.5 * (av[r] * gv[q] + gv[r] * av[q]);
@@ -299,6 +315,7 @@ void InterfaceLinks::save(io::Group& g) const {
 void InterfaceLinks::load(const io::Group& g) {
   ij_ = g.read<std::uint32_t>("pairs", {0, 2}, "1");
   const std::size_t m = ij_.size() / 2;
+  if (3 * m != normals_.size()) throw Error("InterfaceLinks: the saved links are not the links of this model");
   kn_ = g.read<double>("normal_stiffness", {m}, "N/m");
   ks_ = g.read<double>("shear_stiffness", {m}, "N/m");
   damage_ = g.read<double>("damage", {m}, "1");
@@ -307,6 +324,6 @@ void InterfaceLinks::load(const io::Group& g) {
   dissipated_total_ = g.attribute_number("dissipated");
 }
 
-std::size_t InterfaceLinks::bytes() const { return ij_.size() * 4 + size() * 5 * 8; }
+std::size_t InterfaceLinks::bytes() const { return ij_.size() * 4 + size() * 8 * 8; }
 
 }  // namespace sfrc::dem

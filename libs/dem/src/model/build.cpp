@@ -22,6 +22,8 @@ Specimen read_specimen(const std::string& path) {
     p = std::move(m.packing);
     s.phase = std::move(m.phase);
     s.kind = std::move(m.kind);
+    s.interface_normal = std::move(m.interface_normal);
+    s.interface_area = m.interface_area;
     s.has_phases = true;
   } else if (kind == "packing") {
     p = pack::read_packing(path);
@@ -124,6 +126,7 @@ Model build_model(const Specimen& sp, const std::vector<BeamLaw>& laws, const st
   struct B {
     std::uint32_t i, j;
     std::uint8_t kind;
+    std::uint32_t source;  // index in the specimen
   };
   std::vector<B> bonds;
   bonds.reserve(nb);
@@ -132,7 +135,7 @@ Model build_model(const Specimen& sp, const std::vector<BeamLaw>& laws, const st
     if (!keep_bond[b] || !keep[a]) continue;
     std::uint32_t i = rank[new_index[a]], j = rank[new_index[c]];
     if (i > j) std::swap(i, j);
-    bonds.push_back({i, j, sp.kind.empty() ? std::uint8_t{0} : sp.kind[b]});
+    bonds.push_back({i, j, sp.kind.empty() ? std::uint8_t{0} : sp.kind[b], static_cast<std::uint32_t>(b)});
   }
   std::sort(bonds.begin(), bonds.end(), [](const B& x, const B& y) { return x.i != y.i ? x.i < y.i : x.j < y.j; });
   // Side of the split plane per particle; a particle all of whose bonds would cross the plane
@@ -160,6 +163,13 @@ Model build_model(const Specimen& sp, const std::vector<BeamLaw>& laws, const st
     if (o.split_axis >= 0 && below[b.i] != below[b.j]) {
       r.split_pairs.insert(r.split_pairs.end(), {below[b.i] ? b.i : b.j, below[b.i] ? b.j : b.i});
       r.split_kind.push_back(b.kind);
+      r.split_source.push_back(b.source);
+      continue;
+    }
+    if (o.split_kind >= 0 && b.kind == o.split_kind) {
+      r.split_pairs.insert(r.split_pairs.end(), {b.i, b.j});
+      r.split_kind.push_back(b.kind);
+      r.split_source.push_back(b.source);
       continue;
     }
     pairs.insert(pairs.end(), {b.i, b.j});

@@ -1,9 +1,9 @@
 #pragma once
 // Interface links (paper sec. 4): a normal spring K_n and a tangential spring K_s between two
-// particles on either side of an interface plane, softened by the bilinear mixed-mode cohesive
+// particles on either side of an interface (a plane, or a fibre's surface: a normal per link), softened by the bilinear mixed-mode cohesive
 // law of cohesive_law.hpp (eqs. 11-28). The openings are the relative displacement of the two
 // particles at the link's midpoint (particle rotations theta included, small rotations as in the
-// beam-theory references), split along the plane's normal n (fixed in space) and in the plane:
+// beam-theory references), split along the link's normal n (fixed in space) and the tangent plane:
 //   u = (xj - xi) - (Ri + Rj) d0 / 2,  d0 = xj0 - xi0,  Ri the rotation of particle i,
 //   Un = u . n,  Us = |u - Un n|,   i on the negative side of n
 // (to first order u = (xj - xj0) - (xi - xi0) - (theta_i + theta_j)/2 x d0; written with the
@@ -48,6 +48,10 @@ class InterfaceLinks final : public BondSet {
   // (N/m). `broken` marks links created broken (a pre-crack kept as contact).
   InterfaceLinks(std::vector<std::uint32_t> pairs, std::vector<double> kn, std::vector<double> ks, V3 normal,
                  const InterfaceLaw& law, const std::vector<std::uint8_t>& broken = {});
+  // The same with a unit normal per link ([m][3], i on the negative side of each): the local
+  // normal of a curved interface (a fibre's surface).
+  InterfaceLinks(std::vector<std::uint32_t> pairs, std::vector<double> kn, std::vector<double> ks,
+                 std::vector<double> normals, const InterfaceLaw& law, const std::vector<std::uint8_t>& broken = {});
 
   std::size_t size() const override { return kn_.size(); }
   std::size_t intact() const override;
@@ -67,7 +71,8 @@ class InterfaceLinks final : public BondSet {
   std::size_t bytes() const override;
 
   double damage(std::size_t b) const { return damage_[b]; }
-  V3 normal() const { return n_; }
+  double area() const { return law_.cohesive.area; }  // of each link, m^2 (eqs. 12, 16)
+  V3 normal(std::size_t b) const { return load3(&normals_[3 * b]); }
 
   // Path following by the crack tip (quasi_static.control: crack-tip): the effective opening
   // Ue = sqrt(<Un>^2 + Us^2) of link b (eq. 21) and its failure opening Ume at the current mode
@@ -101,6 +106,7 @@ class InterfaceLinks final : public BondSet {
 
  private:
   struct Openings {
+    V3 n;           // the link's normal
     V3 u, us;       // relative displacement, its in-plane part
     double un, s;   // normal opening, |us|
     double effective() const { return std::hypot(std::max(un, 0.0), s); }  // Ue, eq. 21
@@ -121,7 +127,7 @@ class InterfaceLinks final : public BondSet {
   std::vector<double> damage_;     // [m] committed D
   std::vector<double> trial_;      // [m] D at the last force evaluation
   std::vector<double> trial_dissipation_;  // [m] energy the trial step would dissipate, J
-  V3 n_{0, 0, 1};
+  std::vector<double> normals_;    // [m][3] unit normals
   InterfaceLaw law_;
   double dissipated_total_ = 0;
   bool tangent_ = false;

@@ -1,13 +1,15 @@
 #pragma once
-// The `interface_links` physics (paper sec. 4): the bonds that cross a plane become cohesive
-// links (interface_links.hpp) instead of beams; a pre-crack region has none, or broken ones that
-// act as contact. Its settings are the scene's `interface_links` section
+// The `interface_links` physics (paper secs. 4, 5): the bonds that cross a plane (surface:
+// plane), or the fibre/matrix bonds of a phase model (surface: fibres, with the local normal of
+// the fibre's surface that sfrc-phases records), become cohesive links (interface_links.hpp)
+// instead of beams; a pre-crack region of a plane has none, or broken ones that act as contact. Its settings are the scene's `interface_links` section
 // (docs/file-formats.md); scenes that measure the interface (delamination) read them here.
 #include "sfrc/dem/bonds/physics.hpp"
 
 namespace sfrc::dem {
 
 struct InterfaceSpec {
+  enum class Surface { plane, fibres } surface = Surface::plane;
   int axis = 2;                      // normal of the plane
   double at = 0.5;                   // plane position: fraction of the specimen's extent along axis
   double normal_strength = 0;        // sigma_max, Pa (N = sigma_max A, eq. 11)

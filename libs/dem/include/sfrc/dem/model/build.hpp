@@ -28,6 +28,10 @@ struct Specimen {
   std::vector<std::uint8_t> phase;       // [n] (all 0 for a packing)
   std::vector<std::uint32_t> pairs;      // [m][2]
   std::vector<std::uint8_t> kind;        // [m] 0 matrix, 1 fibre, 2 interface
+  // The fibre surface's outward unit normal at each interface bond, in bond order ([k][3], k the
+  // bonds of kind 2; empty when the file has none) and the fibre surface area (m^2, 0: unknown).
+  std::vector<double> interface_normal;
+  double interface_area = 0;
   bool has_phases = false;               // a `model` file
   std::string source;
 };
@@ -41,6 +45,8 @@ struct BuildOptions {
   // made beams: they go to BuildReport::split_pairs (for a bond physics, e.g. interface links).
   int split_axis = -1;
   double split_at = 0;  // m
+  // Bonds of this kind (2: the fibre/matrix interface) go to split_pairs too; -1: none.
+  int split_kind = -1;
 };
 
 struct BuildReport {
@@ -52,6 +58,7 @@ struct BuildReport {
   std::size_t bytes = 0;  // particles and bonds
   std::vector<std::uint32_t> split_pairs;  // [k][2] solver indices, the first below the plane
   std::vector<std::uint8_t> split_kind;    // [k] bond kind
+  std::vector<std::uint32_t> split_source; // [k] index of the bond in the specimen
 };
 
 // laws[kind], densities[phase] (kg/m^3; 0 allowed for static solvers: unit density is used).

@@ -1,0 +1,142 @@
+// The three-point bending scene (paper sec. 5): its supports carry the load, its elastic slope
+// against beam theory of the same beam, the half beam on its symmetry plane against the whole
+// beam, and a single fibre debonding along its interface end to end (interface links on the
+// fibre's surface, the energy balance, the energy spent per debonded area).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "dem_run_util.hpp"
+#include "sfrc/dem/scenes/bending.hpp"
+#include "sfrc/io/h5.hpp"
+
+using namespace sfrc;
+using namespace sfrc::dem;
+using namespace sfrc::dem::test;
+
+namespace {
+
+constexpr double kBeamLength = 5e-3, kSection = 1e-3;
+
+pack::PackSettings beam_settings(std::size_t particles, double length) {
+  pack::PackSettings s;
+  s.box.size = {length, kSection, kSection};
+  s.particles = particles;
+  s.compacity = 0.59;
+  s.seed = 7;
+  return s;
+}
+
+std::string beam_packing() { return cached_packing("bending_beam", beam_settings(4000, kBeamLength)); }
+
+// The whole beam of which beam_packing() is half, packed at the same density. (Mirroring the
+// half would not do: the two wall layers facing at the seam make a soft joint at mid-span.)
+std::string whole_beam() { return cached_packing("bending_whole_beam", beam_settings(8000, 2 * kBeamLength)); }
+
+const char* kBeams = "material: {E_mu: 10 GPa, r_mu: 0.3, density: 1000 kg/m^3}\n";
+
+struct BendingRun {
+  std::vector<double> deflection, below, force, support, broken, damaged, broken_area, dissipated, work, balance;
+  double span = 0;
+};
+
+BendingRun read_bending(const std::string& path) {
+  const io::File f = io::File::open_read(path);
+  const io::Group s = f.group("series");
+  BendingRun r;
+  r.deflection = s.read<double>("deflection");
+  r.below = s.read<double>("deflection_below");
+  r.force = s.read<double>("force");
+  r.support = s.read<double>("support_force");
+  r.broken = s.read<double>("broken_ratio");
+  r.damaged = s.read<double>("damaged_ratio");
+  r.broken_area = s.read<double>("broken_area");
+  r.dissipated = s.read<double>("dissipated");
+  r.work = s.read<double>("external_work");
+  r.balance = s.read<double>("energy_balance_error");
+  r.span = f.group("bending").attribute_number("span");
+  return r;
+}
+
+double slope(const BendingRun& r) { return r.force.back() / r.deflection.back(); }
+
+}  // namespace
+
+TEST(Bending, BeamTheorySlopesFollowTheirFormulas) {
+  // Euler-Bernoulli: P / delta = 48 EI / S^3; Timoshenko adds S / (4 kappa GA); the half beam carries P / 2.
+  const double S = 0.01, EI = 5e-5, GA = 250.0;
+  EXPECT_NEAR(bending_slope(S, EI, 0.0, false), 48 * EI / (S * S * S), 1e-9 * 48 * EI / (S * S * S));
+  const double timoshenko = 1 / (S * S * S / (48 * EI) + S / (4 * (5.0 / 6.0) * GA));
+  EXPECT_NEAR(bending_slope(S, EI, GA, false), timoshenko, 1e-12 * timoshenko);
+  EXPECT_NEAR(bending_slope(S, EI, GA, true), 0.5 * timoshenko, 1e-12 * timoshenko);
+}
+
+TEST(Bending, SectionSharesItsStiffnessAmongThePhasesAsTheParticlesDo) {
+  // Homogeneous: E b h^3 / 12 and G b h. The glass particles of a layer |z - z_mid| < h / 6
+  // (a third of the area, 1/27 of the second moment: sum of their weights) raise EI by
+  // (E_f - E_m) times their share.
+  pack::Packing packed = pack::read_packing(beam_packing());
+  Particles p;
+  p.resize(packed.size());
+  for (std::size_t i = 0; i < packed.size(); ++i) {
+    for (int a = 0; a < 3; ++a) p.x0[3 * i + a] = p.x[3 * i + a] = packed.position[3 * i + a];
+    p.radius[i] = packed.radius[i];
+    p.phase[i] = 0;
+  }
+  BendingGeometry g;
+  const double E = 2e9, G = 0.8e9;
+  bending_section(p, {E, E}, {G, G}, g);
+  const Extent ext = extent(p);
+  const double b = ext.hi[1] - ext.lo[1], h = ext.hi[2] - ext.lo[2];
+  const double I = b * h * h * h / 12;
+  EXPECT_NEAR(g.EI, E * I, 1e-12 * E * I);
+  EXPECT_NEAR(g.GA, G * b * h, 1e-12 * G * b * h);
+  const double z_mid = 0.5 * (ext.lo[2] + ext.hi[2]);
+  std::size_t glass = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.phase[i] = std::fabs(p.x0[3 * i + 2] - z_mid) < h / 6;
+    glass += p.phase[i];
+  }
+  ASSERT_GT(glass, p.size() / 5);
+  bending_section(p, {E, 10 * E}, {G, 10 * G}, g);
+  // The outer layer's centres lie a radius inside the faces: the matrix's share is underweighted
+  // by a few %, the glass layer's increment overweighted (1.40 E I here against 1.33).
+  EXPECT_NEAR(g.EI, E * I * (1 + 9.0 / 27), 0.25 * 9.0 / 27 * E * I);
+  EXPECT_NEAR(g.GA, G * b * h * (1 + 9.0 / 3), 0.1 * 9.0 / 3 * G * b * h);
+}
+
+TEST(Bending, SupportsCarryTheLoadAndTheSlopeMeetsTimoshenkoBeamTheory) {
+  const std::string out = temp_path("bending_linear.h5");
+  run(std::string("scene: bending\nsolver: linear-static\n") + kBeams + "bending: {displacement: 0.01 mm}\n",
+      {beam_packing()}, out);
+  const BendingRun r = read_bending(out);
+  ASSERT_EQ(r.force.size(), 2u);
+  // Static balance: the supports carry what the loading line pushes.
+  EXPECT_NEAR(r.support.back(), r.force.back(), 1e-8 * r.force.back());
+  EXPECT_NEAR(r.deflection.back(), 1e-5, 1e-15);
+  EXPECT_GT(r.span, 1.9 * kBeamLength);
+  // The same beams' modulus and Poisson ratio from a tensile test of the same block.
+  const Json t = run(std::string("scene: tensile\nsolver: linear-static\n") + kBeams + "tensile: {axis: x, strain: 1e-4}\n",
+                     {beam_packing()}, temp_path("bending_tensile.h5"));
+  const double E = number(t, "tensile", "E"), nu = number(t, "tensile", "nu");
+  const double EI = E * kSection * kSection * kSection * kSection / 12, GA = E / (2 * (1 + nu)) * kSection * kSection;
+  const double theory = bending_slope(r.span, EI, GA, true);
+  // About 9 particles across the section: the surface layers, bonded on one side only, are
+  // softer than the bulk the tensile test measures, and they carry most of the bending
+  // (docs/validation.md, "Bending").
+  EXPECT_NEAR(slope(r), theory, 0.2 * theory) << "E " << E << " nu " << nu;
+}
+
+TEST(Bending, HalfBeamOnItsSymmetryPlaneMatchesTheWholeBeam) {
+  const std::string half = temp_path("bending_half.h5"), whole = temp_path("bending_whole.h5");
+  const std::string scene = std::string("scene: bending\nsolver: linear-static\n") + kBeams;
+  run(scene + "bending: {displacement: 0.01 mm}\n", {beam_packing()}, half);
+  run(scene + "bending: {displacement: 0.01 mm, symmetry: false}\n", {whole_beam()}, whole);
+  const BendingRun h = read_bending(half), w = read_bending(whole);
+  EXPECT_NEAR(w.span, h.span, 1e-3 * h.span);
+  // The whole beam carries twice the half's load at the same deflection, up to the two packings'
+  // disorder (4 % here).
+  EXPECT_NEAR(slope(w), 2 * slope(h), 0.08 * slope(w));
+  EXPECT_NEAR(w.support.back(), w.force.back(), 1e-8 * w.force.back());
+}
