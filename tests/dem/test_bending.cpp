@@ -10,6 +10,8 @@
 #include "dem_run_util.hpp"
 #include "sfrc/dem/scenes/bending.hpp"
 #include "sfrc/io/h5.hpp"
+#include "sfrc/micro/fibres.hpp"
+#include "sfrc/pack/phases.hpp"
 
 using namespace sfrc;
 using namespace sfrc::dem;
@@ -139,4 +141,61 @@ TEST(Bending, HalfBeamOnItsSymmetryPlaneMatchesTheWholeBeam) {
   // disorder (4 % here).
   EXPECT_NEAR(slope(w), 2 * slope(h), 0.08 * slope(w));
   EXPECT_NEAR(w.support.back(), w.force.back(), 1e-8 * w.force.back());
+}
+
+namespace {
+
+// The paper's single-fibre specimen (sec. 5.1) at 1,500 particles: one fibre of diameter
+// l / 11 along the 5 mm half beam, phases from it (sfrc-phases' assign_phases), on disk.
+std::string single_fibre_model() {
+  const std::string path = temp_path("bending_single_fibre_model.h5");
+  if (std::filesystem::exists(path)) std::filesystem::remove(path);
+  micro::FibreSet f;
+  f.box_size = {kBeamLength, kSection, kSection};
+  f.periodic = {false, false, false};
+  f.axis = 0;
+  f.centre = {0.5 * kBeamLength, 0.5 * kSection, 0.5 * kSection};
+  f.length = {kBeamLength};
+  f.radius = {0.5 * kBeamLength / 11};
+  const pack::Packing packing = pack::read_packing(cached_packing("bending_fibre_beam", beam_settings(1500, kBeamLength)));
+  pack::write_model(path, pack::assign_phases(packing, f), {"test", "", ""});
+  return path;
+}
+
+}  // namespace
+
+TEST(Bending, SingleFibreDebondsAlongItsInterfaceAndBalancesItsEnergy) {
+  // Links on the fibre's surface only, as stiff as the beams they replace, with a fracture
+  // energy small enough for links to break within the run (the pipelines run the paper's).
+  const double G_c = 5.0;  // J/m^2
+  const std::string out = temp_path("bending_single_fibre.h5");
+  const std::string model = single_fibre_model();
+  const Json j = run(
+      "scene: bending\nsolver: explicit\nphysics: [beams, interface_links]\n"
+      "matrix: {E_mu: 10 GPa, r_mu: 0.3, density: 1140 kg/m^3}\nfibre: {E_mu: 250 GPa, r_mu: 0.3, density: 2540 kg/m^3}\n"
+      "interface_links: {surface: fibres, normal_strength: 10 MPa, shear_strength: 10 MPa, G_Ic: 5 J/m^2, "
+      "G_IIc: 5 J/m^2, area: beam, stiffness: beam}\n"
+      "bending: {displacement: 0.3 mm}\nexplicit: {Ct: 0.9}\nloading: {periods: 2, damping_ratio: 1, profile: linear}\n"
+      "output: {frames: 0, series: 100}\n",
+      {model}, out);
+  const pack::Model phases = pack::read_model(model);
+  std::size_t interface_bonds = 0;
+  for (auto k : phases.kind) interface_bonds += k == 2;
+  const double links = number(j, "interface_links", "links"), area = number(j, "interface_links", "area");
+  EXPECT_EQ(links, static_cast<double>(interface_bonds));  // every fibre/matrix bond, nothing else
+  const BendingRun r = read_bending(out);
+  ASSERT_GT(r.force.size(), 50u);
+  // Debonding grows: links break, damage spreads ahead of the broken ones, nothing heals.
+  EXPECT_GT(r.broken.back(), 0.03);
+  EXPECT_GT(r.damaged.back(), 2 * r.broken.back());
+  for (std::size_t k = 1; k < r.force.size(); ++k) {
+    EXPECT_GE(r.broken[k], r.broken[k - 1]);
+    EXPECT_GE(r.dissipated[k], r.dissipated[k - 1]);
+  }
+  // The links that broke spent A G_c each; the damaged ones at most that.
+  const double spent_by_broken = r.broken_area.back() * G_c, most = r.damaged.back() * links * area * G_c;
+  EXPECT_GE(r.dissipated.back(), spent_by_broken * (1 - 1e-9));
+  EXPECT_LE(r.dissipated.back(), most * (1 + 1e-9));
+  // Work = elastic + kinetic + damped + dissipated.
+  EXPECT_LT(std::fabs(r.balance.back()), 1e-3 * r.work.back());
 }
