@@ -199,3 +199,29 @@ TEST(Bending, SingleFibreDebondsAlongItsInterfaceAndBalancesItsEnergy) {
   // Work = elastic + kinetic + damped + dissipated.
   EXPECT_LT(std::fabs(r.balance.back()), 1e-3 * r.work.back());
 }
+
+TEST(Bending, LinearOnsetPredictsWhereTheQuasiStaticRunFirstDamagesALink) {
+  // The intact elastic model's onset (a linear-static solve: the load factor at which the first
+  // link reaches eq. 24) against the quasi-static path: no damage one increment before, some at it.
+  const std::string model = single_fibre_model();
+  const std::string material =
+      "physics: [beams, interface_links]\n"
+      "matrix: {E_mu: 10 GPa, r_mu: 0.3, density: 1140 kg/m^3}\nfibre: {E_mu: 250 GPa, r_mu: 0.3, density: 2540 kg/m^3}\n"
+      "interface_links: {surface: fibres, normal_strength: 10 MPa, shear_strength: 10 MPa, G_Ic: 5 J/m^2, "
+      "G_IIc: 5 J/m^2, area: beam, stiffness: beam}\noutput: {frames: 0}\n";
+  const Json linear = run("scene: bending\nsolver: linear-static\n" + material + "bending: {displacement: 0.3 mm}\n", {model},
+                          temp_path("bending_onset_linear.h5"));
+  const double onset = number(linear, "bending", "onset_deflection");
+  ASSERT_GT(onset, 0.0);
+  ASSERT_LT(onset, 3e-4);
+  const std::string out = temp_path("bending_onset_quasi_static.h5");
+  run("scene: bending\nsolver: quasi-static\nlinear: {solver: direct}\nquasi_static: {increments: 10, tolerance: 1e-5}\n"
+      "loading: {profile: linear}\n" +
+          material + fmt::format("bending: {{displacement: {:.17g} m}}\n", 1.02 * onset),
+      {model}, out);
+  const BendingRun r = read_bending(out);
+  ASSERT_EQ(r.deflection.size(), 11u);
+  EXPECT_NEAR(r.deflection[9], 0.9 * 1.02 * onset, 1e-6 * onset);
+  EXPECT_EQ(r.damaged[9], 0.0);
+  EXPECT_GT(r.damaged[10], 0.0);
+}

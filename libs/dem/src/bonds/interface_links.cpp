@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sfrc/core/error.hpp"
 #include "sfrc/io/h5.hpp"
@@ -57,6 +58,17 @@ double InterfaceLinks::effective_opening(const Particles& p, std::size_t b) cons
 double InterfaceLinks::failure_opening(const Particles& p, std::size_t b) const {
   const Openings o = openings(p, b);
   return cohesive_openings(link(b), o.un, o.s).failure;
+}
+
+double InterfaceLinks::onset_load_factor(const Particles& p, std::size_t b, const double* u, const double* theta) const {
+  const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
+  const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
+  const V3 du = load3(&u[3 * j]) - load3(&u[3 * i]) - cross(0.5 * (load3(&theta[3 * i]) + load3(&theta[3 * j])), d0);
+  const V3 n = normal(b);
+  const double un = dot(du, n), us = norm(du - un * n);
+  const double ue = std::hypot(std::max(un, 0.0), us);
+  if (!(ue > 0)) return std::numeric_limits<double>::infinity();
+  return cohesive_openings(link(b), un, us).onset / ue;
 }
 
 double InterfaceLinks::effective_opening_change(const Particles& p, std::size_t b, const double* u,

@@ -31,6 +31,7 @@ class BendingSetup final : public SceneSetup {
  public:
   BendingSpec spec;
   BendingGeometry geometry;
+  bool linear = false;  // a linear-static run: its state scales with the load
 
   std::vector<SeriesName> series() const override {
     return {{"deflection", "m"},   {"deflection_below", "m"}, {"force", "N"},        {"support_force", "N"}, {"broken_ratio", "1"},
@@ -64,16 +65,53 @@ class BendingSetup final : public SceneSetup {
     return fmt::format(", F = {:.4g} N at {:.4g} mm, broken {:.2f} %", rec.get("force").values.back(),
                        1e3 * rec.get("deflection").values.back(), 100 * rec.get("broken_ratio").values.back());
   }
-  void analyse(const Model& model, const ResolvedScene&, const std::vector<double>&, Json& summary) override {
+  void analyse(const Model& model, const ResolvedScene& scene, const std::vector<double>& reactions,
+               Json& summary) override {
     Json j = Json::object();
-    const BendingGeometry& g = geometry;
+    BendingGeometry& g = geometry;
+    // The onset of the intact elastic model: its displacements and rotations scale with the
+    // load, and so do the links' linearised openings at a fixed mode mix (onset_load_factor).
+    const InterfaceLinks* links = find_links(model);
+    if (linear && links && links->intact() == links->size()) {
+      const Particles& p = model.particles;
+      std::vector<double> u(3 * p.size()), theta(3 * p.size());
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        store3(&theta[3 * i], rotation_vector(load4(&p.q[4 * i])));  // from the reference orientation
+        for (int a = 0; a < 3; ++a) u[3 * i + a] = p.x[3 * i + a] - p.x0[3 * i + a];
+      }
+      double lambda = std::numeric_limits<double>::infinity();
+      std::size_t first = 0;
+      for (std::size_t b = 0; b < links->size(); ++b) {
+        const double l = links->onset_load_factor(p, b, u.data(), theta.data());
+        if (l < lambda) {
+          lambda = l;
+          first = b;
+        }
+      }
+      if (std::isfinite(lambda)) {
+        double force = 0;
+        for (std::size_t k = 0; k < scene.boundary.constraints.size(); ++k) {
+          const Constraint& c = scene.boundary.constraints[k];
+          if (c.dof == g.load_axis && std::binary_search(g.load.begin(), g.load.end(), c.particle)) force -= reactions[k];
+        }
+        const double deflection = -mean_displacement(model.particles.x, model.particles.x0, g.load, g.load_axis);
+        g.onset_deflection = lambda * deflection;
+        g.onset_force = lambda * force;
+        const auto& ij = links->pairs();
+        for (int a = 0; a < 3; ++a)
+          g.onset_point[a] = 0.5 * (model.particles.x0[3 * ij[2 * first] + a] + model.particles.x0[3 * ij[2 * first + 1] + a]);
+        j["onset_deflection"] = g.onset_deflection;
+        j["onset_force"] = g.onset_force;
+        j["onset_point"] = Json::Array{g.onset_point[0], g.onset_point[1], g.onset_point[2]};
+      }
+    }
     j["span"] = g.span;
     j["symmetry"] = g.symmetry;
     j["EI"] = g.EI;
     j["GA"] = g.GA;
     j["slope_euler_bernoulli"] = g.slope_euler_bernoulli;
     j["slope_timoshenko"] = g.slope_timoshenko;
-    if (const InterfaceLinks* l = find_links(model)) j["links"] = static_cast<std::uint64_t>(l->size());
+    if (links) j["links"] = static_cast<std::uint64_t>(links->size());
     summary["bending"] = j;
   }
   void write_run(io::File& f) const override {
@@ -91,6 +129,10 @@ class BendingSetup final : public SceneSetup {
     g.set_attribute("GA", s.GA);
     g.set_attribute("slope_euler_bernoulli", s.slope_euler_bernoulli);
     g.set_attribute("slope_timoshenko", s.slope_timoshenko);
+    if (s.onset_deflection > 0) {
+      g.set_attribute("onset_deflection", s.onset_deflection);
+      g.set_attribute("onset_force", s.onset_force);
+    }
   }
 };
 
@@ -140,6 +182,7 @@ std::shared_ptr<SceneSetup> BendingKind::resolve(SceneResolution& r) const {
   const BendingSpec& d = spec;
   auto setup = std::make_shared<BendingSetup>();
   setup->spec = d;
+  setup->linear = scene.solver == SolverKind::linear_static;
   BendingGeometry& g = setup->geometry;
   const int L = d.length_axis, Z = d.load_axis, W = 3 - L - Z;
   g.length_axis = L;

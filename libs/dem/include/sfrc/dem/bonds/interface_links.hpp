@@ -80,6 +80,11 @@ class InterfaceLinks final : public BondSet {
   // the current configuration: dUe = (<Un> n + u_s) . du / Ue, du the change of eq.'s u above.
   double effective_opening(const Particles& p, std::size_t b) const;
   double failure_opening(const Particles& p, std::size_t b) const;
+  // Of an intact elastic state given as small displacements u and rotations theta ([n][3]) from
+  // the reference: the factor by which they must be scaled for link b to reach its damage onset
+  // (eq. 24; the linearised openings du = uj - ui - (theta_i + theta_j) x d0 / 2 scale with the
+  // load and keep their mode mix); +inf for a link they do not open.
+  double onset_load_factor(const Particles& p, std::size_t b, const double* u, const double* theta) const;
   double effective_opening_change(const Particles& p, std::size_t b, const double* u, const double* theta) const;
   // Path following by the dissipated energy (quasi_static.control: dissipation; Gutierrez 2004,
   // Verhoosel et al. 2009): the energy the state of the last force evaluation would dissipate

@@ -10,6 +10,7 @@
 // the indentation under the line), the supports' reaction, the broken and
 // damaged share of the interface links, the broken area, the dissipated and external energy;
 // the beam-theory slope of the same section for reference (bending_reference).
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -36,6 +37,10 @@ struct BendingGeometry {
   // The section's stiffness from the particles (bending_section) and the beam-theory slopes
   // F / deflection of the modelled part (0 when the materials give no macroscopic moduli).
   double EI = 0, GA = 0, slope_euler_bernoulli = 0, slope_timoshenko = 0;
+  // A linear-static run with interface links: where and when the first link of the intact
+  // elastic model reaches its damage onset (0 otherwise).
+  double onset_deflection = 0, onset_force = 0;
+  std::array<double, 3> onset_point{0, 0, 0};
 };
 
 // The beam's section stiffness, the rectangle's second moment and area shared among the phases
