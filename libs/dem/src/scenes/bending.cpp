@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -10,6 +11,7 @@
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/dem/bonds/interface_links.hpp"
+#include "sfrc/dem/bonds/interface_physics.hpp"
 #include "sfrc/dem/measure/sensors.hpp"
 #include "sfrc/io/h5.hpp"
 
@@ -31,6 +33,9 @@ class BendingSetup final : public SceneSetup {
  public:
   BendingSpec spec;
   BendingGeometry geometry;
+  std::optional<InterfaceSpec> interface_settings;  // when the scene has interface links
+  std::size_t link_count = 0;
+  double link_area = 0;
   bool linear = false;  // a linear-static run: its state scales with the load
 
   std::vector<SeriesName> series() const override {
@@ -111,7 +116,11 @@ class BendingSetup final : public SceneSetup {
     j["GA"] = g.GA;
     j["slope_euler_bernoulli"] = g.slope_euler_bernoulli;
     j["slope_timoshenko"] = g.slope_timoshenko;
-    if (links) j["links"] = static_cast<std::uint64_t>(links->size());
+    if (links) {
+      j["links"] = static_cast<std::uint64_t>(links->size());
+      link_count = links->size();
+      link_area = links->area();
+    }
     summary["bending"] = j;
   }
   void write_run(io::File& f) const override {
@@ -132,6 +141,14 @@ class BendingSetup final : public SceneSetup {
     if (s.onset_deflection > 0) {
       g.set_attribute("onset_deflection", s.onset_deflection);
       g.set_attribute("onset_force", s.onset_force);
+    }
+    if (interface_settings) {
+      g.set_attribute("G_Ic", interface_settings->G_Ic);
+      g.set_attribute("G_IIc", interface_settings->G_IIc);
+      g.set_attribute("normal_strength", interface_settings->normal_strength);
+      g.set_attribute("shear_strength", interface_settings->shear_strength);
+      g.set_attribute("links", static_cast<double>(link_count));
+      g.set_attribute("link_area", link_area);
     }
   }
 };
@@ -183,6 +200,7 @@ std::shared_ptr<SceneSetup> BendingKind::resolve(SceneResolution& r) const {
   auto setup = std::make_shared<BendingSetup>();
   setup->spec = d;
   setup->linear = scene.solver == SolverKind::linear_static;
+  if (const InterfaceSpec* links = interface_spec(scene.physics)) setup->interface_settings = *links;
   BendingGeometry& g = setup->geometry;
   const int L = d.length_axis, Z = d.load_axis, W = 3 - L - Z;
   g.length_axis = L;
