@@ -1,6 +1,6 @@
 // sfrc-post: tables (CSV, Markdown) and plots (PNG) from sfrc files: the paper's Table 2 layout,
 // convergence curves with error bars over seeds (Figure 8), time series, DEM delamination runs
-// against beam theory (DCB, ELS, MMB). Writes a folder.
+// against beam theory (DCB, ELS, MMB), DEM three-point bending with fibre/matrix debonding. Writes a folder.
 #include <unistd.h>
 
 #include <filesystem>
@@ -17,8 +17,8 @@ using namespace sfrc;
 int main(int argc, char** argv) {
   app::ToolInfo info;
   info.name = "sfrc-post";
-  info.summary = "Tables and plots: effective-table, convergence, series, delamination (-o names a folder)";
-  info.inputs_help = "files to report on (kind effective, or run for series and delamination)";
+  info.summary = "Tables and plots: effective-table, convergence, series, delamination, bending (-o names a folder)";
+  info.inputs_help = "files to report on (kind effective, or run for series, delamination and bending)";
   info.min_inputs = 1;
   info.max_inputs = 100000;
   info.output_is_folder = true;

@@ -1,19 +1,14 @@
 #include "sfrc/post/delamination_report.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <set>
 
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/units.hpp"
 #include "sfrc/io/h5.hpp"
 #include "sfrc/io/run_schema.hpp"
 #include "sfrc/io/schema.hpp"
-
-namespace fs = std::filesystem;
 
 namespace sfrc::post {
 
@@ -80,37 +75,6 @@ std::string percent(double ratio, int decimals = 1, bool sign = true) {
   char buf[64];
   std::snprintf(buf, sizeof buf, sign ? "%+.*f %%" : "%.*f %%", decimals, 100 * ratio + 0.0);  // + 0.0: no "-0"
   return buf;
-}
-
-// File-name-safe text: letters, digits, '.', '_' and '-'.
-std::string safe(const std::string& s) {
-  std::string out;
-  for (unsigned char c : s) out += std::isalnum(c) || c == '.' || c == '_' || c == '-' ? static_cast<char>(c) : '_';
-  return out.empty() ? "run" : out;
-}
-
-// One name per input: "<step>-<parameter>-<value>..." from the gather's members, else the file
-// stem; a repeated name gets "-2", "-3", ...
-std::vector<std::string> run_names(const ReportSpec& spec, const std::vector<std::string>& inputs) {
-  std::vector<std::string> names;
-  std::set<std::string> taken;
-  for (std::size_t i = 0; i < inputs.size(); ++i) {
-    std::string name;
-    if (!spec.members.empty()) {
-      const auto& m = spec.members[i];
-      name = m.count("step") ? m.at("step") : "run";
-      for (const auto& [k, v] : m)
-        if (k != "step") name += "-" + k + "-" + v;
-    } else {
-      name = fs::path(inputs[i]).stem().string();
-    }
-    name = safe(name);
-    std::string unique = name;
-    for (int k = 2; taken.count(unique); ++k) unique = name + "-" + std::to_string(k);
-    taken.insert(unique);
-    names.push_back(unique);
-  }
-  return names;
 }
 
 // Axis labels of the plot, in the conventions of DelaminationModel (docs/validation.md,

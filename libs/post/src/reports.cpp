@@ -1,12 +1,14 @@
 #include "sfrc/post/reports.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "sfrc/core/error.hpp"
@@ -14,6 +16,7 @@
 #include "sfrc/io/effective.hpp"
 #include "sfrc/io/h5.hpp"
 #include "sfrc/io/schema.hpp"
+#include "sfrc/post/bending_report.hpp"
 #include "sfrc/post/delamination_report.hpp"
 #include "sfrc/post/effective_table.hpp"
 #include "sfrc/post/plot.hpp"
@@ -282,6 +285,37 @@ void write_report_file(const std::string& folder, const std::string& name, const
   r.files.push_back(name);
 }
 
+namespace {
+// File-name-safe text: letters, digits, '.', '_' and '-'.
+std::string safe(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) out += std::isalnum(c) || c == '.' || c == '_' || c == '-' ? static_cast<char>(c) : '_';
+  return out.empty() ? "run" : out;
+}
+}  // namespace
+
+std::vector<std::string> run_names(const ReportSpec& spec, const std::vector<std::string>& inputs) {
+  std::vector<std::string> names;
+  std::set<std::string> taken;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    std::string name;
+    if (!spec.members.empty()) {
+      const auto& m = spec.members[i];
+      name = m.count("step") ? m.at("step") : "run";
+      for (const auto& [k, v] : m)
+        if (k != "step") name += "-" + k + "-" + v;
+    } else {
+      name = fs::path(inputs[i]).stem().string();
+    }
+    name = safe(name);
+    std::string unique = name;
+    for (int k = 2; taken.count(unique); ++k) unique = name + "-" + std::to_string(k);
+    taken.insert(unique);
+    names.push_back(unique);
+  }
+  return names;
+}
+
 void add_plot(const std::string& folder, const std::string& script, const Json& arguments, const std::string& png,
               ReportResult& r) {
   std::string why;
@@ -295,7 +329,7 @@ void add_plot(const std::string& folder, const std::string& script, const Json& 
 
 ReportSpec read_report(const Config& c) {
   ReportSpec s;
-  s.kind = c.choice("report", {"effective-table", "convergence", "series", "delamination"});
+  s.kind = c.choice("report", {"effective-table", "convergence", "series", "delamination", "bending"});
   s.base_dir = parent_directory(c.source());
   s.reference = c.string("reference", "");
   for (const auto& m : c.sections("members")) {
@@ -320,6 +354,8 @@ ReportSpec read_report(const Config& c) {
     s.reference_models = c.strings("reference_models", std::vector<std::string>{});
   } else if (s.kind == "delamination") {
     read_delamination_keys(c, s);
+  } else if (s.kind == "bending") {
+    read_bending_keys(c, s);
   } else {
     s.series_x = c.string("series_x");
     s.series_y = c.strings("series_y");
@@ -332,6 +368,7 @@ ReportResult make_report(const ReportSpec& spec, const std::vector<std::string>&
   if (spec.kind == "effective-table") return effective_report(spec, inputs, folder);
   if (spec.kind == "convergence") return convergence_report(spec, inputs, folder);
   if (spec.kind == "delamination") return delamination_report(spec, inputs, folder);
+  if (spec.kind == "bending") return bending_report(spec, inputs, folder);
   return series_report(spec, inputs, folder);
 }
 

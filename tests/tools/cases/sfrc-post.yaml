@@ -78,3 +78,46 @@
   exit: 1
   stderr: ["must be an 'effective' file"]
   absent: ["{tmp}/report"]
+
+# report: bending on a linear-static run of the single-fibre half beam (paper sec. 5.1) at 600
+# particles, with interface links on the fibre's surface: a two-record run's slope is F / d, the
+# peak at the imposed deflection, G_c the smaller of G_Ic and G_IIc, the run predicts its own onset.
+- name: post_bending_single_fibre_linear_static
+  files:
+    single.yaml: "layout: single\nbox_size: [5 mm, 1 mm, 1 mm]\nfibre_diameter: 0.45454545 mm\n"
+    lin.yaml: |
+      scene: bending
+      solver: linear-static
+      physics: [beams, interface_links]
+      matrix: {E_mu: 10 GPa, r_mu: 0.3, density: 1140 kg/m^3}
+      fibre: {E_mu: 250 GPa, r_mu: 0.3, density: 2540 kg/m^3}
+      interface_links: {surface: fibres, normal_strength: 10 MPa, shear_strength: 10 MPa, area: beam, stiffness: beam, G_Ic: 8 J/m^2, G_IIc: 5 J/m^2}
+      bending: {displacement: 0.01 mm}
+      output: {frames: 0}
+    r.yaml: "report: bending\nreference: paper-bending\nreference_row: single\ncut: {axis: x, at: 0.5 mm}\n"
+  run: >-
+    sfrc-fibres single.yaml -o f.h5 -q && {bin}/sfrc-pack -o p.h5 -q --set particles=600 --set compacity=0.55
+    --set "box_size=[5 mm, 1 mm, 1 mm]" && {bin}/sfrc-phases p.h5 f.h5 -o m.h5 -q && {bin}/sfrc-dem lin.yaml m.h5 -o run.h5 -q &&
+    {bin}/sfrc-post r.yaml run.h5 -o report --json
+  json: [runs.run.slope_N_per_m, runs.run.predicted_onset_deflection_m, runs.run.map_links, reference.values.rise_force, files]
+  values: {runs.run.peak_deflection_m: [1e-5, 1e-15], runs.run.slope_points: [1, 0], runs.run.G_c_J_per_m2: [5, 0],
+           runs.run.final_broken_ratio: [0, 0], runs.run.predicted_onset_from: run, reference.values.rise_force: [10.910, 1e-12]}
+  creates: ["{tmp}/report/run-curve.csv", "{tmp}/report/run-map.csv", "{tmp}/report/bending.csv", "{tmp}/report/bending.md"]
+
+- name: post_bending_refuses_a_tensile_run
+  run: >-
+    sfrc-pack -o pack.h5 --set particles=300 --set compacity=0.55 -q && {bin}/sfrc-dem pack.h5 -o run.h5 -q --set scene=tensile
+    --set material.E_mu="1 GPa" --set material.r_mu=0.5 && {bin}/sfrc-post run.h5 -o report --set report=bending
+  exit: 1
+  stderr: [run.h5, "/bending", missing group, bending scene]
+  absent: ["{tmp}/report"]
+
+- name: post_bending_refuses_a_cut_plane_outside_the_specimen
+  files:
+    lin.yaml: "scene: bending\nsolver: linear-static\nmaterial: {E_mu: 10 GPa, r_mu: 0.3, density: 1000 kg/m^3}\nbending: {displacement: 0.01 mm}\noutput: {frames: 0}\n"
+  run: >-
+    sfrc-pack -o p.h5 -q --set particles=400 --set compacity=0.55 --set "box_size=[5 mm, 1 mm, 1 mm]" &&
+    {bin}/sfrc-dem lin.yaml p.h5 -o run.h5 -q && {bin}/sfrc-post run.h5 -o report --set report=bending --set cut.axis=y --set cut.at="2 mm"
+  exit: 1
+  stderr: [run.h5, cut.at, "0.002 m", the specimen along y]
+  absent: ["{tmp}/report"]

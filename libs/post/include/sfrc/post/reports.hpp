@@ -9,7 +9,10 @@
 //    with reference lines from other files and from a reference table (paper Figure 8);
 //  - series: datasets of HDF5 files (e.g. /series/force:2 of `run` files) against each other;
 //  - delamination: DEM runs of the DCB, ELS and MMB scenes against the LEFM beam-theory reference,
-//    curves side by side and error figures (sfrc/post/delamination_report.hpp).
+//    curves side by side and error figures (sfrc/post/delamination_report.hpp);
+//  - bending: DEM runs of the three-point bending scene with fibre/matrix debonding (paper sec. 5):
+//    curves, elastic slope, damage onset, energy per broken area, debonding maps
+//    (sfrc/post/bending_report.hpp).
 #include <map>
 #include <string>
 #include <vector>
@@ -20,7 +23,7 @@
 namespace sfrc::post {
 
 struct ReportSpec {
-  std::string kind;                 // effective-table, convergence, series, delamination
+  std::string kind;                 // effective-table, convergence, series, delamination, bending
   std::string reference;            // reference table (data/reference/) or ""
   std::vector<std::string> models;  // effective-table: which models (all when empty)
   // convergence
@@ -37,6 +40,10 @@ struct ReportSpec {
   bool displacement_controlled = true;   // reference under displacement control (jumps, no snap-back)
   double onset_growth = 0;               // crack growth that marks onset, m; 0: from the run (see there)
   int reference_points = 400;            // points on the reference's propagation branch
+  // bending (read by read_bending_keys)
+  std::string reference_row;  // the row of `reference` shown beside the runs ("": none)
+  int cut_axis = -1;          // debonding map on the plane x[cut_axis] = cut_at; -1: no map
+  double cut_at = 0;          // m
   // one per input, from sfrc-run gathers: step and parameter values
   std::vector<std::map<std::string, std::string>> members;
   std::string base_dir;  // for relative reference paths
@@ -44,7 +51,8 @@ struct ReportSpec {
 
 // Keys: report, reference, models, x, group_by, model, quantities, reference_rows,
 // reference_steps, title, series_x, series_y, members; delamination: correction,
-// displacement_controlled, onset_growth, reference_points, title.
+// displacement_controlled, onset_growth, reference_points, title; bending: reference,
+// reference_row, cut: {axis, at}, title.
 ReportSpec read_report(const Config& config);
 
 struct ReportResult {
@@ -60,6 +68,9 @@ struct ReportResult {
 void write_report_file(const std::string& folder, const std::string& name, const std::string& text, ReportResult& r);
 void add_plot(const std::string& folder, const std::string& script, const Json& arguments, const std::string& png,
               ReportResult& r);
+// One file-name-safe name per input: "<step>-<parameter>-<value>..." from the gather's members,
+// else the file's stem; a repeated name gets "-2", "-3", ...
+std::vector<std::string> run_names(const ReportSpec& spec, const std::vector<std::string>& inputs);
 
 // Writes the report into `folder` (which must exist).
 ReportResult make_report(const ReportSpec& spec, const std::vector<std::string>& inputs, const std::string& folder);
