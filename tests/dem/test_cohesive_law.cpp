@@ -227,3 +227,23 @@ TEST(CohesiveLaw, LargeStepsDissipateTheSameEnergyAsSmallOnes) {
   }
   EXPECT_NEAR(e, p.area * p.GIc, 1e-9 * p.area * p.GIc);
 }
+
+TEST(CohesiveLaw, BrittleLinkSlidingUnderCompressionHoldsUntilItsShearOnset) {
+  // Brittle in mode II (2 A G_IIc / S < S / K_s): under compression the link must still carry
+  // shear up to its onset S / K_s, not break once the sliding passes the failure opening of eq.
+  // 16 (a link closed by bending broke at 2 % of its strength).
+  CohesiveParameters p;
+  p.Kn = 5e6;
+  p.Ks = 3e5;
+  p.N = 8.0;
+  p.S = 30.0;
+  p.GIc = p.GIIc = 500;
+  p.area = 1.4e-9;
+  const double onset = p.S / p.Ks, failure = 2 * p.area * p.GIIc / p.S;
+  ASSERT_LT(failure, onset);
+  const CohesiveOpenings o = cohesive_openings(p, -1e-8, 0.5 * onset);
+  EXPECT_EQ(o.onset, onset);
+  EXPECT_GE(o.failure, o.onset);
+  EXPECT_EQ(cohesive_update(p, -1e-8, 0.5 * onset, 0.0).damage, 0.0);
+  EXPECT_EQ(cohesive_update(p, -1e-8, 1.01 * onset, 0.0).damage, 1.0);
+}

@@ -10,6 +10,7 @@
 
 #include "dem_test_util.hpp"
 #include "sfrc/dem/bonds/interface_links.hpp"
+#include "sfrc/dem/model/build.hpp"
 #include "sfrc/io/h5.hpp"
 
 using namespace sfrc;
@@ -331,4 +332,30 @@ TEST(InterfaceLinks, SmoothedContactIsContinuousAndConservative) {
     EXPECT_NEAR(-(hi[0] - lo[0]) / (2 * h), mid[1], 1e-5 * kn) << "un / w = " << un / w;       // K = -df/du
     EXPECT_NEAR(-(hi[2] - lo[2]) / (2 * h), mid[0], 1e-5 * kn * w) << "un / w = " << un / w;  // f = -dE/du
   }
+}
+
+TEST(InterfaceLinks, FibreSurfaceSplitLeavesBeamsToAParticleBondedOnlyAcrossIt) {
+  // A row of four touching particles, glass - glass - matrix - matrix, and a lone glass particle
+  // bonded only to the last matrix one: the fibre/matrix bond of the row becomes a link; the lone
+  // particle's bond stays a beam (held by one link it would turn freely about the link's axis).
+  Specimen s;
+  const double r = 1e-4;
+  s.position = {0, 0, 0, 2 * r, 0, 0, 4 * r, 0, 0, 6 * r, 0, 0, 6 * r, 2 * r, 0};
+  s.radius.assign(5, r);
+  s.phase = {1, 1, 0, 0, 1};
+  s.pairs = {0, 1, 1, 2, 2, 3, 3, 4};
+  s.kind = {1, 2, 0, 2};
+  s.has_phases = true;
+  s.box.size = {8 * r, 3 * r, r};
+  BuildOptions o;
+  o.sort = false;
+  o.split_kind = 2;
+  BuildReport report;
+  const std::vector<BeamLaw> laws(3, BeamLaw{1e9, 0.5});
+  const Model m = build_model(s, laws, {1000, 2000}, o, &report);
+  ASSERT_EQ(report.split_source.size(), 1u);
+  EXPECT_EQ(report.split_source[0], 1u);
+  EXPECT_EQ(report.split_pairs, (std::vector<std::uint32_t>{1, 2}));
+  EXPECT_EQ(report.bonds, 3u);  // fibre beam, matrix beam, the lone particle's interface beam
+  EXPECT_EQ(m.particles.size(), 5u);
 }

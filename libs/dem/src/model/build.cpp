@@ -155,6 +155,22 @@ Model build_model(const Specimen& sp, const std::vector<BeamLaw>& laws, const st
     for (std::size_t k = 0; k < n; ++k)
       if (all[k] > 0 && same[k] == 0) below[k] = !below[k];
   }
+  // A particle all of whose bonds are of the split kind (a glass particle among matrix ones)
+  // keeps them as beams: held by links alone, it would turn freely about a lone link's axis.
+  std::vector<std::uint8_t> keeps_beams;
+  if (o.split_kind >= 0) {
+    std::vector<std::uint32_t> split(n, 0), all(n, 0);
+    for (const B& b : bonds) {
+      ++all[b.i];
+      ++all[b.j];
+      if (b.kind == o.split_kind) {
+        ++split[b.i];
+        ++split[b.j];
+      }
+    }
+    keeps_beams.assign(n, 0);
+    for (std::size_t k = 0; k < n; ++k) keeps_beams[k] = all[k] > 0 && split[k] == all[k];
+  }
   std::vector<std::uint32_t> pairs;
   std::vector<std::uint8_t> kind;
   pairs.reserve(2 * bonds.size());
@@ -166,7 +182,7 @@ Model build_model(const Specimen& sp, const std::vector<BeamLaw>& laws, const st
       r.split_source.push_back(b.source);
       continue;
     }
-    if (o.split_kind >= 0 && b.kind == o.split_kind) {
+    if (o.split_kind >= 0 && b.kind == o.split_kind && !keeps_beams[b.i] && !keeps_beams[b.j]) {
       r.split_pairs.insert(r.split_pairs.end(), {b.i, b.j});
       r.split_kind.push_back(b.kind);
       r.split_source.push_back(b.source);

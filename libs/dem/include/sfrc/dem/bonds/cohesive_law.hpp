@@ -64,7 +64,7 @@ inline CohesiveOpenings cohesive_openings(const CohesiveParameters& p, double un
   CohesiveOpenings o;
   if (un <= 0) {  // closed or compressed: pure shear (eqs. 24 and 27, second branches)
     o.onset = ucs;
-    o.failure = ums;
+    o.failure = std::max(ums, ucs);  // brittle: breaks at onset
     return o;
   }
   const double eta = us / un, eta2 = eta * eta;

@@ -45,7 +45,8 @@ struct BuildOptions {
   // made beams: they go to BuildReport::split_pairs (for a bond physics, e.g. interface links).
   int split_axis = -1;
   double split_at = 0;  // m
-  // Bonds of this kind (2: the fibre/matrix interface) go to split_pairs too; -1: none.
+  // Bonds of this kind (2: the fibre/matrix interface) go to split_pairs too, but those of a
+  // particle that has no other kind of bond stay beams; -1: none.
   int split_kind = -1;
 };
 
