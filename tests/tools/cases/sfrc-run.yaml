@@ -7,6 +7,15 @@
   creates: ["{tmp}/plan.txt"]
   absent: ["{tmp}/w"]
 
+- name: run_dry_run_bending_pipelines_check_every_step
+  # Each tool checks its step's configuration (bending scene, links on the fibres' surface, the
+  # bending report's reference row and cut plane), at the reduced sizes and at the paper's.
+  run: >-
+    sfrc-run {data}/../pipelines/bending-single.yaml --dry-run --workdir w > single.txt &&
+    {bin}/sfrc-run {data}/../pipelines/bending-multi.yaml --dry-run --workdir w --set particles=400000 > multi.txt &&
+    sh -c 'grep -q "dem *sfrc-dem" single.txt && grep -q "report *sfrc-post" multi.txt && grep -q "estimated" multi.txt'
+  absent: ["{tmp}/w"]
+
 - name: run_missing_pipeline
   run: sfrc-run nowhere.yaml
   exit: 1
