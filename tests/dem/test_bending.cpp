@@ -214,6 +214,10 @@ TEST(Bending, LinearOnsetPredictsWhereTheQuasiStaticRunFirstDamagesALink) {
   const double onset = number(linear, "bending", "onset_deflection");
   ASSERT_GT(onset, 0.0);
   ASSERT_LT(onset, 3e-4);
+  // Its stored energy is that of the linear solution (1/2 F d), not of the finite rotations of
+  // the 0.3 mm state (3.1 times the work there).
+  const BendingRun elastic = read_bending(temp_path("bending_onset_linear.h5"));
+  EXPECT_LT(std::fabs(elastic.balance.back()), 1e-6 * elastic.work.back());
   const std::string out = temp_path("bending_onset_quasi_static.h5");
   run("scene: bending\nsolver: quasi-static\nlinear: {solver: direct}\nquasi_static: {increments: 10, tolerance: 1e-5}\n"
       "loading: {profile: linear}\n" +

@@ -1,5 +1,6 @@
 // The linear-static solver's run: the reference state, one solve at the end of the loading, and
-// the energy of the loaded state (external work 1/2 F u against the bonds' stored energy).
+// the energy of the loaded state (external work 1/2 F u against the bonds' stored energy of the
+// linear solution).
 #include <filesystem>
 
 #include "run_parts.hpp"
@@ -43,16 +44,31 @@ SolveResult run_linear_static(RunContext& c) {
   const Boundary& b = rs.boundary;
   const std::vector<double> prescribed = b.displacements(duration), loads = b.load_vector(duration, model.size());
   const LinearSolution s = solve_linear(model, b, prescribed, loads, c.scene.linear);
-  apply_increment(model, s.u, s.theta);
   result.reactions = s.reactions;
   const std::vector<double>& reactions = result.reactions;
   Energies e;
   for (std::size_t k = 0; k < prescribed.size(); ++k) e.external += 0.5 * reactions[k] * prescribed[k];
   for (const auto& l : b.loads)
     e.external += 0.5 * l.at(duration) * (l.dof < 3 ? s.u[3 * l.particle + l.dof] : s.theta[3 * l.particle + l.dof - 3]);
+  // The stored energy of the linear solution, 1/2 y^T K y: the bonds' energy of the solution
+  // scaled by kEnergyProbe (quadratic in it) over kEnergyProbe^2, so that the finite rotations
+  // of a large imposed displacement do not enter it; then the reference state back and the
+  // whole solution applied.
+  constexpr double kEnergyProbe = 1e-6;
+  const std::vector<double> x_reference = model.particles.x, q_reference = model.particles.q;
+  auto scaled = [](const std::vector<double>& v, double factor) {
+    std::vector<double> out(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) out[i] = factor * v[i];
+    return out;
+  };
+  apply_increment(model, scaled(s.u, kEnergyProbe), scaled(s.theta, kEnergyProbe));
   std::vector<double> f(3 * model.size()), m(3 * model.size());
   model.forces(f.data(), m.data(), &e.bonds);
+  e.bonds = e.bonds.scaled(1.0 / (kEnergyProbe * kEnergyProbe));
   e.elastic = e.bonds.total();
+  model.particles.x = x_reference;
+  model.particles.q = q_reference;
+  apply_increment(model, s.u, s.theta);
   c.rec.record(duration, 1, model, reactions, &e);
   const LinearReport& report = s.report;
   result.report["method"] = report.method;

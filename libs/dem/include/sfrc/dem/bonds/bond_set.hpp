@@ -25,6 +25,7 @@ enum BondKind : std::uint8_t { matrix_beam = 0, fibre_beam = 1, interface_beam =
 struct BondEnergy {
   double axial = 0, bending = 0, torsion = 0, shear = 0;
   double total() const { return axial + bending + torsion + shear; }
+  BondEnergy scaled(double factor) const { return {factor * axial, factor * bending, factor * torsion, factor * shear}; }
   BondEnergy& operator+=(const BondEnergy& o) {
     axial += o.axial;
     bending += o.bending;
