@@ -1,6 +1,6 @@
 # Three-point bending of aligned short fibres in PA6 (paper sec. 5.2, Figs. 22-23): a 1 mm cube
 # REV of aligned fibres (SF 18, Vf 15.7 %, scale ratio 3: fibre length 1/3 mm, D = 18.5 um, along
-# y), from which the sub-volume 0.1 x 1 x 0.1 mm (long axis along the fibres) is cut; the whole
+# y; the box edge 1.0001 mm), from which the sub-volume 0.1 x 1 x 0.1 mm (long axis along the fibres) is cut; the whole
 # beam on two lower edge lines at its ends, pushed down along z on the upper edge at mid-span.
 # Materials, calibration and interface links as in bending-single.yaml, with the paper's strengths
 # of sec. 5.2 (tau_max = 4.992e4 MPa, sigma_max = 1.248e4 MPa).
@@ -22,7 +22,7 @@ parameters:
 steps:
   fibres:
     tool: sfrc-fibres
-    with: {fibre_diameter: 18.518518 um, shape_factor: 18, volume_fraction: 0.157, scale_ratio: 3, axis: y, seed: "${seed}",
+    with: {fibre_diameter: 18.52 um, shape_factor: 18, volume_fraction: 0.157, scale_ratio: 3, axis: y, seed: "${seed}",
            subvolume: {origin: [0.45 mm, 0 mm, 0.45 mm], size: [0.1 mm, 1 mm, 0.1 mm]}}
   calibration_packing:
     tool: sfrc-pack
