@@ -159,3 +159,25 @@
   exit: 1
   stderr: [interface_links.precrack.length, shorter than the specimen]
   absent: ["{tmp}/run.h5"]
+
+- name: dem_bending_brittle_links_name_the_bond_length_that_would_not_be
+  # The paper's strengths on the beam section (area: beam, stiffness: beam) make every link
+  # brittle; the warning gives the bond length below which mode I would not be: 2 G_Ic E_mu /
+  # sigma_max^2 = 2 x 500 x 130 GPa / (6.24e3 MPa)^2 = 3.34 um (E_mu of the interface beams: the
+  # mean of 10 and 250 GPa).
+  files:
+    single.yaml: "layout: single\nbox_size: [5 mm, 1 mm, 1 mm]\nfibre_diameter: 0.45454545 mm\n"
+    lin.yaml: |
+      scene: bending
+      solver: linear-static
+      physics: [beams, interface_links]
+      matrix: {E_mu: 10 GPa, r_mu: 0.3, density: 1140 kg/m^3}
+      fibre: {E_mu: 250 GPa, r_mu: 0.3, density: 2540 kg/m^3}
+      interface_links: {surface: fibres, normal_strength: 6.24e3 MPa, shear_strength: 2.496e4 MPa, area: beam, stiffness: beam, G_Ic: 0.5 N/mm, G_IIc: 0.5 N/mm}
+      bending: {displacement: 0.01 mm}
+      output: {frames: 0}
+  run: >-
+    sfrc-fibres single.yaml -o f.h5 -q && {bin}/sfrc-pack -o p.h5 -q --set particles=600 --set compacity=0.55
+    --set "box_size=[5 mm, 1 mm, 1 mm]" && {bin}/sfrc-phases p.h5 f.h5 -o m.h5 -q && {bin}/sfrc-dem lin.yaml m.h5 -o run.h5
+  stderr: [links brittle in mode I, "bonds shorter than 3.34 um"]
+  creates: ["{tmp}/run.h5"]

@@ -229,10 +229,21 @@ Json InterfaceLinksPhysics::add_bonds(const PhysicsBuild& build, Model& model) c
                  m, precrack, f.contact ? "kept as contact" : "deleted", area * 1e6, f.tributary_area ? "tributary" : "beam",
                  beam_area * 1e6, kn_mean);
   }
-  if (brittle_I || brittle_II)
+  if (brittle_I || brittle_II) {
+    // With the beams' stiffness E A / L0 on area A (area: beam) a link is brittle in mode I
+    // when 2 G_Ic E / sigma_max^2 < L0: shorter bonds (smaller particles) would not be.
+    std::string size_hint;
+    if (brittle_I > 0 && f.stiffness == InterfaceSpec::Stiffness::beam && !f.tributary_area) {
+      double modulus = 0;
+      for (std::size_t b = 0; b < m; ++b) modulus += laws[br.split_kind[b]].E / static_cast<double>(m);
+      const double bond = 2 * f.G_Ic * modulus / (f.normal_strength * f.normal_strength);
+      size_hint = fmt::format(", or bonds shorter than {:.3g} um (2 G_Ic E_mu / sigma_max^2; mean diameter here {:.3g} um)",
+                              1e6 * bond, 2e6 * ext.mean_radius);
+    }
     spdlog::warn("{} links brittle in mode I and {} in mode II (failure opening below onset: they dissipate their onset "
-                 "energy, up to {:.3g} x A G_Ic): raise interface_links.stiffness above sigma^2 / (2 G_c) per unit area",
-                 brittle_I, brittle_II, excess_I);
+                 "energy, up to {:.3g} x A G_Ic): raise interface_links.stiffness above sigma^2 / (2 G_c) per unit area{}",
+                 brittle_I, brittle_II, excess_I, size_hint);
+  }
   Json j = Json::object();
   j["links"] = static_cast<std::uint64_t>(m);
   j["surface"] = fibres ? "fibres" : "plane";
