@@ -1,8 +1,11 @@
 """sfrc-post `bending` plot: force and the interface links' broken (solid) and damaged (dashed)
-ratios against the loading line's deflection, one colour per run, the Timoshenko line k d up
-to the onset (dotted), the paper's points in black; and one debonding map per run on the cut
-plane, the links coloured by their final damage. Reads plot.json
-({"runs": [{"name", "curve": CSV, "slope_timoshenko", "line_end"}], "maps": [{"name", "csv",
+ratios against the loading line's deflection, one colour per run, the Timoshenko line k d of the
+run's section up to the onset (never past the run's largest deflection, dotted), the Timoshenko
+lines of the effective inputs' moduli up to the largest deflection (dash-dotted and dashed), the
+paper's points in black; and one debonding map per run on the cut plane, the links coloured by
+their final damage. Reads plot.json
+({"runs": [{"name", "curve": CSV, "slope_timoshenko", "line_end", "largest_deflection",
+"effective": [{"label", "slope"}]}], "maps": [{"name", "csv",
 "png", "u_label", "v_label", "title"}], "reference": {"label", "force", "force_levels", "ratio",
 "ratio_levels"} or null, "title"}) and the CSV files it names. Deflection in mm."""
 import csv
@@ -27,6 +30,8 @@ def finite(x):
     return isinstance(x, (int, float)) and math.isfinite(x)
 
 
+STYLES = ["-.", (0, (5, 2)), (0, (1, 1, 4, 1)), (0, (8, 2, 1, 2)), (0, (3, 3))]
+
 args = json.load(open("plot.json"))
 ref = args.get("reference") or {}
 
@@ -42,6 +47,12 @@ for i, run in enumerate(args["runs"]):
     k, end = run.get("slope_timoshenko"), run.get("line_end")
     if finite(k) and finite(end) and end > 0:
         left.plot([0, end * 1e3], [0, k * end], color=colour, ls=":", lw=1.2, label=run["name"] + " Timoshenko k d")
+    end = run.get("largest_deflection")
+    for j, line in enumerate(run.get("effective", [])):
+        k = line.get("slope")
+        if finite(k) and finite(end) and end > 0:
+            left.plot([0, end * 1e3], [0, k * end], color=colour, ls=STYLES[j % len(STYLES)], lw=1.2,
+                      label=run["name"] + " k d, " + line["label"])
 
 
 def paper(ax, points, levels, scale):

@@ -1,7 +1,8 @@
 // sfrc-post `report: bending` on hand-built run files of the bending scene: the elastic slope
 // of a series with a known slope and a ringing start, the damage onset and its elastic
 // prediction from a linear-static input, the energy spent per broken area against G_c, the
-// debonding map's slab on a cut plane, the paper's values, and the files it refuses.
+// debonding map's slab on a cut plane, the paper's values, and the files it refuses; the beam
+// theory of effective inputs' homogenised moduli beside each run.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -13,7 +14,10 @@
 #include <vector>
 
 #include "sfrc/core/config.hpp"
+#include "sfrc/core/elasticity.hpp"
 #include "sfrc/core/error.hpp"
+#include "sfrc/core/json.hpp"
+#include "sfrc/io/effective.hpp"
 #include "sfrc/io/h5.hpp"
 #include "sfrc/io/schema.hpp"
 #include "sfrc/post/bending_report.hpp"
@@ -38,7 +42,9 @@ struct RunFile {
   std::string solver = "explicit";
   double particle_count = 1500;
   bool bending = true;  // write /bending
-  double length = 5e-3;
+  double length = 5e-3, width = 1e-3, thickness = 1e-3;
+  std::string length_axis = "x", load_axis = "z";
+  bool symmetry = true;
   double slope_timoshenko = 0, slope_euler_bernoulli = 0;
   std::vector<std::pair<std::string, double>> attributes;  // more /bending attributes (G_Ic, onset_deflection, ...)
   std::vector<double> d, F, broken, damaged, broken_area, dissipated, work, balance;
@@ -71,13 +77,13 @@ std::string write(const fs::path& dir, const std::string& name, const RunFile& r
   f.set_attribute("particle_count", r.particle_count);
   if (r.bending) {
     io::Group g = f.create_group("bending");
-    g.set_attribute("length_axis", "x");
-    g.set_attribute("load_axis", "z");
-    g.set_attribute("symmetry", 1.0);
+    g.set_attribute("length_axis", r.length_axis);
+    g.set_attribute("load_axis", r.load_axis);
+    g.set_attribute("symmetry", r.symmetry ? 1.0 : 0.0);
     g.set_attribute("length", r.length);
-    g.set_attribute("width", 1e-3);
-    g.set_attribute("thickness", 1e-3);
-    g.set_attribute("span", 2 * r.length);
+    g.set_attribute("width", r.width);
+    g.set_attribute("thickness", r.thickness);
+    g.set_attribute("span", r.symmetry ? 2 * r.length : r.length);
     g.set_attribute("displacement", r.d.back());
     g.set_attribute("EI", 0.0);
     g.set_attribute("GA", 0.0);
@@ -116,6 +122,19 @@ std::string write(const fs::path& dir, const std::string& name, const RunFile& r
     set("1", "interface", r.links);
     f.write<double>("state/bond_sets/1/damage", r.damage, {r.damage.size()}, "1");
   }
+  out.commit();
+  return path;
+}
+
+// An effective file as sfrc-meanfield writes it: one stiffness per model, the fibre axis as a
+// root attribute ("" : none, as sfrc-fft).
+std::string write_effective_file(const fs::path& dir, const std::string& name,
+                                 const std::vector<std::pair<std::string, Mat6>>& models, const std::string& axis = "") {
+  const std::string path = (dir / name).string();
+  io::OutputFile out(path);
+  io::write_header(out.file(), "effective", {"test", "", "", ""});
+  if (!axis.empty()) out.file().set_attribute("axis", axis);
+  for (const auto& [model, C] : models) io::write_effective(out.file(), {model, C, {}});
   out.commit();
   return path;
 }
@@ -368,4 +387,135 @@ TEST(BendingReport, FileOfAnotherSceneOrWithoutASeriesIsRefusedNamingIt) {
   const std::string b = write(dir, "no_damage.h5", no_damage);
   const std::string n = message("report: bending\n", {b}, out);
   EXPECT_NE(n.find(b + ": field '/series/damaged_ratio'"), std::string::npos) << n;
+}
+
+namespace {
+// Beam theory by hand: Timoshenko on span S, section b x h, F / d halved on the half beam.
+double timoshenko(double E, double G, double b, double h, double S, bool half) {
+  const double I = b * h * h * h / 12, A = b * h;
+  return (half ? 0.5 : 1.0) / (S * S * S / (48 * E * I) + S / (4 * (5.0 / 6.0) * G * A));
+}
+const Json& effective_of(const ReportResult& r, const std::string& run, const std::string& label) {
+  return *r.summary.find("runs")->find(run)->find("effective")->find(label);
+}
+}  // namespace
+
+TEST(BendingReport, EffectiveInputGivesEachRunTheBeamTheoryOfItsHomogenisedModuli) {
+  // A transversely isotropic material with its fibres along x.
+  const double E1 = 40e9, E2 = 8e9, nu12 = 0.3, G12 = 3e9, nu23 = 0.45, G23 = E2 / (2 * (1 + nu23));
+  const Mat6 C = transversely_isotropic_stiffness(E1, E2, nu12, G12, nu23);
+  const auto dir = fresh("effective");
+  // Along the fibres: the half beam of length 5 mm, 1 x 1 mm; across them (beam along y, loaded
+  // along z): the whole beam of span 4 mm, 2 mm wide and 0.5 mm thick.
+  RunFile along = linear_run(20, 1e-6, 2000);
+  along.slope_timoshenko = 1500;
+  along.attributes = {{"onset_deflection", 1.0}, {"onset_force", 2000.0}};  // far beyond the run
+  RunFile across = linear_run(20, 2e-6, 3000);
+  across.length_axis = "y";
+  across.symmetry = false;
+  across.length = 4e-3;
+  across.width = 2e-3;
+  across.thickness = 0.5e-3;
+  const std::string mf = write_effective_file(dir, "mf.h5", {{"mori-tanaka", C}}, "x");
+  const std::vector<std::string> files{write(dir, "along.h5", along), mf, write(dir, "across.h5", across)};
+  const auto out = fresh("effective_out");
+  const ReportResult r =
+      report("report: bending\nreference: paper-bending\nreference_row: single\n", files, out);
+  const double k_along = timoshenko(E1, G12, 1e-3, 1e-3, 1e-2, true);
+  const double k_across = timoshenko(E2, G23, 2e-3, 0.5e-3, 4e-3, false);
+  const Json& a = effective_of(r, "along", "mori-tanaka");
+  const Json& c = effective_of(r, "across", "mori-tanaka");
+  EXPECT_NEAR(a.find("slope_timoshenko_N_per_m")->number(), k_along, 1e-12 * k_along);
+  EXPECT_NEAR(c.find("slope_timoshenko_N_per_m")->number(), k_across, 1e-12 * k_across);
+  EXPECT_NEAR(a.find("E_L_Pa")->number(), E1, 1e-12 * E1);
+  EXPECT_NEAR(a.find("G_LZ_Pa")->number(), G12, 1e-12 * G12);
+  EXPECT_NEAR(c.find("E_L_Pa")->number(), E2, 1e-12 * E2);
+  EXPECT_NEAR(c.find("G_LZ_Pa")->number(), G23, 1e-12 * G23);
+  const double eb = 0.5 * 48 * E1 * 1e-12 / 12 / 1e-6;  // 48 E I / S^3, halved
+  EXPECT_NEAR(a.find("slope_euler_bernoulli_N_per_m")->number(), eb, 1e-12 * eb);
+  EXPECT_NEAR(a.find("slope_timoshenko_error")->number(), 2000 / k_along - 1, 1e-9);
+  EXPECT_NEAR(c.find("slope_timoshenko_error")->number(), 3000 / k_across - 1, 1e-9);
+  // The run's own beam theory stays as it was.
+  EXPECT_NEAR(figure(r, "along", "slope_timoshenko_error"), 2000.0 / 1500 - 1, 1e-9);
+  // One row per run (none for the effective input), the columns named by the model; the paper's
+  // row keeps its values.
+  ASSERT_EQ(r.summary.find("runs")->members().size(), 2u);
+  EXPECT_EQ(r.summary.find("effective")->find("mori-tanaka")->find("file")->string(), mf);
+  const std::string md = slurp(out / "bending.md");
+  EXPECT_NE(md.find("| k mori-tanaka (N/mm) | k vs mori-tanaka |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| mf |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| paper:single |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 32.29 |"), std::string::npos) << md;
+  char cell[64];
+  std::snprintf(cell, sizeof cell, "| %.4g | %+.1f %% |", 1e-3 * k_along, 100 * (2000 / k_along - 1));
+  EXPECT_NE(md.find(cell), std::string::npos) << cell << "\n" << md;
+  const std::string csv = slurp(out / "bending.csv");
+  EXPECT_NE(csv.find(",slope_timoshenko_mori-tanaka_N_per_m,slope_timoshenko_mori-tanaka_error"), std::string::npos)
+      << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;  // header, two runs, the paper
+  // The fibres lie along x, the second beam along y: said.
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find(mf), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("across the fibres"), std::string::npos) << r.warnings[0];
+  // The plot's lines: the effective ones to the largest deflection, the run's own Timoshenko
+  // line no further (its predicted onset lies at 1 m).
+  if (fs::exists(out / "plot.json")) {
+    const Json plot = Json::parse(slurp(out / "plot.json"));
+    const Json& run = plot.find("runs")->items()[0];
+    EXPECT_DOUBLE_EQ(run.find("line_end")->number(), along.d.back());
+    EXPECT_DOUBLE_EQ(run.find("largest_deflection")->number(), along.d.back());
+    ASSERT_EQ(run.find("effective")->items().size(), 1u);
+    EXPECT_EQ(run.find("effective")->items()[0].find("label")->string(), "mori-tanaka");
+    EXPECT_NEAR(run.find("effective")->items()[0].find("slope")->number(), k_along, 1e-9 * k_along);
+  }
+}
+
+TEST(BendingReport, ModelOfSeveralEffectiveInputsIsNamedByItsInput) {
+  const auto dir = fresh("effective_names");
+  const Mat6 C = isotropic_stiffness({3e9, 0.35});
+  const std::vector<std::string> files{
+      write(dir, "run.h5", linear_run(10, 1e-6, 1000)),
+      write_effective_file(dir, "mf.h5", {{"mori-tanaka", C}, {"voigt", add6(C, C)}}),
+      write_effective_file(dir, "other.h5", {{"mori-tanaka", C}})};
+  const auto out = fresh("effective_names_out");
+  const ReportResult r = report("report: bending\n", files, out);
+  const double G = 3e9 / 2.7, k = timoshenko(3e9, G, 1e-3, 1e-3, 1e-2, true);
+  for (const char* label : {"mf:mori-tanaka", "other:mori-tanaka"})
+    EXPECT_NEAR(effective_of(r, "run", label).find("slope_timoshenko_N_per_m")->number(), k, 1e-12 * k) << label;
+  const double k2 = timoshenko(6e9, 2 * G, 1e-3, 1e-3, 1e-2, true);
+  EXPECT_NEAR(effective_of(r, "run", "voigt").find("slope_timoshenko_N_per_m")->number(), k2, 1e-12 * k2);
+  const std::string md = slurp(out / "bending.md");
+  for (const char* h : {"| k mf:mori-tanaka (N/mm) |", "| k voigt (N/mm) |", "| k other:mori-tanaka (N/mm) |"})
+    EXPECT_NE(md.find(h), std::string::npos) << h << "\n" << md;
+  EXPECT_TRUE(r.warnings.empty());  // no @axis: nothing to say
+}
+
+TEST(BendingReport, EffectiveInputThatIsNotAStiffnessIsRefusedNamingIt) {
+  const auto dir = fresh("effective_refused");
+  const auto out = fresh("effective_refused_out");
+  const std::string run = write(dir, "run.h5", linear_run(10, 1e-6, 1000));
+  Mat6 C = isotropic_stiffness({3e9, 0.35});
+  C[3][3] = -C[3][3];  // a negative shear stiffness
+  const std::string bad = write_effective_file(dir, "bad.h5", {{"mori-tanaka", C}});
+  const std::string m = message("report: bending\n", {run, bad}, out);
+  EXPECT_NE(m.find(bad + ": field '/effective/mori-tanaka/C'"), std::string::npos) << m;
+  EXPECT_NE(m.find("not positive definite"), std::string::npos) << m;
+  // An incomplete stiffness (an FFT solve of the normal load cases) neither.
+  Mat6 partial = isotropic_stiffness({3e9, 0.35});
+  partial[4][4] = std::nan("");
+  const std::string half = write_effective_file(dir, "half.h5", {{"fft", partial}});
+  const std::string n = message("report: bending\n", {run, half}, out);
+  EXPECT_NE(n.find(half + ": field '/effective/fft/C'"), std::string::npos) << n;
+  EXPECT_NE(n.find("incomplete"), std::string::npos) << n;
+  // Effective inputs alone: nothing to report on; a file of another kind names both kinds.
+  const std::string good = write_effective_file(dir, "good.h5", {{"mori-tanaka", isotropic_stiffness({3e9, 0.35})}});
+  EXPECT_NE(message("report: bending\n", {good}, out).find("no bending run"), std::string::npos);
+  {
+    io::OutputFile f((dir / "fibres.h5").string());
+    io::write_header(f.file(), "fibres", {"test", "", "", ""});
+    f.commit();
+  }
+  const std::string k = message("report: bending\n", {run, (dir / "fibres.h5").string()}, out);
+  EXPECT_NE(k.find("fibres.h5: field '@kind'"), std::string::npos) << k;
+  EXPECT_NE(k.find("'effective'"), std::string::npos) << k;
 }

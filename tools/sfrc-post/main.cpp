@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
   app::ToolInfo info;
   info.name = "sfrc-post";
   info.summary = "Tables and plots: effective-table, convergence, series, delamination, bending (-o names a folder)";
-  info.inputs_help = "files to report on (kind effective, or run for series, delamination and bending)";
+  info.inputs_help =
+      "files to report on (kind effective, or run for series and delamination; run and effective for bending)";
   info.min_inputs = 1;
   info.max_inputs = 100000;
   info.output_is_folder = true;

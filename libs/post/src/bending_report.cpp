@@ -4,10 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <optional>
+#include <set>
 
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/units.hpp"
+#include "sfrc/io/effective.hpp"
 #include "sfrc/io/h5.hpp"
 #include "sfrc/io/schema.hpp"
 #include "sfrc/post/reference.hpp"
@@ -77,35 +80,72 @@ Table curve_table(const BendingSeries& s) {
   return t;
 }
 
-std::vector<std::string> csv_header() {
+// A run's beam theory with one effective input's moduli, and the DEM's difference to it.
+struct EffectiveSlope {
+  BeamTheory beam;
+  double error = kNaN;  // (k DEM - k Timoshenko) / k Timoshenko
+};
+
+// The columns of one effective model in bending.csv, by name, in order.
+std::vector<std::pair<std::string, double>> effective_fields(const std::string& label, const EffectiveSlope& e) {
+  return {{"E_L_" + label + "_Pa", e.beam.E},
+          {"G_LZ_" + label + "_Pa", e.beam.G},
+          {"slope_euler_bernoulli_" + label + "_N_per_m", e.beam.slope_euler_bernoulli},
+          {"slope_timoshenko_" + label + "_N_per_m", e.beam.slope_timoshenko},
+          {"slope_timoshenko_" + label + "_error", e.error}};
+}
+
+std::vector<std::string> csv_header(const std::vector<EffectiveModel>& effective) {
   std::vector<std::string> h{"name", "file", "solver", "predicted_onset_from"};
   for (const auto& [k, v] : figure_fields(BendingFigures{})) h.push_back(k);
+  for (const auto& m : effective)
+    for (const auto& [k, v] : effective_fields(m.label, EffectiveSlope{})) h.push_back(k);
   return h;
 }
 
+// `slopes`: one per effective model (empty: blank cells, the paper's row).
 std::vector<std::string> csv_row(const std::string& name, const std::string& file, const std::string& solver,
-                                 const std::string& from, const BendingFigures& f) {
+                                 const std::string& from, const BendingFigures& f,
+                                 const std::vector<EffectiveModel>& effective,
+                                 const std::vector<EffectiveSlope>& slopes) {
   std::vector<std::string> row{name, file, solver, from};
   for (const auto& [k, v] : figure_fields(f)) row.push_back(csv_number(v));
+  for (std::size_t m = 0; m < effective.size(); ++m)
+    for (const auto& [k, v] : effective_fields(effective[m].label, m < slopes.size() ? slopes[m] : EffectiveSlope{}))
+      row.push_back(csv_number(v));
   return row;
 }
 
 // The table for people (terminal and bending.md).
-Table people_table() {
-  return Table({"run", "solver", "k DEM (N/mm)", "k Timoshenko (N/mm)", "k vs Timoshenko", "k vs E-B",
-                "onset d (mm)", "onset F (N)", "predicted d (mm)", "predicted F (N)", "predicted by", "onset d",
-                "peak F (N)", "at d (mm)", "final d (mm)", "broken", "damaged", "D / A_broken (J/m^2)",
-                "vs G_c", "balance / W"});
+Table people_table(const std::vector<EffectiveModel>& effective) {
+  std::vector<std::string> h{"run", "solver", "k DEM (N/mm)", "k Timoshenko (N/mm)", "k vs Timoshenko", "k vs E-B"};
+  for (const auto& m : effective) {
+    h.push_back("k " + m.label + " (N/mm)");
+    h.push_back("k vs " + m.label);
+  }
+  for (const char* c : {"onset d (mm)", "onset F (N)", "predicted d (mm)", "predicted F (N)", "predicted by",
+                        "onset d", "peak F (N)", "at d (mm)", "final d (mm)", "broken", "damaged",
+                        "D / A_broken (J/m^2)", "vs G_c", "balance / W"})
+    h.emplace_back(c);
+  return Table(h);
 }
 
+// `slopes`: one per effective model (empty: blank cells, the paper's row).
 std::vector<std::string> people_row(const std::string& name, const std::string& solver, const std::string& from,
-                                    const BendingFigures& f) {
-  return {name,
-          solver,
-          general(1e-3 * f.fit.slope),
-          general(1e-3 * f.slope_timoshenko),
-          percent(f.slope_timoshenko_error),
-          percent(f.slope_euler_bernoulli_error),
+                                    const BendingFigures& f, std::size_t effective_models,
+                                    const std::vector<EffectiveSlope>& slopes) {
+  std::vector<std::string> row{name,
+                               solver,
+                               general(1e-3 * f.fit.slope),
+                               general(1e-3 * f.slope_timoshenko),
+                               percent(f.slope_timoshenko_error),
+                               percent(f.slope_euler_bernoulli_error)};
+  for (std::size_t m = 0; m < effective_models; ++m) {
+    const EffectiveSlope e = m < slopes.size() ? slopes[m] : EffectiveSlope{};
+    row.push_back(general(1e-3 * e.beam.slope_timoshenko));
+    row.push_back(percent(e.error));
+  }
+  const std::vector<std::string> rest{
           fixed(1e3 * f.onset_deflection, 4),
           general(f.onset_force),
           fixed(1e3 * f.predicted_onset_deflection, 4),
@@ -120,6 +160,8 @@ std::vector<std::string> people_row(const std::string& name, const std::string& 
           general(f.energy_per_broken_area),
           general(f.energy_ratio, 3),
           general(f.energy_balance, 2)};
+  row.insert(row.end(), rest.begin(), rest.end());
+  return row;
 }
 
 // The paper's row in the columns whose meaning its text gives (bending.md says which).
@@ -208,6 +250,9 @@ BendingRun read_bending_run(const std::string& path) {
   BendingSpecimen& s = run.specimen;
   s.length_axis = axis("length_axis");
   s.load_axis = axis("load_axis");
+  if (s.load_axis == s.length_axis)
+    throw Error(ErrorContext{path, "/bending/@load_axis", kAxes[s.load_axis], "an axis other than @length_axis"},
+                "the load and the beam lie along the same axis");
   s.symmetry = required("symmetry") != 0;
   s.length = required("length");
   s.width = required("width");
@@ -324,6 +369,56 @@ void set_predicted_onset(BendingFigures& f, double deflection, double force) {
   f.onset_deflection_error = relative(f.onset_deflection, deflection);
 }
 
+double beam_slope(double span, double EI, double GA, bool symmetry) {
+  // The formula of libs/dem/src/scenes/bending.cpp, `bending_slope` (the run's /bending@slope_*),
+  // written again here: sfrc-post does not depend on the DEM.
+  constexpr double kShearCorrection = 5.0 / 6.0;  // rectangular section (Timoshenko)
+  const double compliance = span * span * span / (48 * EI) + (GA > 0 ? span / (4 * kShearCorrection * GA) : 0.0);
+  return (symmetry ? 0.5 : 1.0) / compliance;
+}
+
+std::vector<EffectiveModel> read_effective_models(const std::string& path) {
+  std::string axis;
+  {
+    const io::File f = io::open_kind(path, "effective");
+    if (f.has_attribute("axis")) axis = f.attribute_string("axis");
+  }
+  std::vector<EffectiveModel> out;
+  for (const auto& e : io::read_effective(path)) {
+    const std::string field = "/effective/" + e.model + "/C";
+    for (const auto& row : e.C)
+      for (double x : row)
+        if (!std::isfinite(x))
+          throw Error(ErrorContext{path, field, "NaN or infinite entries",
+                                   "a complete stiffness (sfrc-fft: load: all)"},
+                      "incomplete effective stiffness: the beam theory needs E along the beam and the shear modulus "
+                      "of the loaded plane");
+    const double smallest = min_eigenvalue(e.C);
+    if (!(smallest > 0))
+      throw Error(ErrorContext{path, field, "smallest eigenvalue " + general(smallest) + " Pa",
+                               "> 0 (a positive definite stiffness)"},
+                  "the effective stiffness is not positive definite: no beam theory from it");
+    out.push_back({path, e.model, e.model, axis, e.C});
+  }
+  if (out.empty())
+    throw Error(ErrorContext{path, "/effective", "no model", "one or more /effective/<model>/C"},
+                "the effective file holds no model");
+  return out;
+}
+
+BeamTheory homogeneous_beam(const BendingSpecimen& s, const Mat6& C) {
+  const Mat6 S = inverse6(C);
+  const int L = s.length_axis, Z = s.load_axis, W = 3 - L - Z;  // W: across the beam
+  BeamTheory t;
+  t.E = 1 / S[L][L];
+  t.G = 1 / S[3 + W][3 + W];  // Voigt 23, 13, 12: the shear of the plane normal to W
+  const double b = s.width, h = s.thickness;
+  const double EI = t.E * b * h * h * h / 12, GA = t.G * b * h;
+  t.slope_euler_bernoulli = beam_slope(s.span, EI, 0.0, s.symmetry);
+  t.slope_timoshenko = beam_slope(s.span, EI, GA, s.symmetry);
+  return t;
+}
+
 std::vector<std::pair<std::string, double>> figure_fields(const BendingFigures& f) {
   return {{"slope_N_per_m", f.fit.slope},
           {"slope_intercept_N", f.fit.intercept},
@@ -432,9 +527,43 @@ ReportResult bending_report(const ReportSpec& spec, const std::vector<std::strin
                   row.empty() ? "which row of the reference table? (reference_row)"
                               : "no such row in the reference table");
   }
-  const std::vector<std::string> names = run_names(spec, inputs);
+  // The runs (rows) and the effective inputs (columns), each named among its own kind.
+  std::vector<std::string> run_inputs, effective_inputs;
+  ReportSpec run_spec = spec, effective_spec = spec;
+  run_spec.members.clear();
+  effective_spec.members.clear();
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const std::string kind = io::file_kind(inputs[i]);
+    if (kind != "run" && kind != "effective")
+      throw Error(ErrorContext{inputs[i], "@kind", kind, "run, effective"},
+                  "wrong kind of file: this input must be a 'run' file (a bending run) or an 'effective' file (the "
+                  "homogenised moduli for the runs' beam theory)");
+    const bool effective = kind == "effective";
+    (effective ? effective_inputs : run_inputs).push_back(inputs[i]);
+    if (!spec.members.empty()) (effective ? effective_spec : run_spec).members.push_back(spec.members[i]);
+  }
+  if (run_inputs.empty())
+    throw Error(ErrorContext{"", "inputs", std::to_string(inputs.size()) + " effective files",
+                             "one or more run files of the bending scene"},
+                "no bending run to report on (effective files only give the runs their beam theory)");
+  const std::vector<std::string> names = run_names(run_spec, run_inputs);
+  std::vector<EffectiveModel> effective;
+  {
+    const std::vector<std::string> effective_names = run_names(effective_spec, effective_inputs);
+    std::vector<std::size_t> from_input;
+    std::map<std::string, int> holders;
+    for (std::size_t k = 0; k < effective_inputs.size(); ++k)
+      for (auto& m : read_effective_models(effective_inputs[k])) {
+        ++holders[m.model];
+        effective.push_back(std::move(m));
+        from_input.push_back(k);
+      }
+    for (std::size_t m = 0; m < effective.size(); ++m)
+      if (holders[effective[m].model] > 1)
+        effective[m].label = effective_names[from_input[m]] + ":" + effective[m].model;
+  }
   std::vector<BendingRun> runs;
-  for (const auto& path : inputs) runs.push_back(read_bending_run(path));
+  for (const auto& path : run_inputs) runs.push_back(read_bending_run(path));
   std::vector<BendingFigures> figures;
   std::vector<std::string> from(runs.size());
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -452,37 +581,74 @@ ReportResult bending_report(const ReportSpec& spec, const std::vector<std::strin
         break;
       }
   }
-  Table csv(csv_header()), people = people_table();
+  Table csv(csv_header(effective)), people = people_table(effective);
   Json plot_runs = Json::array(), maps = Json::array();
+  std::set<std::pair<std::string, int>> axis_warned;  // (effective file, run's length axis)
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const std::string& name = names[i];
     const BendingFigures& f = figures[i];
+    const BendingSpecimen& b = runs[i].specimen;
+    std::vector<EffectiveSlope> slopes;
+    for (const auto& m : effective) {
+      EffectiveSlope e;
+      e.beam = homogeneous_beam(b, m.C);
+      e.error = relative(f.fit.slope, e.beam.slope_timoshenko);
+      slopes.push_back(e);
+      if (!m.axis.empty() && m.axis != kAxes[b.length_axis] && axis_warned.insert({m.file, b.length_axis}).second)
+        r.warnings.push_back(m.file + ": its fibres lie along " + m.axis + " (@axis), the beam of " + name +
+                             " along " + kAxes[b.length_axis] +
+                             ": E_L is the modulus across the fibres (sfrc-meanfield axis: " + kAxes[b.length_axis] +
+                             " puts them along the beam)");
+    }
     write_report_file(folder, name + "-curve.csv", curve_table(runs[i].series).csv(), r);
-    csv.add_row(csv_row(name, inputs[i], runs[i].solver, from[i], f));
-    people.add_row(people_row(name, runs[i].solver, from[i], f));
+    csv.add_row(csv_row(name, run_inputs[i], runs[i].solver, from[i], f, effective, slopes));
+    people.add_row(people_row(name, runs[i].solver, from[i], f, effective.size(), slopes));
     Json j = Json::object();
-    j["file"] = inputs[i];
+    j["file"] = run_inputs[i];
     j["solver"] = runs[i].solver;
     j["predicted_onset_from"] = from[i];
     for (const auto& [k, v] : figure_fields(f)) j[k] = v;
+    for (std::size_t m = 0; m < effective.size(); ++m) {
+      Json e = Json::object();
+      e["E_L_Pa"] = slopes[m].beam.E;
+      e["G_LZ_Pa"] = slopes[m].beam.G;
+      e["slope_euler_bernoulli_N_per_m"] = slopes[m].beam.slope_euler_bernoulli;
+      e["slope_timoshenko_N_per_m"] = slopes[m].beam.slope_timoshenko;
+      e["slope_timoshenko_error"] = slopes[m].error;
+      j["effective"][effective[m].label] = e;
+    }
     if (!std::isfinite(f.fit.slope))
       r.warnings.push_back(name + ": no undamaged record past the first 20 % of the elastic range (damage from " +
                            general(1e3 * f.onset_deflection) + " mm): no elastic slope");
-    // The Timoshenko line up to the onset (predicted, else measured, else the whole run).
+    // The Timoshenko line up to the onset (predicted, else measured, else the whole run), never
+    // past the run's largest deflection; the effective inputs' lines up to that deflection.
+    double largest = 0;
+    for (double d : runs[i].series.deflection)
+      if (std::isfinite(d)) largest = std::max(largest, d);
+    const double onset = std::isfinite(f.predicted_onset_deflection) ? f.predicted_onset_deflection
+                         : std::isfinite(f.onset_deflection)          ? f.onset_deflection
+                                                                      : largest;
     Json p = Json::object();
     p["name"] = name;
     p["curve"] = name + "-curve.csv";
     p["slope_timoshenko"] = f.slope_timoshenko;
-    p["line_end"] = std::isfinite(f.predicted_onset_deflection) ? f.predicted_onset_deflection
-                    : std::isfinite(f.onset_deflection)          ? f.onset_deflection
-                                                                 : f.final_deflection;
+    p["line_end"] = std::min(onset, largest);
+    p["largest_deflection"] = largest;
+    Json lines = Json::array();
+    for (std::size_t m = 0; m < effective.size(); ++m) {
+      Json l = Json::object();
+      l["label"] = effective[m].label;
+      l["slope"] = slopes[m].beam.slope_timoshenko;
+      lines.push_back(l);
+    }
+    p["effective"] = lines;
     plot_runs.push_back(p);
     if (spec.cut_axis >= 0) {
       DebondingMap map;
       try {
-        map = debonding_map(inputs[i], spec.cut_axis, spec.cut_at);
+        map = debonding_map(run_inputs[i], spec.cut_axis, spec.cut_at);
       } catch (const Error& e) {
-        throw e.with_file(inputs[i]);
+        throw e.with_file(run_inputs[i]);
       }
       if (map.links == 0) {
         r.warnings.push_back(name + ": no interface links in the file: no debonding map");
@@ -506,13 +672,20 @@ ReportResult bending_report(const ReportSpec& spec, const std::vector<std::strin
     }
     r.summary["runs"][name] = j;
   }
+  for (const auto& m : effective) {
+    Json e = Json::object();
+    e["file"] = m.file;
+    e["model"] = m.model;
+    e["axis"] = m.axis;
+    r.summary["effective"][m.label] = e;
+  }
   std::string md = "# Three-point bending with fibre/matrix debonding\n\n";
   Json plot_reference;
   if (reference) {
     const BendingFigures p = paper_figures(*reference, row);
     const std::string label = "paper:" + row;
-    csv.add_row(csv_row(label, reference->path, "", "", p));
-    people.add_row(people_row(label, "", "", p));
+    csv.add_row(csv_row(label, reference->path, "", "", p, effective, {}));
+    people.add_row(people_row(label, "", "", p, effective.size(), {}));
     plot_reference = paper_points(*reference, row);
     Json values = Json::object();
     for (const auto& [name, list] : reference->rows)
@@ -532,6 +705,14 @@ ReportResult bending_report(const ReportSpec& spec, const std::vector<std::strin
         "interface links at the end. D / A_broken: dissipated energy over the broken links' area at the end, vs G_c "
         "= min(G_Ic, G_IIc) as a ratio (> 1: damaged links that have not broken hold the rest). balance / W: "
         "|energy balance error| over the external work at the end. Columns: bending.csv (SI units).\n";
+  if (!effective.empty()) {
+    md += "\nk <model>: Timoshenko beam theory of each run's beam (section, span, symmetry of /bending) made of the "
+          "homogenised material of an effective input: E = E_L = 1 / S_LL along the run's length axis, G = G_LZ = 1 / "
+          "S of the shear in the plane of the length and load axes (S = C^-1, /effective/<model>/C); k vs <model>: "
+          "the DEM's slope against it. The models:\n\n";
+    for (const auto& m : effective)
+      md += "- " + m.label + ": " + m.file + (m.axis.empty() ? "" : " (fibres along " + m.axis + ")") + "\n";
+  }
   if (reference) {
     md += "\nPaper (" + reference->source + "), row `" + row +
           "`: k is the secant to the end of its linear part (linear_limit_force / linear_limit_deflection), onset d "

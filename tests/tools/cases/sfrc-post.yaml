@@ -104,6 +104,24 @@
            runs.run.final_broken_ratio: [0, 0], runs.run.predicted_onset_from: run, reference.values.rise_force: [10.910, 1e-12]}
   creates: ["{tmp}/report/run-curve.csv", "{tmp}/report/run-map.csv", "{tmp}/report/bending.csv", "{tmp}/report/bending.md"]
 
+# report: bending with an effective input beside the run: the Voigt bound of two isotropic phases
+# of one Poisson ratio is isotropic, E = 0.75 * 2 GPa + 0.25 * 10 GPa = 4 GPa, G = E / 2.6; each run
+# gets the beam theory of its beam with them, the effective file no row.
+- name: post_bending_beside_the_homogenised_moduli
+  files:
+    mf.yaml: "matrix: {E: 2 GPa, nu: 0.3}\nfibre: {E: 10 GPa, nu: 0.3}\nvolume_fraction: 0.25\nshape_factor: 10\nmodels: [voigt]\n"
+    lin.yaml: "scene: bending\nsolver: linear-static\nmaterial: {E_mu: 10 GPa, r_mu: 0.3, density: 1000 kg/m^3}\nbending: {displacement: 0.01 mm}\noutput: {frames: 0}\n"
+  run: >-
+    sfrc-pack -o p.h5 -q --set particles=400 --set compacity=0.55 --set "box_size=[5 mm, 1 mm, 1 mm]" &&
+    {bin}/sfrc-dem lin.yaml p.h5 -o run.h5 -q && {bin}/sfrc-meanfield mf.yaml -o mf.h5 -q &&
+    {bin}/sfrc-post run.h5 mf.h5 -o report --set report=bending --json
+  json: [runs.run.effective.voigt.slope_timoshenko_N_per_m, runs.run.effective.voigt.slope_timoshenko_error,
+         runs.run.effective.voigt.slope_euler_bernoulli_N_per_m, text]
+  values: {runs.run.effective.voigt.E_L_Pa: [4e9, 1e-3], runs.run.effective.voigt.G_LZ_Pa: [1538461538.461538, 1e-3],
+           effective.voigt.model: voigt, effective.voigt.axis: x}
+  absent: ["{tmp}/report/mf-curve.csv"]
+  creates: ["{tmp}/report/run-curve.csv", "{tmp}/report/bending.csv", "{tmp}/report/bending.md"]
+
 - name: post_bending_refuses_a_tensile_run
   run: >-
     sfrc-pack -o pack.h5 --set particles=300 --set compacity=0.55 -q && {bin}/sfrc-dem pack.h5 -o run.h5 -q --set scene=tensile

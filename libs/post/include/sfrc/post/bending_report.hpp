@@ -4,13 +4,16 @@
 // Per input: the force/deflection and broken-ratio curves, the elastic slope against beam
 // theory, the damage onset against the elastic prediction of a linear-static run, the peak
 // force, the energy spent per broken area against G_c, the energy balance; a debonding map on a
-// cut plane; over all inputs one table, with the paper's values beside it when asked.
+// cut plane; over all inputs one table, with the paper's values beside it when asked. Inputs of
+// kind `effective` (sfrc-meanfield, sfrc-fft) are not runs: each model in them gives every run
+// the beam theory of its beam with the homogenised moduli (columns beside the run's own).
 #include <limits>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "sfrc/core/config.hpp"
+#include "sfrc/core/elasticity.hpp"
 #include "sfrc/post/reports.hpp"
 
 namespace sfrc::post {
@@ -99,9 +102,39 @@ struct DebondingMap {
 };
 DebondingMap debonding_map(const std::string& path, int axis, double at, double half_width = 0);
 
+// F / deflection of the modelled part by beam theory of a beam on span S (N/m): Euler-Bernoulli
+// 48 EI / S^3 with GA = 0, Timoshenko 1 / (S^3 / (48 EI) + S / (4 (5/6) GA)); halved for the half
+// beam on its symmetry plane. The formula of libs/dem/src/scenes/bending.cpp, `bending_slope`.
+double beam_slope(double span, double EI, double GA, bool symmetry);
+
+// One model of an `effective` input: the homogenised stiffness of the microstructure.
+struct EffectiveModel {
+  std::string file, model;
+  std::string label;  // the model's name; "<input>:<model>" when several inputs hold that model
+  std::string axis;   // the file's root attribute `axis` (sfrc-meanfield's fibre axis), "" when absent
+  Mat6 C{};           // Pa, Voigt, in the file's (the microstructure's) axes
+};
+// The models of an effective file (label = model). A stiffness that is incomplete (NaN: an FFT
+// solve with load normal or uniaxial) or not positive definite is refused, naming the file and
+// /effective/<model>/C.
+std::vector<EffectiveModel> read_effective_models(const std::string& path);
+
+// Beam theory of a run's beam made of a homogeneous material of stiffness C (Voigt, in the run's
+// axes): E = E_L = 1 / S_LL along /bending@length_axis, G = G_LZ = 1 / S_kk, k the Voigt shear
+// index of the plane of the length and load axes (S = C^-1); I = b h^3 / 12 and A = b h with
+// b = @width, h = @thickness; span @span, halved with @symmetry (beam_slope).
+struct BeamTheory {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  double E = kNaN, G = kNaN;                               // Pa
+  double slope_euler_bernoulli = kNaN, slope_timoshenko = kNaN;  // N/m
+};
+BeamTheory homogeneous_beam(const BendingSpecimen& specimen, const Mat6& C);
+
 // Report keys: reference, reference_row, cut: {axis, at}, title.
 void read_bending_keys(const Config& config, ReportSpec& spec);
 
+// Inputs: run files of the bending scene (one row each) and effective files (columns: per model,
+// the Timoshenko slope of each run's beam with its moduli and the DEM's difference to it).
 ReportResult bending_report(const ReportSpec& spec, const std::vector<std::string>& inputs, const std::string& folder);
 
 }  // namespace sfrc::post

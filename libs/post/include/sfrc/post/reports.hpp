@@ -11,7 +11,8 @@
 //  - delamination: DEM runs of the DCB, ELS and MMB scenes against the LEFM beam-theory reference,
 //    curves side by side and error figures (sfrc/post/delamination_report.hpp);
 //  - bending: DEM runs of the three-point bending scene with fibre/matrix debonding (paper sec. 5):
-//    curves, elastic slope, damage onset, energy per broken area, debonding maps
+//    curves, elastic slope against beam theory of the section and of the homogenised moduli of
+//    `effective` inputs, damage onset, energy per broken area, debonding maps
 //    (sfrc/post/bending_report.hpp).
 #include <map>
 #include <string>
