@@ -3,7 +3,10 @@
 # y; the box edge 1.0001 mm), from which the sub-volume 0.1 x 1 x 0.1 mm (long axis along the fibres) is cut; the whole
 # beam on two lower edge lines at its ends, pushed down along z on the upper edge at mid-span.
 # Materials, calibration and interface links as in bending-single.yaml, with the paper's strengths
-# of sec. 5.2 (tau_max = 4.992e4 MPa, sigma_max = 1.248e4 MPa).
+# of sec. 5.2 (tau_max = 4.992e4 MPa, sigma_max = 1.248e4 MPa). Beam theory of the beam with the
+# Mori-Tanaka moduli of the REV (sfrc-meanfield, fibres along y: the modulus along the fibres and
+# the longitudinal shear in the y-z plane) is the elastic reference: the run's own
+# transformed section treats the short fibres as continuous (docs/validation.md, "Bending").
 #   sfrc-run pipelines/bending-multi.yaml                          (reduced: 20,000 particles)
 #   sfrc-run pipelines/bending-multi.yaml --set particles=400000 --dry-run     (paper)
 # Particles across a fibre diameter: 18.5 um / (2 r) = 2.4 at 20,000, 6.4 at 400,000; across the
@@ -68,9 +71,12 @@ steps:
       explicit: {Ct: 0.9}
       loading: {periods: "${periods}", damping_ratio: 1, profile: linear}
       output: {frames: 5, series: 300}
+  meanfield:
+    tool: sfrc-meanfield
+    with: {matrix: pa6, fibre: e-glass, volume_fraction: 0.157, shape_factor: 18, models: [mori-tanaka], axis: y}
   report:
     tool: sfrc-post
     gather: true
-    inputs: [elastic, dem]
+    inputs: [elastic, dem, meanfield]
     with: {report: bending, reference: paper-bending, reference_row: multi, cut: {axis: y, at: 0.5 mm},
            title: "Aligned short fibres in PA6, three-point bending"}
