@@ -7,6 +7,11 @@
 # Mori-Tanaka moduli of the REV (sfrc-meanfield, fibres along y: the modulus along the fibres and
 # the longitudinal shear in the y-z plane) is the elastic reference: the run's own
 # transformed section treats the short fibres as continuous (docs/validation.md, "Bending").
+# PA6 at nu = 0.26 (r_mu ~0.28), not at the reachable 0.292 (r_mu 0.06): the beam is slender
+# (span / thickness 10) and its outer fibres reach ~4 % strain by 0.06 mm; with r_mu 0.06 the
+# explicit run blew up at 0.063 mm, before any link broke, within the stable time step. Our
+# reading: the thin beams buckle (an Euler strain of order r_mu^2 (r/L)^2 ~ 0.2 %, against ~5 %
+# at r_mu 0.28); not yet shown.
 #   sfrc-run pipelines/bending-multi.yaml                          (reduced: 20,000 particles)
 #   sfrc-run pipelines/bending-multi.yaml --set particles=400000 --dry-run     (paper)
 # Particles across a fibre diameter: 18.5 um / (2 r) = 2.4 at 20,000, 6.4 at 400,000; across the
@@ -49,7 +54,7 @@ steps:
     with:
       scene: bending
       physics: [beams, interface_links]
-      matrix: pa6
+      matrix: {E: 2.03 GPa, nu: 0.26, density: 1130 kg/m^3}   # PA6 with r_mu ~0.28 (header)
       fibre: e-glass
       interface_links: {surface: fibres, area: beam, stiffness: beam, normal_strength: "${sigma_max}",
                         shear_strength: "${tau_max}", G_Ic: "${G_c}", G_IIc: "${G_c}"}
@@ -62,7 +67,7 @@ steps:
     with:
       scene: bending
       physics: [beams, interface_links]
-      matrix: pa6
+      matrix: {E: 2.03 GPa, nu: 0.26, density: 1130 kg/m^3}   # PA6 with r_mu ~0.28 (header)
       fibre: e-glass
       interface_links: {surface: fibres, area: beam, stiffness: beam, normal_strength: "${sigma_max}",
                         shear_strength: "${tau_max}", G_Ic: "${G_c}", G_IIc: "${G_c}"}
