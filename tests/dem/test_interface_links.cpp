@@ -359,3 +359,28 @@ TEST(InterfaceLinks, FibreSurfaceSplitLeavesBeamsToAParticleBondedOnlyAcrossIt) 
   EXPECT_EQ(report.bonds, 3u);  // fibre beam, matrix beam, the lone particle's interface beam
   EXPECT_EQ(m.particles.size(), 5u);
 }
+
+TEST(InterfaceLinks, OnsetModeMixIsTheModeIIShareOfTheStoredEnergyWhenDamageBegins) {
+  // Opened along n past onset: mode II share 0; slid in the plane: 1; a mixed path at
+  // un = us: K_s / (K_n + K_s) = 0.4 / 1.4. Undamaged links report none (NaN), and a later step
+  // in another mode does not change a recorded onset.
+  const CohesiveParameters c = test_law().cohesive;
+  const double kn = 1e15 * c.area, ucn = c.N / kn, ucs = c.S / (0.4 * kn);
+  auto onset_share = [&](V3 du) {
+    Model m = pair_model();
+    auto& links = dynamic_cast<InterfaceLinks&>(*m.bonds[0]);
+    EXPECT_TRUE(std::isnan(links.onset_mode_ii_share(0)));
+    displace(m, 1, du, {0, 0, 0});
+    forces(m);
+    m.commit();
+    const double share = links.onset_mode_ii_share(0);
+    displace(m, 1, {0, 0, 3 * ucn}, {0, 0, 0});
+    forces(m);
+    m.commit();
+    EXPECT_EQ(links.onset_mode_ii_share(0), share);
+    return share;
+  };
+  EXPECT_NEAR(onset_share({0, 0, 1.5 * ucn}), 0.0, 1e-12);
+  EXPECT_NEAR(onset_share({1.5 * ucs, 0, 0}), 1.0, 1e-12);
+  EXPECT_NEAR(onset_share({1.5 * ucn, 0, 1.5 * ucn}), 0.4 / 1.4, 1e-9);
+}

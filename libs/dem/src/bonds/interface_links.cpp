@@ -33,6 +33,7 @@ InterfaceLinks::InterfaceLinks(std::vector<std::uint32_t> pairs, std::vector<dou
     if (broken[b]) damage_[b] = 1.0;
   trial_ = damage_;
   trial_dissipation_.assign(m, 0.0);
+  onset_mode_ii_.assign(m, std::numeric_limits<double>::quiet_NaN());
 }
 
 std::size_t InterfaceLinks::intact() const {
@@ -290,9 +291,14 @@ void link_kinematics(V3 hi, V3 hj, double B[3][12]) {
   }
 }
 
-void InterfaceLinks::commit(const Particles&) {
+void InterfaceLinks::commit(const Particles& p) {
   const std::size_t m = size();
   for (std::size_t b = 0; b < m; ++b) {
+    if (trial_[b] > damage_[b] && damage_[b] == 0.0) {
+      const Openings o = openings(p, b);
+      const double unp = std::max(o.un, 0.0), mode_i = kn_[b] * unp * unp, mode_ii = ks_[b] * o.s * o.s;
+      onset_mode_ii_[b] = mode_i + mode_ii > 0 ? mode_ii / (mode_i + mode_ii) : 0.0;
+    }
     if (trial_[b] > damage_[b]) {
       dissipated_total_ += trial_dissipation_[b];
       damage_[b] = trial_[b];
@@ -311,7 +317,8 @@ std::vector<BondArray> InterfaceLinks::outputs(const Particles& p) const {
     normal.values[b] = o.un;
     shear.values[b] = o.s;
   }
-  return {damage, normal, shear};
+  BondArray mix{"onset_mode_ii_share", "1", onset_mode_ii_, 1};
+  return {damage, normal, shear, mix};
 }
 
 void InterfaceLinks::save(io::Group& g) const {
@@ -322,6 +329,7 @@ void InterfaceLinks::save(io::Group& g) const {
   g.write("normal_stiffness", kn_, {m}, "N/m");
   g.write("shear_stiffness", ks_, {m}, "N/m");
   g.write("damage", damage_, {m}, "1");
+  g.write("onset_mode_ii_share", onset_mode_ii_, {m}, "1");
 }
 
 void InterfaceLinks::load(const io::Group& g) {
@@ -331,11 +339,13 @@ void InterfaceLinks::load(const io::Group& g) {
   kn_ = g.read<double>("normal_stiffness", {m}, "N/m");
   ks_ = g.read<double>("shear_stiffness", {m}, "N/m");
   damage_ = g.read<double>("damage", {m}, "1");
+  onset_mode_ii_ = g.exists("onset_mode_ii_share") ? g.read<double>("onset_mode_ii_share", {m}, "1")
+                                                   : std::vector<double>(m, std::numeric_limits<double>::quiet_NaN());
   trial_ = damage_;
   trial_dissipation_.assign(m, 0.0);
   dissipated_total_ = g.attribute_number("dissipated");
 }
 
-std::size_t InterfaceLinks::bytes() const { return ij_.size() * 4 + size() * 8 * 8; }
+std::size_t InterfaceLinks::bytes() const { return ij_.size() * 4 + size() * 9 * 8; }
 
 }  // namespace sfrc::dem

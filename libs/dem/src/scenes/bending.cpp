@@ -40,22 +40,24 @@ class BendingSetup final : public SceneSetup {
 
   std::vector<SeriesName> series() const override {
     return {{"deflection", "m"},   {"deflection_below", "m"}, {"force", "N"},        {"support_force", "N"}, {"broken_ratio", "1"},
-            {"damaged_ratio", "1"}, {"broken_area", "m^2"}, {"dissipated", "J"},   {"external_work", "J"}};
+            {"damaged_ratio", "1"}, {"broken_area", "m^2"}, {"dissipated", "J"},   {"external_work", "J"},
+            {"broken_mode_ii_share", "1"}};
   }
   void record(const RecordPoint& point, double* values) const override {
     const BendingGeometry& g = geometry;
     const Model& model = point.model;
     const int a = g.load_axis;
-    double broken = 0, damaged = 0, links = 0, area = 0;
+    double broken = 0, damaged = 0, links = 0, area = 0, broken_mode_ii = 0;
     if (const InterfaceLinks* l = find_links(model)) {
       links = static_cast<double>(l->size());
       for (std::size_t b = 0; b < l->size(); ++b) {
         broken += l->damage(b) >= 1.0;
         damaged += l->damage(b) > 0.0;
+        if (l->damage(b) >= 1.0 && std::isfinite(l->onset_mode_ii_share(b))) broken_mode_ii += l->onset_mode_ii_share(b);
       }
       area = l->area();
     }
-    const double measured[9] = {-mean_displacement(model.particles.x, model.particles.x0, g.load, a),
+    const double measured[10] = {-mean_displacement(model.particles.x, model.particles.x0, g.load, a),
                                 -mean_displacement(model.particles.x, model.particles.x0, g.below_load, a),
                                 -component(point.recorder.last("force_load"), a),  // pushes along -load_axis
                                 component(point.recorder.last("force_support"), a),
@@ -63,8 +65,9 @@ class BendingSetup final : public SceneSetup {
                                 links > 0 ? damaged / links : 0.0,
                                 broken * area,
                                 model.dissipated(),
-                                point.energies ? point.energies->external : 0.0};
-    std::copy(measured, measured + 9, values);
+                                point.energies ? point.energies->external : 0.0,
+                                broken > 0 ? broken_mode_ii / broken : 0.0};  // mean over the broken links
+    std::copy(measured, measured + 10, values);
   }
   std::string status(const Recorder& rec) const override {
     return fmt::format(", F = {:.4g} N at {:.4g} mm, broken {:.2f} %", rec.get("force").values.back(),

@@ -71,6 +71,9 @@ class InterfaceLinks final : public BondSet {
   std::size_t bytes() const override;
 
   double damage(std::size_t b) const { return damage_[b]; }
+  // The mode II share of link b's stored energy, K_s U_s^2 / (K_n <U_n>^2 + K_s U_s^2), at the
+  // step its damage began (NaN while it is undamaged): the mode mix its fracture energy was spent at.
+  double onset_mode_ii_share(std::size_t b) const { return onset_mode_ii_[b]; }
   double area() const { return law_.cohesive.area; }  // of each link, m^2 (eqs. 12, 16)
   V3 normal(std::size_t b) const { return load3(&normals_[3 * b]); }
 
@@ -132,6 +135,7 @@ class InterfaceLinks final : public BondSet {
   std::vector<double> damage_;     // [m] committed D
   std::vector<double> trial_;      // [m] D at the last force evaluation
   std::vector<double> trial_dissipation_;  // [m] energy the trial step would dissipate, J
+  std::vector<double> onset_mode_ii_;      // [m] mode II share at damage onset (NaN: undamaged)
   std::vector<double> normals_;    // [m][3] unit normals
   InterfaceLaw law_;
   double dissipated_total_ = 0;
