@@ -3,7 +3,9 @@
 # y; the box edge 1.0001 mm), from which the sub-volume 0.1 x 1 x 0.1 mm (long axis along the fibres) is cut; the whole
 # beam on two lower edge lines at its ends, pushed down along z on the upper edge at mid-span.
 # Materials, calibration and interface links as in bending-single.yaml, with the paper's strengths
-# of sec. 5.2 (tau_max = 4.992e4 MPa, sigma_max = 1.248e4 MPa). Beam theory of the beam with the
+# of sec. 5.2 scaled by 0.125 (the paper's tau_max = 4.992e4 MPa, sigma_max = 1.248e4 MPa put the
+# elastic onset at 0.36 mm on our beams, beyond the run; scaled, at the paper's 0.045 mm; the
+# paper's values are one --set away). Beam theory of the beam with the
 # Mori-Tanaka moduli of the REV (sfrc-meanfield, fibres along y: the modulus along the fibres and
 # the longitudinal shear in the y-z plane) is the elastic reference: the run's own
 # transformed section treats the short fibres as continuous (docs/validation.md, "Bending").
@@ -18,14 +20,14 @@
 # beam's 0.1 mm thickness 13 and 35.
 name: bending-multi
 description: Three-point bending of an aligned short-fibre PA6/GF30 beam with fibre/matrix debonding (DEM, paper sec. 5.2)
-cost: "reduced default (20,000 particles): about 10 min on 2 cores; paper size (400,000 particles): see --dry-run"
+cost: "reduced default (20,000 particles, explicit over 6 periods, 244,000 steps): 20 min on 2 cores (measured); paper size (400,000 particles): about 20^(4/3) = 54x the particle-steps, 18 h here"
 parameters:
   particles: 20000
   seed: 1
   deflection: 0.1 mm
   periods: 6          # loading time over the fundamental period T1 (explicit)
-  tau_max: 4.992e4 MPa
-  sigma_max: 1.248e4 MPa
+  tau_max: 6240 MPa    # the paper's 4.992e4 MPa x 0.125 (header)
+  sigma_max: 1560 MPa  # the paper's 1.248e4 MPa x 0.125
   G_c: 0.5 N/mm
 steps:
   fibres:
