@@ -229,3 +229,47 @@ TEST(Bending, LinearOnsetPredictsWhereTheQuasiStaticRunFirstDamagesALink) {
   EXPECT_EQ(r.damaged[9], 0.0);
   EXPECT_GT(r.damaged[10], 0.0);
 }
+
+TEST(Bending, GroupsAreTheEdgeLinesAndTheSymmetryFaceTheyAreMeantToBe) {
+  // On the half beam: the loading line is the upper edge at the symmetry face (x min, z max),
+  // the support the lower edge at the far end (x max, z min), the symmetry group the particles
+  // touching the x-min face; each within its width, none of them empty.
+  const Scene scene = scene_from(std::string("scene: bending\nsolver: linear-static\n") + kBeams +
+                                 "bending: {displacement: 0.01 mm, line_width: 1}\n");
+  const Specimen specimen = read_specimen(beam_packing());
+  const std::vector<BeamLaw> laws(3, BeamLaw{10e9, 0.3});
+  const Model model = build_model(specimen, laws, {1000, 1000});
+  const ResolvedScene rs = resolve_scene(scene, model, 1.0);
+  const Particles& p = model.particles;
+  const Extent ext = extent(p);
+  const double w = 2 * ext.mean_radius;
+  double x_lo = 1, x_hi = -1, z_lo = 1, z_hi = -1;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    x_lo = std::min(x_lo, p.x0[3 * i]);
+    x_hi = std::max(x_hi, p.x0[3 * i]);
+    z_lo = std::min(z_lo, p.x0[3 * i + 2]);
+    z_hi = std::max(z_hi, p.x0[3 * i + 2]);
+  }
+  const auto& load = rs.groups.at("load");
+  const auto& support = rs.groups.at("support");
+  const auto& plane = rs.groups.at("symmetry");
+  ASSERT_GE(load.size(), 3u);
+  ASSERT_GE(support.size(), 3u);
+  ASSERT_GE(plane.size(), 20u);
+  for (auto i : load) {
+    EXPECT_LE(p.x0[3 * i], x_lo + w);
+    EXPECT_GE(p.x0[3 * i + 2], z_hi - w);
+  }
+  for (auto i : support) {
+    EXPECT_GE(p.x0[3 * i], x_hi - w);
+    EXPECT_LE(p.x0[3 * i + 2], z_lo + w);
+  }
+  for (auto i : plane) EXPECT_LE(p.x0[3 * i] - p.radius[i], ext.lo[0] + 0.5 * ext.mean_radius + 1e-15);
+  // The lines run across the whole width.
+  double y_lo = 1, y_hi = -1;
+  for (auto i : load) {
+    y_lo = std::min(y_lo, p.x0[3 * i + 1]);
+    y_hi = std::max(y_hi, p.x0[3 * i + 1]);
+  }
+  EXPECT_GT(y_hi - y_lo, 0.6 * (ext.hi[1] - ext.lo[1]));
+}
