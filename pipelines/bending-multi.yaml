@@ -25,7 +25,7 @@ parameters:
   particles: 20000
   seed: 1
   deflection: 0.1 mm
-  periods: 6          # loading time over the fundamental period T1 (explicit)
+  periods: 3          # loading time over the fundamental period T1 (explicit; smooth start: docs/validation.md, "Bending")
   tau_max: 6240 MPa    # the paper's 4.992e4 MPa x 0.125 (header)
   sigma_max: 1560 MPa  # the paper's 1.248e4 MPa x 0.125
   G_c: 0.5 N/mm
@@ -76,7 +76,7 @@ steps:
       bending: {displacement: "${deflection}", length_axis: y, load_axis: z, symmetry: false}
       solver: explicit
       explicit: {Ct: 0.9}
-      loading: {periods: "${periods}", damping_ratio: 1, profile: linear}
+      loading: {periods: "${periods}", damping_ratio: 1, profile: smooth}
       output: {frames: 5, series: 300}
   meanfield:
     tool: sfrc-meanfield
