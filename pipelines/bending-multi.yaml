@@ -14,13 +14,13 @@
 # explicit run blew up at 0.063 mm, before any link broke, within the stable time step. Our
 # reading: the thin beams buckle (an Euler strain of order r_mu^2 (r/L)^2 ~ 0.2 %, against ~5 %
 # at r_mu 0.28); not yet shown.
-#   sfrc-run pipelines/bending-multi.yaml                          (reduced: 20,000 particles)
+#   sfrc-run pipelines/bending-multi.yaml                          (reduced: 20,000 particles, about 9 min)
 #   sfrc-run pipelines/bending-multi.yaml --set particles=400000 --dry-run     (paper)
 # Particles across a fibre diameter: 18.5 um / (2 r) = 2.4 at 20,000, 6.4 at 400,000; across the
 # beam's 0.1 mm thickness 13 and 35.
 name: bending-multi
 description: Three-point bending of an aligned short-fibre PA6/GF30 beam with fibre/matrix debonding (DEM, paper sec. 5.2)
-cost: "reduced default (20,000 particles, explicit over 6 periods, 244,000 steps): 20 min on 2 cores (measured); paper size (400,000 particles): about 20^(4/3) = 54x the particle-steps, 18 h here"
+cost: "reduced default (20,000 particles, explicit over 3 periods from a smooth start, 100,000 steps): 9 min on 2 cores (measured); paper size (400,000 particles): about 20^(4/3) = 54x the particle-steps, 8 h here"
 parameters:
   particles: 20000
   seed: 1
