@@ -275,18 +275,7 @@ BendingRun read_bending_run(const std::string& path) {
                                          &run.series.broken_ratio,  &run.series.damaged_ratio, &run.series.broken_area,
                                          &run.series.dissipated,    &run.series.external_work,
                                          &run.series.energy_balance_error};
-  for (std::size_t k = 0; k < kSeries.size(); ++k) {
-    const std::string name = "series/" + kSeries[k].first;
-    if (!f.exists(name))
-      throw Error(ErrorContext{path, "/" + name, "", "a 1-d float64 dataset [t] in " + kSeries[k].second},
-                  "missing series: a bending run needs /series/time, deflection, force, broken_ratio, damaged_ratio, "
-                  "broken_area, dissipated, external_work and energy_balance_error");
-    *into[k] = f.read<double>(name, {0}, kSeries[k].second);
-    if (into[k]->size() != run.series.time.size())
-      throw Error(ErrorContext{path, "/" + name, std::to_string(into[k]->size()) + " values",
-                               std::to_string(run.series.time.size()) + " values, as /series/time"},
-                  "the series lengths differ");
-  }
+  read_run_series(f, path, kSeries, into, "bending");
   if (run.series.time.size() < 2)
     throw Error(ErrorContext{path, "/series/time", std::to_string(run.series.time.size()) + " records", "2 or more"},
                 "too few records for a force/deflection curve");

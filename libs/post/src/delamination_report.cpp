@@ -193,21 +193,11 @@ DelaminationRun read_delamination_run(const std::string& path) {
       if (name == n) return u;
     return "";
   };
+  std::vector<std::pair<std::string, std::string>> series;
+  for (const auto& name : kSeries) series.emplace_back(name, units_of(name));
   std::vector<std::vector<double>*> into{&run.series.time,         &run.series.displacement, &run.series.force,
                                          &run.series.crack_length, &run.series.dissipated,   &run.series.external_work};
-  for (std::size_t k = 0; k < kSeries.size(); ++k) {
-    const std::string name = "series/" + kSeries[k];
-    const std::string units = units_of(kSeries[k]);
-    if (!f.exists(name))
-      throw Error(ErrorContext{path, "/" + name, "", "a 1-d float64 dataset [t] in " + units},
-                  "missing series: a delamination run needs /series/time, displacement, force, crack_length, "
-                  "dissipated and external_work");
-    *into[k] = f.read<double>(name, {0}, units);
-    if (into[k]->size() != run.series.time.size())
-      throw Error(ErrorContext{path, "/" + name, std::to_string(into[k]->size()) + " values",
-                               std::to_string(run.series.time.size()) + " values, as /series/time"},
-                  "the series lengths differ");
-  }
+  read_run_series(f, path, series, into, "delamination");
   if (run.series.time.size() < 2)
     throw Error(ErrorContext{path, "/series/time", std::to_string(run.series.time.size()) + " records", "2 or more"},
                 "too few records to compare with a curve");

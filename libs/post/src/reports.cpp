@@ -316,6 +316,26 @@ std::vector<std::string> run_names(const ReportSpec& spec, const std::vector<std
   return names;
 }
 
+void read_run_series(const io::File& f, const std::string& path,
+                     const std::vector<std::pair<std::string, std::string>>& names_and_units,
+                     const std::vector<std::vector<double>*>& into, const std::string& what) {
+  std::string needed;
+  for (std::size_t k = 0; k < names_and_units.size(); ++k)
+    needed += (k == 0 ? "/series/" : k + 1 == names_and_units.size() ? " and " : ", ") + names_and_units[k].first;
+  for (std::size_t k = 0; k < names_and_units.size(); ++k) {
+    const auto& [series, units] = names_and_units[k];
+    const std::string name = "series/" + series;
+    if (!f.exists(name))
+      throw Error(ErrorContext{path, "/" + name, "", "a 1-d float64 dataset [t] in " + units},
+                  "missing series: a " + what + " run needs " + needed);
+    *into[k] = f.read<double>(name, {0}, units);
+    if (into[k]->size() != into[0]->size())
+      throw Error(ErrorContext{path, "/" + name, std::to_string(into[k]->size()) + " values",
+                               std::to_string(into[0]->size()) + " values, as /series/" + names_and_units[0].first},
+                  "the series lengths differ");
+  }
+}
+
 void add_plot(const std::string& folder, const std::string& script, const Json& arguments, const std::string& png,
               ReportResult& r) {
   std::string why;

@@ -16,10 +16,15 @@
 //    (sfrc/post/bending_report.hpp).
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sfrc/core/config.hpp"
 #include "sfrc/core/json.hpp"
+
+namespace sfrc::io {
+class File;
+}
 
 namespace sfrc::post {
 
@@ -72,6 +77,11 @@ void add_plot(const std::string& folder, const std::string& script, const Json& 
 // One file-name-safe name per input: "<step>-<parameter>-<value>..." from the gather's members,
 // else the file's stem; a repeated name gets "-2", "-3", ...
 std::vector<std::string> run_names(const ReportSpec& spec, const std::vector<std::string>& inputs);
+// The series /series/<name> of a run file `path` into `into` (one per name, each in its units),
+// all as long as the first; a missing one is refused naming every series a `what` run needs.
+void read_run_series(const io::File& file, const std::string& path,
+                     const std::vector<std::pair<std::string, std::string>>& names_and_units,
+                     const std::vector<std::vector<double>*>& into, const std::string& what);
 
 // Writes the report into `folder` (which must exist).
 ReportResult make_report(const ReportSpec& spec, const std::vector<std::string>& inputs, const std::string& folder);
