@@ -348,4 +348,10 @@ void InterfaceLinks::load(const io::Group& g) {
 
 std::size_t InterfaceLinks::bytes() const { return ij_.size() * 4 + size() * 9 * 8; }
 
+const InterfaceLinks* interface_links(const Model& model) {
+  for (const auto& set : model.bonds)
+    if (const auto* links = dynamic_cast<const InterfaceLinks*>(set.get())) return links;
+  return nullptr;
+}
+
 }  // namespace sfrc::dem

@@ -23,12 +23,6 @@ constexpr double kShearCorrection = 5.0 / 6.0;  // rectangular section (Timoshen
 
 double component(V3 v, int a) { return a == 0 ? v.x : a == 1 ? v.y : v.z; }
 
-const InterfaceLinks* find_links(const Model& model) {
-  for (const auto& set : model.bonds)
-    if (const auto* l = dynamic_cast<const InterfaceLinks*>(set.get())) return l;
-  return nullptr;
-}
-
 class BendingSetup final : public SceneSetup {
  public:
   BendingSpec spec;
@@ -48,7 +42,7 @@ class BendingSetup final : public SceneSetup {
     const Model& model = point.model;
     const int a = g.load_axis;
     double broken = 0, damaged = 0, links = 0, area = 0, broken_mode_ii = 0;
-    if (const InterfaceLinks* l = find_links(model)) {
+    if (const InterfaceLinks* l = interface_links(model)) {
       links = static_cast<double>(l->size());
       for (std::size_t b = 0; b < l->size(); ++b) {
         broken += l->damage(b) >= 1.0;
@@ -79,7 +73,7 @@ class BendingSetup final : public SceneSetup {
     BendingGeometry& g = geometry;
     // The onset of the intact elastic model: its displacements and rotations scale with the
     // load, and so do the links' linearised openings at a fixed mode mix (onset_load_factor).
-    const InterfaceLinks* links = find_links(model);
+    const InterfaceLinks* links = interface_links(model);
     if (linear && links && links->intact() == links->size()) {
       const Particles& p = model.particles;
       std::vector<double> u(3 * p.size()), theta(3 * p.size());
@@ -97,11 +91,11 @@ class BendingSetup final : public SceneSetup {
         }
       }
       if (std::isfinite(lambda)) {
-        double force = 0;
-        for (std::size_t k = 0; k < scene.boundary.constraints.size(); ++k) {
-          const Constraint& c = scene.boundary.constraints[k];
-          if (c.dof == g.load_axis && std::binary_search(g.load.begin(), g.load.end(), c.particle)) force -= reactions[k];
-        }
+        V3 load{0, 0, 0}, moment{0, 0, 0};
+        for (const ResolvedSensor& sensor : scene.sensors)
+          if (sensor.spec.name == "force_load")
+            resultant(sensor, model, scene.boundary, reactions, scene.loading_duration, load, moment);
+        const double force = -component(load, g.load_axis);  // the loading line pushes along -load_axis
         const double deflection = -mean_displacement(model.particles.x, model.particles.x0, g.load, g.load_axis);
         g.onset_deflection = lambda * deflection;
         g.onset_force = lambda * force;

@@ -287,9 +287,7 @@ SFRC_REGISTER(SceneKindRegistry, "delamination",
 }  // namespace
 
 double crack_length(const DelaminationGeometry& s, const Model& model) {
-  const InterfaceLinks* links = nullptr;
-  for (const auto& set : model.bonds)
-    if (const auto* l = dynamic_cast<const InterfaceLinks*>(set.get())) links = l;
+  const InterfaceLinks* links = interface_links(model);
   if (!links || links->size() == 0 || !(s.bin > 0)) return s.crack_length;
   // Broken and total links per bin of one mean diameter along the specimen, by the reference
   // midpoint of each link; the front is the first bin (from the loaded end) less than half broken.

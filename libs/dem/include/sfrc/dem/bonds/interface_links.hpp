@@ -25,6 +25,7 @@
 #include "sfrc/dem/bonds/bond_set.hpp"
 #include "sfrc/dem/bonds/cohesive_law.hpp"
 #include "sfrc/dem/linalg/vec.hpp"
+#include "sfrc/dem/model/model.hpp"
 
 namespace sfrc::dem {
 
@@ -142,6 +143,9 @@ class InterfaceLinks final : public BondSet {
   bool tangent_ = false;
   double floor_ = 0;
 };
+
+// The interface links of a model (its first set of them), or null.
+const InterfaceLinks* interface_links(const Model& model);
 
 // The Newton-matrix settings of link sets (set_tangent, set_matrix_floor) for the duration of a
 // scope, back to the secant without floor after (the forces never see them).
