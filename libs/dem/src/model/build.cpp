@@ -138,37 +138,32 @@ Model build_model(const Specimen& sp, const std::vector<BeamLaw>& laws, const st
     bonds.push_back({i, j, sp.kind.empty() ? std::uint8_t{0} : sp.kind[b], static_cast<std::uint32_t>(b)});
   }
   std::sort(bonds.begin(), bonds.end(), [](const B& x, const B& y) { return x.i != y.i ? x.i < y.i : x.j < y.j; });
+  // Bonds per particle, of all and of those a predicate picks.
+  auto bonds_per_particle = [&](auto&& picked) {
+    std::vector<std::uint32_t> count(n, 0);
+    for (const B& b : bonds)
+      if (picked(b)) {
+        ++count[b.i];
+        ++count[b.j];
+      }
+    return count;
+  };
+  const std::vector<std::uint32_t> all =
+      o.split_axis >= 0 || o.split_kind >= 0 ? bonds_per_particle([](const B&) { return true; }) : std::vector<std::uint32_t>{};
   // Side of the split plane per particle; a particle all of whose bonds would cross the plane
   // (it sits on it) joins the other side, or it would hang on interface links only.
   std::vector<std::uint8_t> below(n, 0);
   if (o.split_axis >= 0) {
     for (std::size_t k = 0; k < n; ++k) below[k] = p.x[3 * k + o.split_axis] < o.split_at;
-    std::vector<std::uint32_t> same(n, 0), all(n, 0);
-    for (const B& b : bonds) {
-      ++all[b.i];
-      ++all[b.j];
-      if (below[b.i] == below[b.j]) {
-        ++same[b.i];
-        ++same[b.j];
-      }
-    }
+    const auto same = bonds_per_particle([&](const B& b) { return below[b.i] == below[b.j]; });
     for (std::size_t k = 0; k < n; ++k)
       if (all[k] > 0 && same[k] == 0) below[k] = !below[k];
   }
   // A particle all of whose bonds are of the split kind (a glass particle among matrix ones)
   // keeps them as beams: held by links alone, it would turn freely about a lone link's axis.
-  std::vector<std::uint8_t> keeps_beams;
+  std::vector<std::uint8_t> keeps_beams(n, 0);
   if (o.split_kind >= 0) {
-    std::vector<std::uint32_t> split(n, 0), all(n, 0);
-    for (const B& b : bonds) {
-      ++all[b.i];
-      ++all[b.j];
-      if (b.kind == o.split_kind) {
-        ++split[b.i];
-        ++split[b.j];
-      }
-    }
-    keeps_beams.assign(n, 0);
+    const auto split = bonds_per_particle([&](const B& b) { return b.kind == o.split_kind; });
     for (std::size_t k = 0; k < n; ++k) keeps_beams[k] = all[k] > 0 && split[k] == all[k];
   }
   std::vector<std::uint32_t> pairs;
@@ -176,14 +171,11 @@ Model build_model(const Specimen& sp, const std::vector<BeamLaw>& laws, const st
   pairs.reserve(2 * bonds.size());
   kind.reserve(bonds.size());
   for (const B& b : bonds) {
-    if (o.split_axis >= 0 && below[b.i] != below[b.j]) {
-      r.split_pairs.insert(r.split_pairs.end(), {below[b.i] ? b.i : b.j, below[b.i] ? b.j : b.i});
-      r.split_kind.push_back(b.kind);
-      r.split_source.push_back(b.source);
-      continue;
-    }
-    if (o.split_kind >= 0 && b.kind == o.split_kind && !keeps_beams[b.i] && !keeps_beams[b.j]) {
-      r.split_pairs.insert(r.split_pairs.end(), {b.i, b.j});
+    const bool across_plane = o.split_axis >= 0 && below[b.i] != below[b.j];
+    const bool of_split_kind = o.split_kind >= 0 && b.kind == o.split_kind && !keeps_beams[b.i] && !keeps_beams[b.j];
+    if (across_plane || of_split_kind) {
+      const bool i_first = !across_plane || below[b.i];  // across the plane, the particle below first
+      r.split_pairs.insert(r.split_pairs.end(), {i_first ? b.i : b.j, i_first ? b.j : b.i});
       r.split_kind.push_back(b.kind);
       r.split_source.push_back(b.source);
       continue;
