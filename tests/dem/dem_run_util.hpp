@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <filesystem>
 #include <string>
 
@@ -70,6 +71,18 @@ inline std::string packing_file(std::size_t n, std::uint64_t seed, double compac
   s.compacity = compacity;
   s.seed = seed;
   return cached_packing("packing_" + std::to_string(n) + "_" + std::to_string(seed), s);
+}
+
+// A packed box (walls, CV 0.3, z 8.2) of `size` at the origin, on disk (cached_packing: made
+// again when an input or the packer changes).
+inline std::string packed_box(const std::string& name, const std::array<double, 3>& size, std::size_t particles,
+                              double compacity, std::uint64_t seed) {
+  pack::PackSettings s;
+  s.box.size = size;
+  s.particles = particles;
+  s.compacity = compacity;
+  s.seed = seed;
+  return cached_packing(name, s);
 }
 
 inline Scene scene_from(const std::string& yaml) {

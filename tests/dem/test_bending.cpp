@@ -21,20 +21,16 @@ namespace {
 
 constexpr double kBeamLength = 5e-3, kSection = 1e-3;
 
-pack::PackSettings beam_settings(std::size_t particles, double length) {
-  pack::PackSettings s;
-  s.box.size = {length, kSection, kSection};
-  s.particles = particles;
-  s.compacity = 0.59;
-  s.seed = 7;
-  return s;
+// A beam of square section 1 x 1 mm packed along x.
+std::string packed_beam(const std::string& name, std::size_t particles, double length) {
+  return packed_box(name, {length, kSection, kSection}, particles, 0.59, 7);
 }
 
-std::string beam_packing() { return cached_packing("bending_beam", beam_settings(4000, kBeamLength)); }
+std::string beam_packing() { return packed_beam("bending_beam", 4000, kBeamLength); }
 
 // The whole beam of which beam_packing() is half, packed at the same density. (Mirroring the
 // half would not do: the two wall layers facing at the seam make a soft joint at mid-span.)
-std::string whole_beam() { return cached_packing("bending_whole_beam", beam_settings(8000, 2 * kBeamLength)); }
+std::string whole_beam() { return packed_beam("bending_whole_beam", 8000, 2 * kBeamLength); }
 
 const char* kBeams = "material: {E_mu: 10 GPa, r_mu: 0.3, density: 1000 kg/m^3}\n";
 
@@ -157,7 +153,7 @@ std::string single_fibre_model() {
   f.centre = {0.5 * kBeamLength, 0.5 * kSection, 0.5 * kSection};
   f.length = {kBeamLength};
   f.radius = {0.5 * kBeamLength / 11};
-  const pack::Packing packing = pack::read_packing(cached_packing("bending_fibre_beam", beam_settings(1500, kBeamLength)));
+  const pack::Packing packing = pack::read_packing(packed_beam("bending_fibre_beam", 1500, kBeamLength));
   pack::write_model(path, pack::assign_phases(packing, f), {"test", "", ""});
   return path;
 }

@@ -21,18 +21,6 @@ namespace {
 
 constexpr double kCrack = 5e-3, kGIc = 300;
 
-// A packed box for a delamination specimen (cached_packing: made again when an input or the
-// packer changes).
-std::string packed_box(const std::string& name, const std::array<double, 3>& size, std::size_t particles,
-                       double compacity, std::uint64_t seed) {
-  pack::PackSettings s;
-  s.box.size = size;
-  s.particles = particles;
-  s.compacity = compacity;
-  s.seed = seed;
-  return cached_packing(name, s);
-}
-
 // A delamination scene of these tests' material (strengths 60 MPa): the rest of the interface
 // links' settings, the test and the solver block.
 std::string delamination_scene(const std::string& links, const std::string& test, const std::string& solver) {

@@ -23,9 +23,11 @@
 #include "sfrc/post/bending_report.hpp"
 #include "sfrc/post/reference.hpp"
 #include "sfrc/post/reports.hpp"
+#include "report_test_util.hpp"
 
 using namespace sfrc;
 using namespace sfrc::post;
+using namespace sfrc::post::test;
 namespace fs = std::filesystem;
 
 namespace {
@@ -137,20 +139,6 @@ std::string write_effective_file(const fs::path& dir, const std::string& name,
   for (const auto& [model, C] : models) io::write_effective(out.file(), {model, C, {}});
   out.commit();
   return path;
-}
-
-ReportResult report(const std::string& yaml, const std::vector<std::string>& inputs, const fs::path& out) {
-  const Config c = Config::from_text(yaml, "report.yaml");
-  const ReportSpec spec = read_report(c);
-  c.check_unknown_keys();
-  return make_report(spec, inputs, out.string());
-}
-
-double figure(const ReportResult& r, const std::string& run, const std::string& key) {
-  const Json* runs = r.summary.find("runs");
-  if (!runs || !runs->find(run) || !runs->find(run)->find(key)) throw std::runtime_error("no " + run + "." + key);
-  const Json* v = runs->find(run)->find(key);
-  return v->is_number() ? v->number() : std::nan("");
 }
 
 std::string text(const ReportResult& r, const std::string& run, const std::string& key) {

@@ -17,9 +17,11 @@
 #include "sfrc/io/schema.hpp"
 #include "sfrc/post/delamination_report.hpp"
 #include "sfrc/post/reports.hpp"
+#include "report_test_util.hpp"
 
 using namespace sfrc;
 using namespace sfrc::post;
+using namespace sfrc::post::test;
 using namespace sfrc::post::paper;
 namespace fs = std::filesystem;
 
@@ -92,20 +94,6 @@ std::string run_file(const fs::path& dir, const std::string& name, const std::st
     if (key != o.omit_series) out.file().write<double>("series/" + key, *data.first, {data.first->size()}, data.second);
   out.commit();
   return path;
-}
-
-ReportResult report(const std::string& yaml, const std::vector<std::string>& inputs, const fs::path& out) {
-  const Config c = Config::from_text(yaml, "report.yaml");
-  const ReportSpec spec = read_report(c);
-  c.check_unknown_keys();
-  return make_report(spec, inputs, out.string());
-}
-
-double figure(const ReportResult& r, const std::string& run, const std::string& key) {
-  const Json* runs = r.summary.find("runs");
-  if (!runs || !runs->find(run) || !runs->find(run)->find(key)) throw std::runtime_error("no " + run + "." + key);
-  const Json* v = runs->find(run)->find(key);
-  return v->is_number() ? v->number() : std::nan("");
 }
 
 DcbSpec corrected_dcb() {
