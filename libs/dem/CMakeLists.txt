@@ -14,5 +14,9 @@ file(GLOB_RECURSE SFRC_DEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 sfrc_add_library(dem WHOLE
   SOURCES ${SFRC_DEM_SOURCES}
   PUBLIC_DEPS sfrc::core sfrc::io sfrc::pack
-  PRIVATE_DEPS sfrc::geom ${CHOLMOD_LIBRARY} ${SUITESPARSE_CONFIG_LIBRARY})
+  PRIVATE_DEPS sfrc::geom ${CHOLMOD_LIBRARY} ${SUITESPARSE_CONFIG_LIBRARY} OpenMP::OpenMP_CXX)
 target_include_directories(sfrc_dem SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+# The bond kernels have clones for wider vector units (beam.cpp); without contraction into fused
+# multiply-adds each clone does the scalar operations and gives the same bits. No errno from sqrt
+# and no floating-point traps (neither is used) let the kernels' selects vectorise.
+target_compile_options(sfrc_dem PRIVATE -ffp-contract=off -fno-math-errno -fno-trapping-math)

@@ -16,6 +16,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "sfrc/core/config.hpp"
 #include "sfrc/core/error.hpp"
@@ -59,8 +60,16 @@ struct Child {
 };
 
 // Starts `argv` with stdout and stderr to files; returns the pid.
+// The threads of each step: the cores shared among the `parallel` jobs run at once, unless the
+// user set OMP_NUM_THREADS (docs/pipelines.md). A thread count never changes a result's bits.
+std::string step_threads(int parallel) {
+  if (const char* set = std::getenv("OMP_NUM_THREADS")) return set;
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  return std::to_string(std::max(1u, cores / static_cast<unsigned>(std::max(1, parallel))));
+}
+
 pid_t spawn(const std::vector<std::string>& argv, const std::string& out, const std::string& err,
-            const std::string& cwd, const std::string& step_key) {
+            const std::string& cwd, const std::string& step_key, const std::string& threads) {
   const pid_t pid = fork();
   if (pid < 0) throw Error("cannot start a process (fork failed)");
   if (pid == 0) {
@@ -72,6 +81,7 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& out, const 
     dup2(e, STDERR_FILENO);
     if (chdir(cwd.c_str()) != 0) _exit(126);
     setenv("SFRC_STEP_KEY", step_key.c_str(), 1);
+    setenv("OMP_NUM_THREADS", threads.c_str(), 1);
     std::vector<char*> args;
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
@@ -142,7 +152,7 @@ std::string check_configuration(const Plan& plan, const Job& job, const std::vec
                                 const fs::path& folder, const std::string& name) {
   io::write_text_atomic((folder / "config.yaml").string(), job.config_yaml);
   const std::string out = (folder / (name + ".out")).string(), log = (folder / (name + ".log")).string();
-  const pid_t pid = spawn(argv, out, log, folder.string(), job.key);
+  const pid_t pid = spawn(argv, out, log, folder.string(), job.key, "1");
   int status = 0;
   waitpid(pid, &status, 0);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
@@ -282,7 +292,8 @@ RunReport run_plan(const Plan& plan, const RunOptions& o) {
       io::write_text_atomic((fs::path(st.folder) / "config.yaml").string(), plan.jobs[i].config_yaml);
       spdlog::debug("running {}", plan.jobs[i].label());
       const pid_t pid = spawn(command(plan, o, plan.jobs[i], false), (fs::path(st.folder) / "summary.json").string(),
-                              (fs::path(st.folder) / "log.txt").string(), st.folder, plan.jobs[i].key);
+                              (fs::path(st.folder) / "log.txt").string(), st.folder, plan.jobs[i].key,
+                              step_threads(o.parallel));
       running.push_back({pid, i, std::chrono::steady_clock::now()});
       state[i] = 1;
     }

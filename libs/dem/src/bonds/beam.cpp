@@ -1,5 +1,6 @@
 #include "sfrc/dem/bonds/beam.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -63,42 +64,159 @@ BeamBonds::BeamBonds(const Particles& p, std::vector<std::uint32_t> pairs, std::
     strength_[b] = law.strength;
     if (std::isfinite(law.strength)) breakable_ = true;
   }
+  gather_ = BondGather(ij_, p.size());
 }
 
 std::size_t BeamBonds::intact() const { return intact_; }
 
-// The hot loop: one pass over all beams, forces scattered onto both particles.
+namespace {
+
+// Beams per tile of the vector kernel: its inputs and outputs, structure of arrays, stay in the
+// first-level cache (41 doubles per beam: 10.5 kB).
+constexpr std::size_t kTile = 32;
+
+struct BeamTile {
+  double xi[3][kTile], xj[3][kTile], qi[4][kTile], qj[4][kTile], di[3][kTile], dj[3][kTile], c[4][kTile];
+  double L0[kTile], kn[kTile], kb[kTile], kt[kTile], live[kTile];
+  double out[kContributionStride][kTile], energy[3][kTile];
+};
+
+// The unbreakable beams of bonds [begin, end): each one's contribution (kContributionStride
+// doubles) and its axial, bending and torsion energies (3 doubles). Each tile is copied into
+// structure of arrays, evaluated by a loop without branches that vectorises across beams, and
+// copied out. The CPU picks the widest clone at start-up; the library is built with
+// -ffp-contract=off, so each lane does the scalar operations in the scalar order and every
+// clone gives the same bits.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void beam_block(
+    std::size_t begin, std::size_t end, const std::uint32_t* ij, const double* x, const double* q, const double* dir,
+    const double* c, const double* L0, const BeamStiffness* k, const std::uint8_t* alive, double* out, double* energy) {
+  BeamTile t;
+  for (std::size_t first = begin; first < end; first += kTile) {
+    const std::size_t count = std::min(kTile, end - first);
+    for (std::size_t l = 0; l < count; ++l) {
+      const std::size_t b = first + l;
+      const std::uint32_t i = ij[2 * b], j = ij[2 * b + 1];
+      for (int d = 0; d < 3; ++d) {
+        t.xi[d][l] = x[3 * i + d];
+        t.xj[d][l] = x[3 * j + d];
+        t.di[d][l] = dir[6 * b + d];
+        t.dj[d][l] = dir[6 * b + 3 + d];
+      }
+      for (int d = 0; d < 4; ++d) {
+        t.qi[d][l] = q[4 * i + d];
+        t.qj[d][l] = q[4 * j + d];
+        t.c[d][l] = c[4 * b + d];
+      }
+      t.L0[l] = L0[b];
+      t.kn[l] = k[b].kn;
+      t.kb[l] = k[b].kb;
+      t.kt[l] = k[b].kt;
+      t.live[l] = alive[b] ? 1.0 : 0.0;
+    }
+#pragma omp simd
+    for (std::size_t l = 0; l < count; ++l) {
+      const BeamResult r = beam_evaluate({t.xi[0][l], t.xi[1][l], t.xi[2][l]}, {t.xj[0][l], t.xj[1][l], t.xj[2][l]},
+                                         {t.qi[0][l], t.qi[1][l], t.qi[2][l], t.qi[3][l]},
+                                         {t.qj[0][l], t.qj[1][l], t.qj[2][l], t.qj[3][l]},
+                                         {t.di[0][l], t.di[1][l], t.di[2][l]}, {t.dj[0][l], t.dj[1][l], t.dj[2][l]},
+                                         {t.c[0][l], t.c[1][l], t.c[2][l], t.c[3][l]}, t.L0[l], {t.kn[l], t.kb[l], t.kt[l]});
+      const bool live = t.live[l] != 0.0;  // a broken beam contributes exact zeros
+      t.out[0][l] = live ? r.fj.x : 0.0;
+      t.out[1][l] = live ? r.fj.y : 0.0;
+      t.out[2][l] = live ? r.fj.z : 0.0;
+      t.out[3][l] = live ? r.mi.x : 0.0;
+      t.out[4][l] = live ? r.mi.y : 0.0;
+      t.out[5][l] = live ? r.mi.z : 0.0;
+      t.out[6][l] = live ? r.mj.x : 0.0;
+      t.out[7][l] = live ? r.mj.y : 0.0;
+      t.out[8][l] = live ? r.mj.z : 0.0;
+      t.energy[0][l] = live ? r.e_axial : 0.0;
+      t.energy[1][l] = live ? r.e_bending : 0.0;
+      t.energy[2][l] = live ? r.e_torsion : 0.0;
+    }
+    for (std::size_t l = 0; l < count; ++l) {
+      const std::size_t b = first + l;
+      for (std::size_t d = 0; d < kContributionStride; ++d) out[kContributionStride * b + d] = t.out[d][l];
+      for (int d = 0; d < 3; ++d) energy[3 * b + d] = t.energy[d][l];
+    }
+  }
+}
+
+}  // namespace
+
+// The hot loop: each beam's forces into its slot (parallel over bonds), then the gather onto
+// the particles in bond order (bond_gather.hpp): the same bits on any number of threads.
+// Breakable beams go through the scalar loop, which breaks a bond before it contributes.
 template <bool Energy, bool Breakable>
 void BeamBonds::forces_loop(const Particles& p, double* f, double* m, BondEnergy* energy) {
   const std::size_t nb = L0_.size();
+  const std::size_t blocks = (nb + kSumBlock - 1) / kSumBlock;
+  contributions_.resize(kContributionStride * nb);
+  bond_energy_.resize(3 * nb);
+  if constexpr (Energy) block_energy_.assign(3 * blocks, 0.0);
   const std::uint32_t* ij = ij_.data();
   const double* x = p.x.data();
   const double* q = p.q.data();
-  double ea = 0, eb = 0, et = 0;
-  for (std::size_t b = 0; b < nb; ++b) {
-    if (!alive_[b]) continue;
-    const std::uint32_t i = ij[2 * b], j = ij[2 * b + 1];
-    const BeamResult r = beam_evaluate(load3(x + 3 * i), load3(x + 3 * j), load4(q + 4 * i), load4(q + 4 * j),
-                                       load3(&dir_[6 * b]), load3(&dir_[6 * b + 3]), load4(&c_[4 * b]), L0_[b], k_[b]);
-    if constexpr (Breakable) {
-      const double sigma = r.axial_force * stress_scale_[2 * b] + r.bending_moment * stress_scale_[2 * b + 1];
-      if (sigma > strength_[b]) {  // André et al. 2012: largest normal stress in the section
-        alive_[b] = 0;
-        --intact_;
-        continue;
+  double* out_all = contributions_.data();
+  std::size_t broken = 0;
+#pragma omp parallel if (nb > kParallelBonds) reduction(+ : broken)
+  {
+#pragma omp for schedule(static)
+    for (std::size_t block = 0; block < blocks; ++block) {
+      double ea = 0, eb = 0, et = 0;
+      const std::size_t begin = block * kSumBlock, end = std::min(nb, (block + 1) * kSumBlock);
+      if constexpr (!Breakable) {
+        beam_block(begin, end, ij, x, q, dir_.data(), c_.data(), L0_.data(), k_.data(), alive_.data(), out_all,
+                   bond_energy_.data());
+        if constexpr (Energy)
+          for (std::size_t b = begin; b < end; ++b) {
+            ea += bond_energy_[3 * b];
+            eb += bond_energy_[3 * b + 1];
+            et += bond_energy_[3 * b + 2];
+          }
+      } else {
+        for (std::size_t b = begin; b < end; ++b) {
+          double* out = out_all + kContributionStride * b;
+          if (!alive_[b]) {
+            std::fill(out, out + kContributionStride, 0.0);
+            continue;
+          }
+          const std::uint32_t i = ij[2 * b], j = ij[2 * b + 1];
+          const BeamResult r = beam_evaluate(load3(x + 3 * i), load3(x + 3 * j), load4(q + 4 * i), load4(q + 4 * j),
+                                             load3(&dir_[6 * b]), load3(&dir_[6 * b + 3]), load4(&c_[4 * b]), L0_[b], k_[b]);
+          const double sigma = r.axial_force * stress_scale_[2 * b] + r.bending_moment * stress_scale_[2 * b + 1];
+          if (sigma > strength_[b]) {  // André et al. 2012: largest normal stress in the section
+            alive_[b] = 0;
+            ++broken;
+            std::fill(out, out + kContributionStride, 0.0);
+            continue;
+          }
+          store3(out, r.fj);
+          store3(out + 3, r.mi);
+          store3(out + 6, r.mj);
+          if constexpr (Energy) {
+            ea += r.e_axial;
+            eb += r.e_bending;
+            et += r.e_torsion;
+          }
+        }
+      }
+      if constexpr (Energy) {
+        block_energy_[3 * block] = ea;
+        block_energy_[3 * block + 1] = eb;
+        block_energy_[3 * block + 2] = et;
       }
     }
-    sub3(f + 3 * i, r.fj);
-    add3(f + 3 * j, r.fj);
-    add3(m + 3 * i, r.mi);
-    add3(m + 3 * j, r.mj);
-    if constexpr (Energy) {
-      ea += r.e_axial;
-      eb += r.e_bending;
-      et += r.e_torsion;
-    }
+    gather_.add(out_all, f, m);
   }
+  intact_ -= broken;
   if constexpr (Energy) {
+    double ea = 0, eb = 0, et = 0;
+    for (std::size_t block = 0; block < blocks; ++block) {
+      ea += block_energy_[3 * block];
+      eb += block_energy_[3 * block + 1];
+      et += block_energy_[3 * block + 2];
+    }
     energy->axial += ea;
     energy->bending += eb;
     energy->torsion += et;
@@ -118,19 +236,29 @@ void BeamBonds::add_forces(const Particles& p, double* f, double* m, BondEnergy*
 void BeamBonds::add_stiffness_product(const Particles& p, const double* u, const double* theta, double scale,
                                       double* f, double* m) const {
   const std::size_t nb = L0_.size();
+  contributions_.resize(kContributionStride * nb);
   const double* x = p.x.data();
-  for (std::size_t b = 0; b < nb; ++b) {
-    if (!alive_[b]) continue;
-    const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
-    const V3 d = load3(x + 3 * j) - load3(x + 3 * i);
-    const double L = norm(d);
-    const BeamLinear r = beam_linear((1.0 / L) * d, L, load3(u + 3 * i), load3(u + 3 * j), load3(theta + 3 * i),
-                                     load3(theta + 3 * j), k_[b]);
-    // r holds -K u; f += -scale K u.
-    sub3(f + 3 * i, scale * r.fj);
-    add3(f + 3 * j, scale * r.fj);
-    add3(m + 3 * i, scale * r.mi);
-    add3(m + 3 * j, scale * r.mj);
+  double* out_all = contributions_.data();
+#pragma omp parallel if (nb > kParallelBonds)
+  {
+#pragma omp for schedule(static)
+    for (std::size_t b = 0; b < nb; ++b) {
+      double* out = out_all + kContributionStride * b;
+      if (!alive_[b]) {
+        std::fill(out, out + kContributionStride, 0.0);
+        continue;
+      }
+      const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
+      const V3 d = load3(x + 3 * j) - load3(x + 3 * i);
+      const double L = norm(d);
+      const BeamLinear r = beam_linear((1.0 / L) * d, L, load3(u + 3 * i), load3(u + 3 * j), load3(theta + 3 * i),
+                                       load3(theta + 3 * j), k_[b]);
+      // r holds -K u; f += -scale K u.
+      store3(out, scale * r.fj);
+      store3(out + 3, scale * r.mi);
+      store3(out + 6, scale * r.mj);
+    }
+    gather_.add(out_all, f, m);
   }
 }
 
@@ -235,11 +363,13 @@ void BeamBonds::load(const io::Group& g) {
     intact_ += alive_[b];
     if (std::isfinite(strength_[b])) breakable_ = true;
   }
+  gather_ = BondGather(ij_);
 }
 
 std::size_t BeamBonds::bytes() const {
   return ij_.size() * 4 + (L0_.size() + dir_.size() + c_.size() + stress_scale_.size() + strength_.size()) * 8 +
-         k_.size() * sizeof(BeamStiffness) + kind_.size() + alive_.size();
+         k_.size() * sizeof(BeamStiffness) + kind_.size() + alive_.size() + gather_.bytes() +
+         kContributionStride * L0_.size() * sizeof(double);
 }
 
 }  // namespace sfrc::dem

@@ -34,6 +34,7 @@ InterfaceLinks::InterfaceLinks(std::vector<std::uint32_t> pairs, std::vector<dou
   trial_ = damage_;
   trial_dissipation_.assign(m, 0.0);
   onset_mode_ii_.assign(m, std::numeric_limits<double>::quiet_NaN());
+  gather_ = BondGather(ij_);
 }
 
 std::size_t InterfaceLinks::intact() const {
@@ -148,38 +149,66 @@ void InterfaceLinks::secant(std::size_t b, double un, double& kn, double& ks) co
   ks = (1 - d) * ks_[b];
 }
 
+// Each link's force into its slot (parallel over links), then the gather in link order
+// (bond_gather.hpp): the serial loop's bits on any number of threads.
 void InterfaceLinks::add_forces(const Particles& p, double* f, double* m, BondEnergy* energy) {
   const std::size_t nl = size();
-  for (std::size_t b = 0; b < nl; ++b) {
-    const Openings o = openings(p, b);
-    if (damage_[b] >= 1.0) {
-      trial_[b] = 1.0;
-      trial_dissipation_[b] = 0;
-    } else {
-      const CohesiveResponse r = cohesive_update(link(b), o.un, o.s, damage_[b]);
-      trial_[b] = r.damage;
-      trial_dissipation_[b] = r.dissipated;
+  const std::size_t blocks = (nl + kSumBlock - 1) / kSumBlock;
+  contributions_.resize(kContributionStride * nl);
+  block_energy_.assign(2 * blocks, 0.0);
+  double* out_all = contributions_.data();
+#pragma omp parallel if (nl > kParallelBonds)
+  {
+#pragma omp for schedule(static)
+    for (std::size_t block = 0; block < blocks; ++block) {
+      // The first block starts from the energy passed in, so that a single block adds in the
+      // order of a serial loop.
+      double normal_energy = block == 0 && energy ? energy->axial : 0.0;
+      double shear_energy = block == 0 && energy ? energy->shear : 0.0;
+      const std::size_t end = std::min(nl, (block + 1) * kSumBlock);
+      for (std::size_t b = block * kSumBlock; b < end; ++b) {
+        double* out = out_all + kContributionStride * b;
+        std::fill(out, out + kContributionStride, 0.0);
+        const Openings o = openings(p, b);
+        if (damage_[b] >= 1.0) {
+          trial_[b] = 1.0;
+          trial_dissipation_[b] = 0;
+        } else {
+          const CohesiveResponse r = cohesive_update(link(b), o.un, o.s, damage_[b]);
+          trial_[b] = r.damage;
+          trial_dissipation_[b] = r.dissipated;
+        }
+        double kn = 0, ks = 0, fn = 0, contact_energy = 0;
+        const bool smoothed = smoothed_contact(b, o.un, fn, contact_energy);
+        if (!smoothed) {
+          secant(b, o.un, kn, ks);
+          if (kn == 0 && ks == 0) continue;
+          fn = kn * o.un;
+        } else if (fn == 0) {
+          continue;
+        }
+        const V3 fj = -(fn * o.n + ks * o.us);
+        const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
+        const V3 mm = cross(-0.5 * (load3(&p.x[3 * j]) - load3(&p.x[3 * i])), fj);
+        store3(out, fj);
+        store3(out + 3, mm);
+        store3(out + 6, mm);
+        normal_energy += smoothed ? contact_energy : 0.5 * kn * o.un * o.un;
+        shear_energy += 0.5 * ks * o.s * o.s;
+      }
+      block_energy_[2 * block] = normal_energy;
+      block_energy_[2 * block + 1] = shear_energy;
     }
-    double kn = 0, ks = 0, fn = 0, contact_energy = 0;
-    const bool smoothed = smoothed_contact(b, o.un, fn, contact_energy);
-    if (!smoothed) {
-      secant(b, o.un, kn, ks);
-      if (kn == 0 && ks == 0) continue;
-      fn = kn * o.un;
-    } else if (fn == 0) {
-      continue;
+    gather_.add(out_all, f, m);
+  }
+  if (energy && blocks > 0) {
+    double normal_energy = block_energy_[0], shear_energy = block_energy_[1];
+    for (std::size_t block = 1; block < blocks; ++block) {
+      normal_energy += block_energy_[2 * block];
+      shear_energy += block_energy_[2 * block + 1];
     }
-    const V3 fj = -(fn * o.n + ks * o.us);
-    const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
-    add3(&f[3 * j], fj);
-    sub3(&f[3 * i], fj);
-    const V3 mm = cross(-0.5 * (load3(&p.x[3 * j]) - load3(&p.x[3 * i])), fj);
-    add3(&m[3 * i], mm);
-    add3(&m[3 * j], mm);
-    if (energy) {
-      energy->axial += smoothed ? contact_energy : 0.5 * kn * o.un * o.un;
-      energy->shear += 0.5 * ks * o.s * o.s;
-    }
+    energy->axial = normal_energy;
+    energy->shear = shear_energy;
   }
 }
 
@@ -188,21 +217,29 @@ void InterfaceLinks::add_forces(const Particles& p, double* f, double* m, BondEn
 void InterfaceLinks::add_stiffness_product(const Particles& p, const double* u, const double* theta, double scale, double* f,
                                            double* m) const {
   const std::size_t nl = size();
-  for (std::size_t b = 0; b < nl; ++b) {
-    double kn = 0, ks = 0;
-    secant(b, openings(p, b).un, kn, ks);
-    if (kn == 0 && ks == 0) continue;
-    const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
-    const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
-    const V3 hi = lever(p, i, d0), hj = lever(p, j, d0);
-    const V3 du = load3(&u[3 * j]) - load3(&u[3 * i]) + cross(hi, load3(&theta[3 * i])) + cross(hj, load3(&theta[3 * j]));
-    const V3 n = normal(b);
-    const double dn = dot(du, n);
-    const V3 fj = (-scale) * ((kn * dn) * n + ks * (du - dn * n));
-    add3(&f[3 * j], fj);
-    sub3(&f[3 * i], fj);
-    add3(&m[3 * i], cross(-1.0 * hi, fj));
-    add3(&m[3 * j], cross(-1.0 * hj, fj));
+  contributions_.resize(kContributionStride * nl);
+  double* out_all = contributions_.data();
+#pragma omp parallel if (nl > kParallelBonds)
+  {
+#pragma omp for schedule(static)
+    for (std::size_t b = 0; b < nl; ++b) {
+      double* out = out_all + kContributionStride * b;
+      std::fill(out, out + kContributionStride, 0.0);
+      double kn = 0, ks = 0;
+      secant(b, openings(p, b).un, kn, ks);
+      if (kn == 0 && ks == 0) continue;
+      const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
+      const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
+      const V3 hi = lever(p, i, d0), hj = lever(p, j, d0);
+      const V3 du = load3(&u[3 * j]) - load3(&u[3 * i]) + cross(hi, load3(&theta[3 * i])) + cross(hj, load3(&theta[3 * j]));
+      const V3 n = normal(b);
+      const double dn = dot(du, n);
+      const V3 fj = (-scale) * ((kn * dn) * n + ks * (du - dn * n));
+      store3(out, fj);
+      store3(out + 3, cross(-1.0 * hi, fj));
+      store3(out + 6, cross(-1.0 * hj, fj));
+    }
+    gather_.add(out_all, f, m);
   }
 }
 
@@ -344,6 +381,7 @@ void InterfaceLinks::load(const io::Group& g) {
   trial_ = damage_;
   trial_dissipation_.assign(m, 0.0);
   dissipated_total_ = g.attribute_number("dissipated");
+  gather_ = BondGather(ij_);
 }
 
 std::size_t InterfaceLinks::bytes() const { return ij_.size() * 4 + size() * 9 * 8; }

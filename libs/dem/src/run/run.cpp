@@ -1,5 +1,7 @@
 #include "sfrc/dem/run/run.hpp"
 
+#include <omp.h>
+
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -55,8 +57,10 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
   if (br.dropped_periodic)
     spdlog::info("{} bonds across the periodic faces of {} dropped: the specimen is a free block", br.dropped_periodic,
                  in.specimen.source);
-  spdlog::info("{} particles, {} beams ({} matrix, {} fibre, {} interface); {:.0f} MiB of model state", br.particles, br.bonds,
-               br.bonds_by_kind[0], br.bonds_by_kind[1], br.bonds_by_kind[2], static_cast<double>(br.bytes) / 1048576.0);
+  spdlog::info("{} particles, {} beams ({} matrix, {} fibre, {} interface); {:.0f} MiB of model state; bond passes on {} "
+               "threads (OMP_NUM_THREADS; the bits do not depend on it)",
+               br.particles, br.bonds, br.bonds_by_kind[0], br.bonds_by_kind[1], br.bonds_by_kind[2],
+               static_cast<double>(br.bytes) / 1048576.0, omp_get_max_threads());
   for (std::size_t k = 0; k < mat.phases.size(); ++k)
     spdlog::info("phase {}: E_mu = {:.5g} GPa, r_mu = {:.4g}, nu_mu = {}{}", mat.phases[k].name, mat.phases[k].law.E / 1e9,
                  mat.phases[k].law.r, mat.phases[k].law.nu,

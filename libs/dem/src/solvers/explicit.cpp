@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "sfrc/core/rng.hpp"
+#include "sfrc/dem/bonds/bond_gather.hpp"
 #include "sfrc/dem/model/state.hpp"
 #include "sfrc/io/h5.hpp"
 
@@ -12,6 +13,9 @@ namespace sfrc::dem {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Below this many particles a parallel loop costs more than it saves.
+constexpr std::size_t kParallelParticles = 2048;
 
 std::string seconds_text(double s) {
   char buf[64];
@@ -249,6 +253,7 @@ void ExplicitSolver::damping_forces(const double* v, const double* w, double t) 
                           ? settings_.reference_rate.du(t) / settings_.reference_rate.value
                           : 0.0;
   auto local = [lambda](double f, double u) { return u > 0 ? -lambda * std::fabs(f) : u < 0 ? lambda * std::fabs(f) : 0.0; };
+#pragma omp parallel for schedule(static) if (n > kParallelParticles)
   for (std::size_t i = 0; i < n; ++i)
     for (int d = 0; d < 3; ++d) {
       const std::size_t k = 3 * i + d;
@@ -276,7 +281,9 @@ void ExplicitSolver::kick(double t_force, bool damping_work) {
   const double h = 0.5 * stability_.dt;
   double* v = p.v.data();
   double* w = p.w.data();
+  const bool parallel = n > kParallelParticles;
   if (!damping_) {
+#pragma omp parallel for schedule(static) if (parallel)
     for (std::size_t i = 0; i < n; ++i) {
       const double a = h * inv_m_[i], b = h * inv_i_[i];
       for (int d = 0; d < 3; ++d) {
@@ -285,6 +292,7 @@ void ExplicitSolver::kick(double t_force, bool damping_work) {
       }
     }
   } else if (!damping_work) {
+#pragma omp parallel for schedule(static) if (parallel)
     for (std::size_t i = 0; i < n; ++i) {
       const double a = h * inv_m_[i], b = h * inv_i_[i];
       for (int d = 0; d < 3; ++d) {
@@ -293,16 +301,27 @@ void ExplicitSolver::kick(double t_force, bool damping_work) {
       }
     }
   } else {
-    double work = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double a = h * inv_m_[i], b = h * inv_i_[i];
-      for (int d = 0; d < 3; ++d) {
-        const double v0 = v[3 * i + d], w0 = w[3 * i + d];
-        v[3 * i + d] += a * (f_[3 * i + d] + fd_[3 * i + d]);
-        w[3 * i + d] += b * (m_[3 * i + d] + md_[3 * i + d]);
-        work += fd_[3 * i + d] * (v0 + v[3 * i + d]) + md_[3 * i + d] * (w0 + w[3 * i + d]);
+    // The damping forces' work, summed by blocks of particles in order: the same bits on any
+    // number of threads.
+    const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
+    block_work_.assign(blocks, 0.0);
+#pragma omp parallel for schedule(static) if (parallel)
+    for (std::size_t block = 0; block < blocks; ++block) {
+      double work = 0;
+      const std::size_t end = std::min(n, (block + 1) * kSumBlock);
+      for (std::size_t i = block * kSumBlock; i < end; ++i) {
+        const double a = h * inv_m_[i], b = h * inv_i_[i];
+        for (int d = 0; d < 3; ++d) {
+          const double v0 = v[3 * i + d], w0 = w[3 * i + d];
+          v[3 * i + d] += a * (f_[3 * i + d] + fd_[3 * i + d]);
+          w[3 * i + d] += b * (m_[3 * i + d] + md_[3 * i + d]);
+          work += fd_[3 * i + d] * (v0 + v[3 * i + d]) + md_[3 * i + d] * (w0 + w[3 * i + d]);
+        }
       }
+      block_work_[block] = work;
     }
+    double work = 0;
+    for (double b : block_work_) work += b;
     damped_ -= 0.5 * h * work;
   }
   // A load P on translation DOF a of particle i (or rotation), its work in the kick form.
@@ -360,6 +379,7 @@ void ExplicitSolver::step() {
   double* q = p.q.data();
   const double* v = p.v.data();
   const double* w = p.w.data();
+#pragma omp parallel for schedule(static) if (n > kParallelParticles)
   for (std::size_t i = 0; i < n; ++i) {
     x[3 * i] += dt * v[3 * i];
     x[3 * i + 1] += dt * v[3 * i + 1];

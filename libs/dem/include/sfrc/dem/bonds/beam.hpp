@@ -16,6 +16,7 @@
 #include <limits>
 #include <vector>
 
+#include "sfrc/dem/bonds/bond_gather.hpp"
 #include "sfrc/dem/bonds/bond_set.hpp"
 #include "sfrc/dem/linalg/vec.hpp"
 
@@ -48,7 +49,7 @@ struct BeamResult {
 };
 
 // One beam at the configuration (xi, qi), (xj, qj) (see the header comment for the symbols).
-inline BeamResult beam_evaluate(V3 xi, V3 xj, Q4 qi, Q4 qj, V3 di, V3 dj, Q4 c, double L0, BeamStiffness k) {
+[[gnu::always_inline]] inline BeamResult beam_evaluate(V3 xi, V3 xj, Q4 qi, Q4 qj, V3 di, V3 dj, Q4 c, double L0, BeamStiffness k) {
   BeamResult r;
   const V3 d = xj - xi;
   const double L = std::sqrt(dot(d, d));
@@ -59,7 +60,8 @@ inline BeamResult beam_evaluate(V3 xi, V3 xj, Q4 qi, Q4 qj, V3 di, V3 dj, Q4 c, 
   const V3 gi = k.kb * (4.0 * phi_i + 2.0 * phi_j);  // dU/dphi_i
   const V3 gj = k.kb * (2.0 * phi_i + 4.0 * phi_j);
   Q4 dq = qj * c * conj(qi);
-  if (dq.w < 0) dq = {-dq.w, -dq.x, -dq.y, -dq.z};
+  const double hemisphere = dq.w < 0 ? -1.0 : 1.0;  // q and -q are one rotation: take w >= 0 (a select, no branch)
+  dq = {hemisphere * dq.w, hemisphere * dq.x, hemisphere * dq.y, hemisphere * dq.z};
   const V3 dv = dq.vec();
   const double tau = 2.0 * dot(dv, n);
   const double kt_tau = k.kt * tau;
@@ -125,6 +127,8 @@ class BeamBonds final : public BondSet {
   // Per-bond access (tests, outputs).
   const BeamStiffness& stiffness(std::size_t b) const { return k_[b]; }
   double rest_length(std::size_t b) const { return L0_[b]; }
+  V3 reference_direction(std::size_t b, int end) const { return load3(&dir_[6 * b + 3 * end]); }  // end 0: i, 1: j
+  Q4 reference_rotation(std::size_t b) const { return load4(&c_[4 * b]); }
   bool broken(std::size_t b) const { return alive_[b] == 0; }
   std::uint8_t kind(std::size_t b) const override { return kind_[b]; }
 
@@ -143,6 +147,10 @@ class BeamBonds final : public BondSet {
   std::vector<std::uint8_t> alive_;   // [m] 1 intact, 0 broken
   bool breakable_ = false;
   std::size_t intact_ = 0;
+  BondGather gather_;
+  mutable std::vector<double> contributions_;  // [m][kContributionStride], scratch of the force passes
+  std::vector<double> bond_energy_;            // [m][3], scratch of the energy sums
+  std::vector<double> block_energy_;           // [blocks][3]
 };
 
 }  // namespace sfrc::dem

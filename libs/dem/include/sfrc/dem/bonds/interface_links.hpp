@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sfrc/dem/bonds/bond_gather.hpp"
 #include "sfrc/dem/bonds/bond_set.hpp"
 #include "sfrc/dem/bonds/cohesive_law.hpp"
 #include "sfrc/dem/linalg/vec.hpp"
@@ -142,6 +143,9 @@ class InterfaceLinks final : public BondSet {
   double dissipated_total_ = 0;
   bool tangent_ = false;
   double floor_ = 0;
+  BondGather gather_;
+  mutable std::vector<double> contributions_;  // [m][kContributionStride], scratch of the force passes
+  std::vector<double> block_energy_;           // [blocks][2]: normal, shear
 };
 
 // The interface links of a model (its first set of them), or null.

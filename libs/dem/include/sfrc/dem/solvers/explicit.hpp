@@ -138,6 +138,7 @@ class ExplicitSolver {
   void kick(double t_force, bool damping_work);
   std::vector<double> f_, m_, fd_, md_;
   std::vector<double> reaction_;
+  std::vector<double> block_work_;  // per-block sums of the damping work (kick)
   double t_ = 0;
   std::uint64_t step_ = 0;
   double external_ = 0, damped_ = 0, initial_ = 0;
