@@ -69,95 +69,175 @@ BeamBonds::BeamBonds(const Particles& p, std::vector<std::uint32_t> pairs, std::
 
 std::size_t BeamBonds::intact() const { return intact_; }
 
+// What one kernel call reads and writes: the beams' arrays, the particles', and where the
+// contributions go (kContributionStride doubles per beam each; energies 3 per beam).
+struct BeamPass {
+  const std::uint32_t* ij;
+  const double *x, *q, *dir, *c, *L0;
+  const BeamStiffness* k;
+  const std::uint8_t* alive;
+  const double *u = nullptr, *theta = nullptr;  // the field K is applied to
+  double scale = 0;                             // the product is -scale K [u; theta]
+  double *force = nullptr, *product = nullptr, *energy = nullptr;
+};
+
 namespace {
 
 // Beams per tile of the vector kernel: its inputs and outputs, structure of arrays, stay in the
-// first-level cache (41 doubles per beam: 10.5 kB).
+// first-level cache (at most 68 doubles per beam: 17 kB).
 constexpr std::size_t kTile = 32;
 
 struct BeamTile {
   double xi[3][kTile], xj[3][kTile], qi[4][kTile], qj[4][kTile], di[3][kTile], dj[3][kTile], c[4][kTile];
+  double ui[3][kTile], uj[3][kTile], ti[3][kTile], tj[3][kTile];
   double L0[kTile], kn[kTile], kb[kTile], kt[kTile], live[kTile];
-  double out[kContributionStride][kTile], energy[3][kTile];
+  double force[kContributionStride][kTile], product[kContributionStride][kTile], energy[3][kTile];
 };
 
-// The unbreakable beams of bonds [begin, end): each one's contribution (kContributionStride
-// doubles) and its axial, bending and torsion energies (3 doubles). Each tile is copied into
+// Lane l of a tile's contributions; zeros where the beam is broken. Written out component by
+// component: a loop here would nest inside the vectorised loop and stop it.
+[[gnu::always_inline]] inline void store_contribution(double (&out)[kContributionStride][kTile], std::size_t l, bool live,
+                                                      V3 fj, V3 mi, V3 mj) {
+  out[0][l] = live ? fj.x : 0.0;
+  out[1][l] = live ? fj.y : 0.0;
+  out[2][l] = live ? fj.z : 0.0;
+  out[3][l] = live ? mi.x : 0.0;
+  out[4][l] = live ? mi.y : 0.0;
+  out[5][l] = live ? mi.z : 0.0;
+  out[6][l] = live ? mj.x : 0.0;
+  out[7][l] = live ? mj.y : 0.0;
+  out[8][l] = live ? mj.z : 0.0;
+}
+
+// Beams [begin, end) of a pass: with Forces, each beam's force and moments (beam_evaluate) and
+// energies; with Product, -scale K [u; theta] of the linearised beam at the current chord
+// (beam_linear; the paper's stiffness-proportional damping of eq. 10 applies it to the
+// velocities). Both at once share the gathered positions and the chord. Each tile is copied into
 // structure of arrays, evaluated by a loop without branches that vectorises across beams, and
-// copied out. The CPU picks the widest clone at start-up; the library is built with
-// -ffp-contract=off, so each lane does the scalar operations in the scalar order and every
-// clone gives the same bits.
-__attribute__((target_clones("avx512f", "avx2", "default"))) void beam_block(
-    std::size_t begin, std::size_t end, const std::uint32_t* ij, const double* x, const double* q, const double* dir,
-    const double* c, const double* L0, const BeamStiffness* k, const std::uint8_t* alive, double* out, double* energy) {
+// copied out; a broken beam contributes exact zeros.
+template <bool Forces, bool Product>
+[[gnu::always_inline]] inline void beam_tiles(const BeamPass& a, std::size_t begin, std::size_t end) {
   BeamTile t;
+  const double scale = a.scale;
   for (std::size_t first = begin; first < end; first += kTile) {
     const std::size_t count = std::min(kTile, end - first);
     for (std::size_t l = 0; l < count; ++l) {
       const std::size_t b = first + l;
-      const std::uint32_t i = ij[2 * b], j = ij[2 * b + 1];
+      const std::uint32_t i = a.ij[2 * b], j = a.ij[2 * b + 1];
       for (int d = 0; d < 3; ++d) {
-        t.xi[d][l] = x[3 * i + d];
-        t.xj[d][l] = x[3 * j + d];
-        t.di[d][l] = dir[6 * b + d];
-        t.dj[d][l] = dir[6 * b + 3 + d];
+        t.xi[d][l] = a.x[3 * i + d];
+        t.xj[d][l] = a.x[3 * j + d];
       }
-      for (int d = 0; d < 4; ++d) {
-        t.qi[d][l] = q[4 * i + d];
-        t.qj[d][l] = q[4 * j + d];
-        t.c[d][l] = c[4 * b + d];
+      if constexpr (Forces) {
+        for (int d = 0; d < 3; ++d) {
+          t.di[d][l] = a.dir[6 * b + d];
+          t.dj[d][l] = a.dir[6 * b + 3 + d];
+        }
+        for (int d = 0; d < 4; ++d) {
+          t.qi[d][l] = a.q[4 * i + d];
+          t.qj[d][l] = a.q[4 * j + d];
+          t.c[d][l] = a.c[4 * b + d];
+        }
+        t.L0[l] = a.L0[b];
       }
-      t.L0[l] = L0[b];
-      t.kn[l] = k[b].kn;
-      t.kb[l] = k[b].kb;
-      t.kt[l] = k[b].kt;
-      t.live[l] = alive[b] ? 1.0 : 0.0;
+      if constexpr (Product)
+        for (int d = 0; d < 3; ++d) {
+          t.ui[d][l] = a.u[3 * i + d];
+          t.uj[d][l] = a.u[3 * j + d];
+          t.ti[d][l] = a.theta[3 * i + d];
+          t.tj[d][l] = a.theta[3 * j + d];
+        }
+      t.kn[l] = a.k[b].kn;
+      t.kb[l] = a.k[b].kb;
+      t.kt[l] = a.k[b].kt;
+      t.live[l] = a.alive[b] ? 1.0 : 0.0;
     }
-#pragma omp simd
     for (std::size_t l = 0; l < count; ++l) {
-      const BeamResult r = beam_evaluate({t.xi[0][l], t.xi[1][l], t.xi[2][l]}, {t.xj[0][l], t.xj[1][l], t.xj[2][l]},
-                                         {t.qi[0][l], t.qi[1][l], t.qi[2][l], t.qi[3][l]},
-                                         {t.qj[0][l], t.qj[1][l], t.qj[2][l], t.qj[3][l]},
-                                         {t.di[0][l], t.di[1][l], t.di[2][l]}, {t.dj[0][l], t.dj[1][l], t.dj[2][l]},
-                                         {t.c[0][l], t.c[1][l], t.c[2][l], t.c[3][l]}, t.L0[l], {t.kn[l], t.kb[l], t.kt[l]});
-      const bool live = t.live[l] != 0.0;  // a broken beam contributes exact zeros
-      t.out[0][l] = live ? r.fj.x : 0.0;
-      t.out[1][l] = live ? r.fj.y : 0.0;
-      t.out[2][l] = live ? r.fj.z : 0.0;
-      t.out[3][l] = live ? r.mi.x : 0.0;
-      t.out[4][l] = live ? r.mi.y : 0.0;
-      t.out[5][l] = live ? r.mi.z : 0.0;
-      t.out[6][l] = live ? r.mj.x : 0.0;
-      t.out[7][l] = live ? r.mj.y : 0.0;
-      t.out[8][l] = live ? r.mj.z : 0.0;
-      t.energy[0][l] = live ? r.e_axial : 0.0;
-      t.energy[1][l] = live ? r.e_bending : 0.0;
-      t.energy[2][l] = live ? r.e_torsion : 0.0;
+      const bool live = t.live[l] != 0.0;
+      const V3 xi{t.xi[0][l], t.xi[1][l], t.xi[2][l]}, xj{t.xj[0][l], t.xj[1][l], t.xj[2][l]};
+      const BeamStiffness k{t.kn[l], t.kb[l], t.kt[l]};
+      if constexpr (Forces) {
+        const BeamResult r = beam_evaluate(xi, xj, {t.qi[0][l], t.qi[1][l], t.qi[2][l], t.qi[3][l]},
+                                           {t.qj[0][l], t.qj[1][l], t.qj[2][l], t.qj[3][l]},
+                                           {t.di[0][l], t.di[1][l], t.di[2][l]}, {t.dj[0][l], t.dj[1][l], t.dj[2][l]},
+                                           {t.c[0][l], t.c[1][l], t.c[2][l], t.c[3][l]}, t.L0[l], k);
+        store_contribution(t.force, l, live, r.fj, r.mi, r.mj);
+        t.energy[0][l] = live ? r.e_axial : 0.0;
+        t.energy[1][l] = live ? r.e_bending : 0.0;
+        t.energy[2][l] = live ? r.e_torsion : 0.0;
+      }
+      if constexpr (Product) {
+        const V3 d = xj - xi;
+        const double L = norm(d);
+        const BeamLinear r = beam_linear((1.0 / L) * d, L, {t.ui[0][l], t.ui[1][l], t.ui[2][l]},
+                                         {t.uj[0][l], t.uj[1][l], t.uj[2][l]}, {t.ti[0][l], t.ti[1][l], t.ti[2][l]},
+                                         {t.tj[0][l], t.tj[1][l], t.tj[2][l]}, k);
+        store_contribution(t.product, l, live, scale * r.fj, scale * r.mi, scale * r.mj);  // r holds -K u
+      }
     }
     for (std::size_t l = 0; l < count; ++l) {
       const std::size_t b = first + l;
-      for (std::size_t d = 0; d < kContributionStride; ++d) out[kContributionStride * b + d] = t.out[d][l];
-      for (int d = 0; d < 3; ++d) energy[3 * b + d] = t.energy[d][l];
+      if constexpr (Forces) {
+        for (std::size_t d = 0; d < kContributionStride; ++d) a.force[kContributionStride * b + d] = t.force[d][l];
+        for (int d = 0; d < 3; ++d) a.energy[3 * b + d] = t.energy[d][l];
+      }
+      if constexpr (Product)
+        for (std::size_t d = 0; d < kContributionStride; ++d) a.product[kContributionStride * b + d] = t.product[d][l];
     }
   }
 }
 
+// One clone per vector width, picked by the CPU at start-up. The library is built with
+// -ffp-contract=off, so each lane does the scalar operations in the scalar order: every clone
+// gives the bits of the scalar loop.
+#define SFRC_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+SFRC_VECTOR_CLONES void beam_forces(const BeamPass& a, std::size_t begin, std::size_t end) {
+  beam_tiles<true, false>(a, begin, end);
+}
+SFRC_VECTOR_CLONES void beam_forces_and_product(const BeamPass& a, std::size_t begin, std::size_t end) {
+  beam_tiles<true, true>(a, begin, end);
+}
+SFRC_VECTOR_CLONES void beam_product(const BeamPass& a, std::size_t begin, std::size_t end) {
+  beam_tiles<false, true>(a, begin, end);
+}
+#undef SFRC_VECTOR_CLONES
+
 }  // namespace
 
-// The hot loop: each beam's forces into its slot (parallel over bonds), then the gather onto
-// the particles in bond order (bond_gather.hpp): the same bits on any number of threads.
-// Breakable beams go through the scalar loop, which breaks a bond before it contributes.
+BeamPass BeamBonds::pass(const Particles& p) const {
+  BeamPass a;
+  a.ij = ij_.data();
+  a.x = p.x.data();
+  a.q = p.q.data();
+  a.dir = dir_.data();
+  a.c = c_.data();
+  a.L0 = L0_.data();
+  a.k = k_.data();
+  a.alive = alive_.data();
+  return a;
+}
+
+// The hot loop: each beam's forces (and, with `damping`, its stiffness product) into its slot,
+// parallel over bonds, then the gather onto the particles in bond order (bond_gather.hpp): the
+// same bits on any number of threads. Breakable beams go through a scalar loop that breaks a
+// bond before it contributes (and never with the product: a beam that breaks must leave both).
 template <bool Energy, bool Breakable>
-void BeamBonds::forces_loop(const Particles& p, double* f, double* m, BondEnergy* energy) {
+void BeamBonds::forces_loop(const Particles& p, double* f, double* m, BondEnergy* energy, const Damping* damping) {
   const std::size_t nb = L0_.size();
   const std::size_t blocks = (nb + kSumBlock - 1) / kSumBlock;
   contributions_.resize(kContributionStride * nb);
+  if (damping) product_.resize(kContributionStride * nb);
   bond_energy_.resize(3 * nb);
   if constexpr (Energy) block_energy_.assign(3 * blocks, 0.0);
-  const std::uint32_t* ij = ij_.data();
-  const double* x = p.x.data();
-  const double* q = p.q.data();
-  double* out_all = contributions_.data();
+  BeamPass a = pass(p);
+  a.force = contributions_.data();
+  a.energy = bond_energy_.data();
+  if (damping) {
+    a.u = damping->v;
+    a.theta = damping->w;
+    a.scale = damping->scale;
+    a.product = product_.data();
+  }
   std::size_t broken = 0;
 #pragma omp parallel if (nb > kParallelBonds) reduction(+ : broken)
   {
@@ -166,8 +246,8 @@ void BeamBonds::forces_loop(const Particles& p, double* f, double* m, BondEnergy
       double ea = 0, eb = 0, et = 0;
       const std::size_t begin = block * kSumBlock, end = std::min(nb, (block + 1) * kSumBlock);
       if constexpr (!Breakable) {
-        beam_block(begin, end, ij, x, q, dir_.data(), c_.data(), L0_.data(), k_.data(), alive_.data(), out_all,
-                   bond_energy_.data());
+        if (damping) beam_forces_and_product(a, begin, end);
+        else beam_forces(a, begin, end);
         if constexpr (Energy)
           for (std::size_t b = begin; b < end; ++b) {
             ea += bond_energy_[3 * b];
@@ -176,13 +256,13 @@ void BeamBonds::forces_loop(const Particles& p, double* f, double* m, BondEnergy
           }
       } else {
         for (std::size_t b = begin; b < end; ++b) {
-          double* out = out_all + kContributionStride * b;
+          double* out = a.force + kContributionStride * b;
           if (!alive_[b]) {
             std::fill(out, out + kContributionStride, 0.0);
             continue;
           }
-          const std::uint32_t i = ij[2 * b], j = ij[2 * b + 1];
-          const BeamResult r = beam_evaluate(load3(x + 3 * i), load3(x + 3 * j), load4(q + 4 * i), load4(q + 4 * j),
+          const std::uint32_t i = a.ij[2 * b], j = a.ij[2 * b + 1];
+          const BeamResult r = beam_evaluate(load3(a.x + 3 * i), load3(a.x + 3 * j), load4(a.q + 4 * i), load4(a.q + 4 * j),
                                              load3(&dir_[6 * b]), load3(&dir_[6 * b + 3]), load4(&c_[4 * b]), L0_[b], k_[b]);
           const double sigma = r.axial_force * stress_scale_[2 * b] + r.bending_moment * stress_scale_[2 * b + 1];
           if (sigma > strength_[b]) {  // André et al. 2012: largest normal stress in the section
@@ -207,7 +287,8 @@ void BeamBonds::forces_loop(const Particles& p, double* f, double* m, BondEnergy
         block_energy_[3 * block + 2] = et;
       }
     }
-    gather_.add(out_all, f, m);
+    if (damping) gather_.add(a.force, f, m, a.product, damping->f, damping->m);
+    else gather_.add(a.force, f, m);
   }
   intact_ -= broken;
   if constexpr (Energy) {
@@ -225,40 +306,40 @@ void BeamBonds::forces_loop(const Particles& p, double* f, double* m, BondEnergy
 
 void BeamBonds::add_forces(const Particles& p, double* f, double* m, BondEnergy* energy) {
   if (energy) {
-    if (breakable_) forces_loop<true, true>(p, f, m, energy);
-    else forces_loop<true, false>(p, f, m, energy);
+    if (breakable_) forces_loop<true, true>(p, f, m, energy, nullptr);
+    else forces_loop<true, false>(p, f, m, energy, nullptr);
   } else {
-    if (breakable_) forces_loop<false, true>(p, f, m, nullptr);
-    else forces_loop<false, false>(p, f, m, nullptr);
+    if (breakable_) forces_loop<false, true>(p, f, m, nullptr, nullptr);
+    else forces_loop<false, false>(p, f, m, nullptr, nullptr);
   }
+}
+
+void BeamBonds::add_forces_and_damping(const Particles& p, double* f, double* m, BondEnergy* energy,
+                                       const Damping& damping) {
+  if (breakable_) {  // a beam that breaks in the force pass leaves the product too
+    BondSet::add_forces_and_damping(p, f, m, energy, damping);
+    return;
+  }
+  if (energy) forces_loop<true, false>(p, f, m, energy, &damping);
+  else forces_loop<false, false>(p, f, m, nullptr, &damping);
 }
 
 void BeamBonds::add_stiffness_product(const Particles& p, const double* u, const double* theta, double scale,
                                       double* f, double* m) const {
   const std::size_t nb = L0_.size();
-  contributions_.resize(kContributionStride * nb);
-  const double* x = p.x.data();
-  double* out_all = contributions_.data();
+  product_.resize(kContributionStride * nb);
+  BeamPass a = pass(p);
+  a.u = u;
+  a.theta = theta;
+  a.scale = scale;
+  a.product = product_.data();
+  const std::size_t blocks = (nb + kSumBlock - 1) / kSumBlock;
 #pragma omp parallel if (nb > kParallelBonds)
   {
 #pragma omp for schedule(static)
-    for (std::size_t b = 0; b < nb; ++b) {
-      double* out = out_all + kContributionStride * b;
-      if (!alive_[b]) {
-        std::fill(out, out + kContributionStride, 0.0);
-        continue;
-      }
-      const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
-      const V3 d = load3(x + 3 * j) - load3(x + 3 * i);
-      const double L = norm(d);
-      const BeamLinear r = beam_linear((1.0 / L) * d, L, load3(u + 3 * i), load3(u + 3 * j), load3(theta + 3 * i),
-                                       load3(theta + 3 * j), k_[b]);
-      // r holds -K u; f += -scale K u.
-      store3(out, scale * r.fj);
-      store3(out + 3, scale * r.mi);
-      store3(out + 6, scale * r.mj);
-    }
-    gather_.add(out_all, f, m);
+    for (std::size_t block = 0; block < blocks; ++block)
+      beam_product(a, block * kSumBlock, std::min(nb, (block + 1) * kSumBlock));
+    gather_.add(a.product, f, m);
   }
 }
 
@@ -369,7 +450,7 @@ void BeamBonds::load(const io::Group& g) {
 std::size_t BeamBonds::bytes() const {
   return ij_.size() * 4 + (L0_.size() + dir_.size() + c_.size() + stress_scale_.size() + strength_.size()) * 8 +
          k_.size() * sizeof(BeamStiffness) + kind_.size() + alive_.size() + gather_.bytes() +
-         kContributionStride * L0_.size() * sizeof(double);
+         (kContributionStride + 3) * L0_.size() * sizeof(double);  // force and energy scratch
 }
 
 }  // namespace sfrc::dem

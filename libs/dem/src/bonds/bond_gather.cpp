@@ -35,34 +35,54 @@ std::size_t particles_referred_to(const std::vector<std::uint32_t>& pairs) {
 
 BondGather::BondGather(const std::vector<std::uint32_t>& pairs) : BondGather(pairs, particles_referred_to(pairs)) {}
 
+namespace {
+
+// f, m += one bond's contribution c for its particle on `side` (1: j, 0: i). Particle j gets
+// +force and the moment on j, particle i -force and the moment on i; f + (-1) c is f - c
+// exactly, so there is no branch and the bits are the serial loop's.
+inline void add_contribution(const double* c, std::uint32_t side, double (&f)[3], double (&m)[3]) {
+  const double sign = side ? 1.0 : -1.0;
+  const double* moment = c + 3 + 3 * side;
+  for (int d = 0; d < 3; ++d) {
+    f[d] += sign * c[d];
+    m[d] += moment[d];
+  }
+}
+
+}  // namespace
+
 void BondGather::add(const double* contributions, double* f, double* m) const {
   const std::size_t n = offset_.empty() ? 0 : offset_.size() - 1;
-  const std::uint32_t* offset = offset_.data();
-  const std::uint32_t* entry = entry_.data();
 #pragma omp for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
-    double fx = f[3 * k], fy = f[3 * k + 1], fz = f[3 * k + 2];
-    double mx = m[3 * k], my = m[3 * k + 1], mz = m[3 * k + 2];
-    for (std::uint32_t e = offset[k]; e < offset[k + 1]; ++e) {
-      // Particle j of the bond (side 1) gets +force and the moment on j, particle i -force and
-      // the moment on i. f + (-1) c is f - c exactly: no branch, the serial loop's bits.
-      const std::uint32_t side = entry[e] & 1u;
-      const double* c = contributions + kContributionStride * (entry[e] >> 1);
-      const double sign = side ? 1.0 : -1.0;
-      const double* moment = c + 3 + 3 * side;
-      fx += sign * c[0];
-      fy += sign * c[1];
-      fz += sign * c[2];
-      mx += moment[0];
-      my += moment[1];
-      mz += moment[2];
+    double fk[3] = {f[3 * k], f[3 * k + 1], f[3 * k + 2]}, mk[3] = {m[3 * k], m[3 * k + 1], m[3 * k + 2]};
+    for (std::uint32_t e = offset_[k]; e < offset_[k + 1]; ++e)
+      add_contribution(contributions + kContributionStride * (entry_[e] >> 1), entry_[e] & 1u, fk, mk);
+    for (int d = 0; d < 3; ++d) {
+      f[3 * k + d] = fk[d];
+      m[3 * k + d] = mk[d];
     }
-    f[3 * k] = fx;
-    f[3 * k + 1] = fy;
-    f[3 * k + 2] = fz;
-    m[3 * k] = mx;
-    m[3 * k + 1] = my;
-    m[3 * k + 2] = mz;
+  }
+}
+
+void BondGather::add(const double* contributions, double* f, double* m, const double* product, double* fd,
+                     double* md) const {
+  const std::size_t n = offset_.empty() ? 0 : offset_.size() - 1;
+#pragma omp for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    double fk[3] = {f[3 * k], f[3 * k + 1], f[3 * k + 2]}, mk[3] = {m[3 * k], m[3 * k + 1], m[3 * k + 2]};
+    double fdk[3] = {fd[3 * k], fd[3 * k + 1], fd[3 * k + 2]}, mdk[3] = {md[3 * k], md[3 * k + 1], md[3 * k + 2]};
+    for (std::uint32_t e = offset_[k]; e < offset_[k + 1]; ++e) {
+      const std::size_t slot = kContributionStride * (entry_[e] >> 1);
+      add_contribution(contributions + slot, entry_[e] & 1u, fk, mk);
+      add_contribution(product + slot, entry_[e] & 1u, fdk, mdk);
+    }
+    for (int d = 0; d < 3; ++d) {
+      f[3 * k + d] = fk[d];
+      m[3 * k + d] = mk[d];
+      fd[3 * k + d] = fdk[d];
+      md[3 * k + d] = mdk[d];
+    }
   }
 }
 

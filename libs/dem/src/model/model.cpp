@@ -13,6 +13,13 @@ void Model::forces(double* f, double* m, BondEnergy* energy) {
   for (auto& set : bonds) set->add_forces(particles, f, m, energy);
 }
 
+void Model::forces_and_damping(double* f, double* m, BondEnergy* energy, const Damping& damping) {
+  const std::size_t n = 3 * particles.size();
+  std::fill(f, f + n, 0.0);
+  std::fill(m, m + n, 0.0);
+  for (auto& set : bonds) set->add_forces_and_damping(particles, f, m, energy, damping);
+}
+
 void Model::stiffness_product(const double* u, const double* theta, double scale, double* f, double* m) const {
   for (const auto& set : bonds) set->add_stiffness_product(particles, u, theta, scale, f, m);
 }

@@ -244,7 +244,8 @@ ExplicitSolver::ExplicitSolver(Model& model, Boundary boundary, const ExplicitSe
   initial_ = bond_energy_.total() + kinetic_energy(p);
 }
 
-void ExplicitSolver::damping_forces(const double* v, const double* w, double t) {
+// The mass-proportional and local damping forces at velocities (v, w): fd_, md_ = their sum.
+void ExplicitSolver::mass_and_local_damping(const double* v, const double* w, double t) {
   const Particles& p = model_.particles;
   const std::size_t n = p.size();
   const double alpha = settings_.alpha, lambda = settings_.local_damping;
@@ -261,6 +262,10 @@ void ExplicitSolver::damping_forces(const double* v, const double* w, double t) 
       fd_[k] = -alpha * p.mass[i] * (v[k] - vr) + (lambda > 0 ? local(f_[k], v[k]) : 0.0);
       md_[k] = -alpha * p.inertia[i] * (w[k] - wr) + (lambda > 0 ? local(m_[k], w[k]) : 0.0);
     }
+}
+
+void ExplicitSolver::damping_forces(const double* v, const double* w, double t) {
+  mass_and_local_damping(v, w, t);
   if (stability_.beta_K > 0) model_.stiffness_product(v, w, stability_.beta_K, fd_.data(), md_.data());
 }
 
@@ -393,9 +398,22 @@ void ExplicitSolver::step() {
   ++step_;
 
   const bool check = settings_.check_interval > 0 && step_ % static_cast<std::uint64_t>(settings_.check_interval) == 0;
-  compute_forces(settings_.track_energy || check);
-  model_.commit();
-  if (damping_) damping_forces(v, w, t0 + 0.5 * dt);  // at the half-step velocity (lagged, Belytschko)
+  // Damping at the half-step velocity (lagged, Belytschko). Without local damping (which needs
+  // the new forces first) the stiffness-proportional part comes out of the force pass.
+  const double t_damping = t0 + 0.5 * dt;
+  if (stability_.beta_K > 0 && settings_.local_damping == 0) {
+    mass_and_local_damping(v, w, t_damping);
+    bond_energy_ = BondEnergy{};
+    const bool energy = settings_.track_energy || check;
+    model_.forces_and_damping(f_.data(), m_.data(), energy ? &bond_energy_ : nullptr,
+                              Damping{v, w, stability_.beta_K, fd_.data(), md_.data()});
+    energy_current_ = energy;
+    model_.commit();
+  } else {
+    compute_forces(settings_.track_energy || check);
+    model_.commit();
+    if (damping_) damping_forces(v, w, t_damping);
+  }
   kick(t1, damping_work);
   prescribe(t0, t1, true);
   if (check) check_growth();

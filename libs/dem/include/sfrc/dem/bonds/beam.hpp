@@ -102,6 +102,8 @@ inline BeamLinear beam_linear(V3 n, double L, V3 ui, V3 uj, V3 ti, V3 tj, BeamSt
   return r;
 }
 
+struct BeamPass;  // the arrays one kernel call reads and writes (beam.cpp)
+
 // All cohesive beams of a model, structure of arrays.
 class BeamBonds final : public BondSet {
  public:
@@ -115,6 +117,8 @@ class BeamBonds final : public BondSet {
   const std::vector<std::uint32_t>& pairs() const override { return ij_; }
 
   void add_forces(const Particles& p, double* f, double* m, BondEnergy* energy) override;
+  void add_forces_and_damping(const Particles& p, double* f, double* m, BondEnergy* energy,
+                              const Damping& damping) override;
   void add_stiffness_product(const Particles& p, const double* u, const double* theta, double scale, double* f,
                              double* m) const override;
   void add_frequency_bounds(const Particles& p, double* lt, double* lr) const override;
@@ -134,7 +138,8 @@ class BeamBonds final : public BondSet {
 
  private:
   template <bool Energy, bool Breakable>
-  void forces_loop(const Particles& p, double* f, double* m, BondEnergy* energy);
+  void forces_loop(const Particles& p, double* f, double* m, BondEnergy* energy, const Damping* damping);
+  BeamPass pass(const Particles& p) const;
 
   std::vector<std::uint32_t> ij_;     // [m][2]
   std::vector<double> L0_;            // [m]
@@ -148,7 +153,8 @@ class BeamBonds final : public BondSet {
   bool breakable_ = false;
   std::size_t intact_ = 0;
   BondGather gather_;
-  mutable std::vector<double> contributions_;  // [m][kContributionStride], scratch of the force passes
+  std::vector<double> contributions_;          // [m][kContributionStride], scratch of the force pass
+  mutable std::vector<double> product_;        // [m][kContributionStride], scratch of the stiffness product
   std::vector<double> bond_energy_;            // [m][3], scratch of the energy sums
   std::vector<double> block_energy_;           // [blocks][3]
 };

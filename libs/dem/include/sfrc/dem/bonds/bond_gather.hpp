@@ -35,6 +35,9 @@ class BondGather {
   // particle. A work-sharing loop: called inside a parallel region it splits the particles among
   // its threads (and ends on a barrier), outside one it runs serially.
   void add(const double* contributions, double* f, double* m) const;
+  // Two sets of contributions in one pass over the particles' lists: the forces into (f, m),
+  // the stiffness product into (fd, md).
+  void add(const double* contributions, double* f, double* m, const double* product, double* fd, double* md) const;
 
   std::size_t bytes() const { return (offset_.size() + entry_.size()) * sizeof(std::uint32_t); }
 

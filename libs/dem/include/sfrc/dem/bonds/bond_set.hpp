@@ -47,6 +47,16 @@ struct BondArray {
   int components = 1;
 };
 
+// The stiffness-proportional damping force of the explicit solver (paper eq. 10): f, m += -scale
+// K [v; w], with K the bonds' linearised stiffness at the current configuration.
+struct Damping {
+  const double* v;  // [n][3] velocities
+  const double* w;  // [n][3] angular velocities
+  double scale;     // beta_K, s
+  double* f;        // [n][3] damping forces
+  double* m;        // [n][3] damping moments
+};
+
 class BondSet {
  public:
   virtual ~BondSet() = default;
@@ -64,6 +74,12 @@ class BondSet {
   // applied to a field of small displacements u and rotations theta ([n][3] each).
   virtual void add_stiffness_product(const Particles& p, const double* u, const double* theta, double scale,
                                      double* f, double* m) const = 0;
+  // add_forces, then add_stiffness_product of the damping's velocities: a law may do both in one
+  // pass over its bonds (they share the chord), with the same bits as the two calls.
+  virtual void add_forces_and_damping(const Particles& p, double* f, double* m, BondEnergy* energy, const Damping& d) {
+    add_forces(p, f, m, energy);
+    add_stiffness_product(p, d.v, d.w, d.scale, d.f, d.m);
+  }
   // lt, lr ([n]) += the bonds' contribution to a bound on the squared angular frequencies of
   // the particle's translational and rotational rows: the block-Gershgorin sums of the
   // mass-scaled stiffness M^-1/2 K M^-1/2 (the time step of eq. 9 sums over all bonds of a

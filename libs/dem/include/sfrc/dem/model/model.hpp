@@ -22,6 +22,9 @@ struct Model {
   // f, m ([n][3]) = the bond forces and moments at the current configuration; adds the stored
   // energy to `energy` when given.
   void forces(double* f, double* m, BondEnergy* energy);
+  // forces, and damping.f, damping.m += -damping.scale K [damping.v; damping.w]: one pass per
+  // bond set, the bits of forces() then stiffness_product().
+  void forces_and_damping(double* f, double* m, BondEnergy* energy, const Damping& damping);
   // f, m += -scale K [u; theta] (linearised stiffness of all bond sets).
   void stiffness_product(const double* u, const double* theta, double scale, double* f, double* m) const;
   // Per-particle critical time step from the summed stiffness of its bonds (eq. 9 of the paper,

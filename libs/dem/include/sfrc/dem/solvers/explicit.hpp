@@ -127,6 +127,7 @@ class ExplicitSolver {
   void compute_forces(bool energy);
   // fd_, md_ = the damping forces and moments at velocities v, w (Rayleigh and local damping).
   void damping_forces(const double* v, const double* w, double t);
+  void mass_and_local_damping(const double* v, const double* w, double t);  // damping_forces without K
   void prescribe(double t_from, double t_to, bool full_step);
   void check_growth();
 
