@@ -1,10 +1,13 @@
 // DEM solver benchmarks: explicit step throughput, linear-static solves of blocks and
 // slender cantilevers, scaling with N. Prints Markdown tables (results in docs/benchmarks.md).
-//   bench_dem explicit [n ...]     particle-steps per second on one core (random packings, z 8.2)
+//   bench_dem explicit [n ...]     ns per bond-step on 1 and 2 threads (random packings, z 8.2)
+//   bench_dem explicit-dcb [n ...] the same on the DCB's beam, with and without its interface links
 //   bench_dem linear [n ...]       linear-static tensile solve of a cube: AMG-CG (and CHOLMOD up to 30k)
 //   bench_dem cantilever [n ...]   slender cantilever (length / thickness 20) under a tip load
 //   bench_dem beams                the analytical beam checks (values)
 //   bench_dem timestep             eq. 9 against Lanczos; eq. 10 against Belytschko
+#include <omp.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +18,8 @@
 #include "bench_common.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/core/progress.hpp"
+#include "sfrc/core/config.hpp"
+#include "sfrc/dem/bonds/physics.hpp"
 #include "sfrc/dem/model/build.hpp"
 #include "sfrc/dem/solvers/explicit.hpp"
 #include "sfrc/dem/solvers/linear_static.hpp"
@@ -55,38 +60,75 @@ Boundary tensile_boundary(const Model& m, double strain, double duration) {
   return resolve_scene(tensile_scene(t), m, duration).boundary;
 }
 
-void bench_explicit(const std::vector<std::size_t>& sizes) {
-  std::printf("| N | bonds | bonds/particle | variant | steps | s/step | particle-steps/s | force loop share | state B/particle |\n"
-              "|---:|---:|---:|---|---:|---:|---:|---:|---:|\n");
+// One timed explicit run: seconds per step over `steps` after a warm-up, and the bond force pass
+// alone for as many steps.
+struct StepTiming {
+  double step = 0, force_pass = 0;
+};
+StepTiming time_steps(Model& m, const ExplicitSettings& s, int steps) {
+  ExplicitSolver solver(m, tensile_boundary(m, 1e-4, 1e-6), s);
+  solver.run(20);  // warm up
+  const double t0 = bench::now();
+  solver.run(static_cast<std::uint64_t>(steps));
+  const double t1 = bench::now();
+  std::vector<double> f(3 * m.size()), mm(3 * m.size());
+  const double t2 = bench::now();
+  for (int k = 0; k < steps; ++k) m.forces(f.data(), mm.data(), nullptr);
+  const double t3 = bench::now();
+  return {(t1 - t0) / steps, (t3 - t2) / steps};
+}
+
+// The plain step, with the energies, with the paper's stiffness-proportional damping, on 1 and 2
+// threads (the bits do not depend on it), and for the DCB's specimen the same with the interface
+// links of the delamination scene on its mid-plane ("DCB mix"): ns per bond-step counts beams and
+// links alike.
+void bench_explicit(const std::vector<std::size_t>& sizes, bool dcb) {
+  std::printf("| N | beams | links | variant | threads | steps | s/step | ns/bond-step | vs plain | force pass share | state B/particle |\n"
+              "|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (std::size_t n : sizes) {
     const double edge = 1e-3 * std::cbrt(static_cast<double>(n) / 1e5);
-    const Specimen sp = specimen(n, {edge, edge, edge});
-    for (int variant = 0; variant < 3; ++variant) {
-      BuildReport br;
-      Model m = build_model(sp, {kLaw, kLaw, kLaw}, {1000, 1000}, {}, &br);
-      ExplicitSettings s;
-      s.mass_scaling = 0.05;
-      s.track_energy = variant >= 1;
-      s.beta = variant == 2 ? 2.0 : 0.0;
-      s.lanczos_iterations = 50;
-      ExplicitSolver solver(m, tensile_boundary(m, 1e-4, 1e-6), s);
-      solver.run(20);  // warm up
-      const int steps = n >= 300000 ? 100 : n >= 100000 ? 200 : 1000;
-      const double t0 = bench::now();
-      solver.run(static_cast<std::uint64_t>(steps));
-      const double t1 = bench::now();
-      // The bond force loop alone.
-      std::vector<double> f(3 * n), mm(3 * n);
-      const double t2 = bench::now();
-      for (int k = 0; k < steps; ++k) m.forces(f.data(), mm.data(), nullptr);
-      const double t3 = bench::now();
-      const double per = (t1 - t0) / steps;
-      const char* names[3] = {"plain", "energies tracked", "energies + stiffness damping (beta 2)"};
-      std::printf("| %zu | %zu | %.2f | %s | %d | %.3e | %.3e | %.0f %% | %.0f |\n", n, br.bonds,
-                  2.0 * static_cast<double>(br.bonds) / static_cast<double>(n), names[variant], steps, per,
-                  static_cast<double>(n) / per, 100.0 * (t3 - t2) / (t1 - t0),
-                  static_cast<double>(br.bytes + 12 * 8 * n) / static_cast<double>(n));
-      std::fflush(stdout);
+    // The DCB pipeline's 45 x 6 x 3 mm beam at compacity 0.59, or a cube.
+    const Specimen sp = dcb ? specimen(n, {45e-3, 6e-3, 3e-3}, 0.59) : specimen(n, {edge, edge, edge});
+    const int steps = n >= 300000 ? 100 : n >= 100000 ? 200 : 1000;
+    const char* names[4] = {"plain", "energies tracked", "energies + stiffness damping (beta 2)", "DCB mix, energies tracked"};
+    for (int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      double plain = 0;
+      for (int variant = 0; variant < (dcb ? 4 : 3); ++variant) {
+        if (dcb && (variant == 1 || variant == 2)) continue;
+        BuildReport br;
+        BuildOptions o;
+        Model m;
+        std::size_t links = 0;
+        if (variant == 3) {
+          // The delamination scene's physics as dcb.yaml configures it (strength scaled as there).
+          const Config c = Config::from_text(
+              "physics: [beams, interface_links]\n"
+              "interface_links: {axis: z, normal_strength: 170 MPa, shear_strength: 170 MPa, G_Ic: 0.56 N/mm,\n"
+              "                  G_IIc: 0.56 N/mm, precrack: {axis: x, length: 13.5 mm}, contact: false}\n",
+              "bench");
+          const PhysicsList physics = read_physics(c);
+          for (const auto& ph : physics.physics) ph->configure_build(sp, o);
+          m = build_model(sp, {kLaw, kLaw, kLaw}, {1000, 1000}, o, &br);
+          for (const auto& ph : physics.physics) ph->add_bonds(PhysicsBuild{sp, {kLaw, kLaw, kLaw}, br, "bench"}, m);
+          links = m.bond_count() - m.beams()->size();
+        } else {
+          m = build_model(sp, {kLaw, kLaw, kLaw}, {1000, 1000}, o, &br);
+        }
+        ExplicitSettings s;
+        s.mass_scaling = 0.05;
+        s.track_energy = variant >= 1;
+        s.beta = variant == 2 ? 2.0 : 0.0;
+        s.lanczos_iterations = 50;
+        const StepTiming t = time_steps(m, s, steps);
+        const double bonds = static_cast<double>(m.bond_count());
+        const double ns = 1e9 * t.step / bonds;
+        if (variant == 0) plain = ns;
+        std::printf("| %zu | %zu | %zu | %s | %d | %d | %.3e | %.1f | %.2f | %.0f %% | %.0f |\n", n, m.beams()->size(), links,
+                    names[variant], threads, steps, t.step, ns, ns / plain, 100.0 * t.force_pass / t.step,
+                    static_cast<double>(br.bytes + 12 * 8 * n) / static_cast<double>(n));
+        std::fflush(stdout);
+      }
     }
   }
 }
@@ -234,10 +276,12 @@ int main(int argc, char** argv) {
   const std::string what = argc > 1 ? argv[1] : "explicit";
   std::vector<std::size_t> sizes;
   for (int k = 2; k < argc; ++k) sizes.push_back(static_cast<std::size_t>(std::atof(argv[k])));
-  if (what == "explicit") {
+  if (what == "explicit" || what == "explicit-dcb") {
     if (sizes.empty()) sizes = {10000, 100000};
-    bench::print_header("sfrc-dem explicit step (one core, random packing, compacity 0.62, z 8.2, r_mu 0.5)", argc, argv);
-    bench_explicit(sizes);
+    bench::print_header(what == "explicit" ? "sfrc-dem explicit step (cube, random packing, compacity 0.62, z 8.2, r_mu 0.5)"
+                                           : "sfrc-dem explicit step (the DCB's 45 x 6 x 3 mm beam, compacity 0.59, links on its mid-plane)",
+                        argc, argv);
+    bench_explicit(sizes, what == "explicit-dcb");
   } else if (what == "linear" || what == "cantilever") {
     if (sizes.empty()) sizes = {10000, 30000, 100000};
     bench::print_header(what == "linear" ? "sfrc-dem linear-static tensile solve of a cube"
@@ -251,7 +295,7 @@ int main(int argc, char** argv) {
     bench::print_header("Time step: eq. 9 against the highest frequency; eq. 10 against Belytschko's bound", argc, argv);
     bench_time_step();
   } else {
-    std::fprintf(stderr, "usage: bench_dem explicit|linear|cantilever|beams|timestep [n ...]\n");
+    std::fprintf(stderr, "usage: bench_dem explicit|explicit-dcb|linear|cantilever|beams|timestep [n ...]\n");
     return 2;
   }
   return 0;
