@@ -60,12 +60,12 @@ struct Child {
 };
 
 // Starts `argv` with stdout and stderr to files; returns the pid.
-// The threads of each step: the cores shared among the `parallel` jobs run at once, unless the
-// user set OMP_NUM_THREADS (docs/pipelines.md). A thread count never changes a result's bits.
-std::string step_threads(int parallel) {
+// The threads of a step: the cores shared among the jobs that run at once (those running and
+// those ready to start, at most -j), unless the user set OMP_NUM_THREADS (docs/user-guide.md).
+std::string step_threads(std::size_t jobs_at_once) {
   if (const char* set = std::getenv("OMP_NUM_THREADS")) return set;
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  return std::to_string(std::max(1u, cores / static_cast<unsigned>(std::max(1, parallel))));
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  return std::to_string(std::max<std::size_t>(1, cores / std::max<std::size_t>(1, jobs_at_once)));
 }
 
 pid_t spawn(const std::vector<std::string>& argv, const std::string& out, const std::string& err,
@@ -282,18 +282,25 @@ RunReport run_plan(const Plan& plan, const RunOptions& o) {
       throw Error("interrupted: finished jobs are kept; run the same command again to resume");
     }
     // Launch ready jobs.
+    auto is_ready = [&](std::size_t i) {
+      if (state[i] != 0) return false;
+      for (std::size_t j : plan.jobs[i].inputs)
+        if (state[j] != 2) return false;
+      return true;
+    };
+    std::size_t ready_count = 0;
+    for (std::size_t i = 0; i < plan.jobs.size(); ++i) ready_count += is_ready(i);
+    const std::size_t jobs_at_once =
+        std::min<std::size_t>(static_cast<std::size_t>(std::max(1, o.parallel)), running.size() + ready_count);
     for (std::size_t i = 0; i < plan.jobs.size() && static_cast<int>(running.size()) < std::max(1, o.parallel); ++i) {
-      if (state[i] != 0) continue;
-      bool ready = true;
-      for (std::size_t j : plan.jobs[i].inputs) ready = ready && state[j] == 2;
-      if (!ready) continue;
+      if (!is_ready(i)) continue;
       const JobStatus& st = report.jobs[i];
       fs::create_directories(st.folder);
       io::write_text_atomic((fs::path(st.folder) / "config.yaml").string(), plan.jobs[i].config_yaml);
       spdlog::debug("running {}", plan.jobs[i].label());
       const pid_t pid = spawn(command(plan, o, plan.jobs[i], false), (fs::path(st.folder) / "summary.json").string(),
                               (fs::path(st.folder) / "log.txt").string(), st.folder, plan.jobs[i].key,
-                              step_threads(o.parallel));
+                              step_threads(jobs_at_once));
       running.push_back({pid, i, std::chrono::steady_clock::now()});
       state[i] = 1;
     }
