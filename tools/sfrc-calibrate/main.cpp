@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app::ToolInfo info;
   info.name = "sfrc-calibrate";
   info.estimate = calib::calibration_cost;
+  info.size_keys = "the packing input's particles";
   info.summary = "Calibration of the beam parameters (r_mu, E_mu) against (E, nu) by tensile tests on a packing";
   info.inputs_help = "PACKING.h5 (kind packing or model)";
   info.min_inputs = info.max_inputs = 1;

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app::ToolInfo info;
   info.name = "sfrc-dem";
   info.estimate = dem::run_cost;
+  info.size_keys = "solver, the specimen input's particles";
   info.summary =
       "Cohesive-beam DEM: scenes (tensile, delamination: DCB, ELS, MMB; custom) with interface links and explicit, "
       "linear-static or quasi-static solvers";

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   app::ToolInfo info;
   info.name = "sfrc-fft";
   info.estimate = fft::homogenisation_cost;
+  info.size_keys = "the grid input's voxels";
   info.summary = "FFT homogenisation (Eyre-Milton, basic, conjugate gradients) of a voxel grid";
   info.inputs_help = "GRID.h5 (kind grid)";
   info.min_inputs = info.max_inputs = 1;

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app::ToolInfo info;
   info.name = "sfrc-fibres";
   info.estimate = micro::fibres_cost;
+  info.size_keys = "box_size, fibre_diameter, shape_factor";
   info.summary =
       "Random aligned short fibres (shape factor, volume fraction, scale ratio) in a periodic box, or one fibre in a box";
   return app::run_tool(argc, argv, info, [](app::Invocation& inv) {

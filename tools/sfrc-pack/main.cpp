@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app::ToolInfo info;
   info.name = "sfrc-pack";
   info.estimate = pack::pack_cost;
+  info.size_keys = "particles";
   info.summary = "Random close packing of polydisperse spheres (compacity, coordination) with cohesive bonds";
   return app::run_tool(argc, argv, info, [](app::Invocation& inv) {
     const pack::PackSettings s = pack::read_pack_settings(inv.config);

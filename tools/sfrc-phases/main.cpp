@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app::ToolInfo info;
   info.name = "sfrc-phases";
   info.estimate = pack::phases_cost;
+  info.size_keys = "the packing input's particles";
   info.summary = "Phases of a packing's particles from a fibre set (glass inside a fibre), bond kinds";
   info.inputs_help = "PACKING.h5 (kind packing) and FIBRES.h5 (kind fibres), in either order";
   info.min_inputs = info.max_inputs = 2;

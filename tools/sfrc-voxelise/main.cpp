@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app::ToolInfo info;
   info.name = "sfrc-voxelise";
   info.estimate = micro::voxelise_cost;
+  info.size_keys = "voxels";
   info.summary = "Voxel grid of a fibre set: phase by voxel centre, optional exact fibre fraction per voxel";
   info.inputs_help = "FIBRES.h5 (kind fibres)";
   info.min_inputs = info.max_inputs = 1;

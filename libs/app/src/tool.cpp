@@ -2,9 +2,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 
@@ -12,6 +17,8 @@
 #include "sfrc/core/lock.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/core/version.hpp"
+#include "sfrc/io/h5.hpp"
+#include "sfrc/io/schema.hpp"
 
 namespace sfrc::app {
 
@@ -26,6 +33,58 @@ struct CheckedOnly {};  // thrown by config_complete() under --check
 void Invocation::config_complete() {
   config.check_unknown_keys();
   if (check_only) throw CheckedOnly{};
+  if (!estimate) return;
+  const double budget = memory_budget();
+  const CostEstimate cost = estimate(config, input_sizes(inputs));
+  if (cost.bytes > budget) {
+    char need[64], have[64];
+    std::snprintf(need, sizeof need, "%.3g GB", cost.bytes / 1e9);
+    std::snprintf(have, sizeof have, "%.3g GB", budget / 1e9);
+    throw Error(ErrorContext{config.source(), size_keys.empty() ? "(the problem size)" : size_keys,
+                             std::string("about ") + need + " of memory", std::string("at most ") + have},
+                std::string("the run would need more memory than the ") + have +
+                    " it may use (this machine's memory, or SFRC_MEMORY_BYTES); nothing was written; "
+                    "--check --estimate gives the cost");
+  }
+}
+
+double memory_budget() {
+  if (const char* set = std::getenv("SFRC_MEMORY_BYTES")) {
+    char* end = nullptr;
+    const double v = std::strtod(set, &end);
+    if (end == set || *end != '\0' || !(v > 0))
+      throw Error(ErrorContext{"(environment)", "SFRC_MEMORY_BYTES", set, "(0, inf) bytes"}, "not a memory size");
+    return v;
+  }
+  double bytes = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  std::ifstream cgroup("/sys/fs/cgroup/memory.max");  // cgroup v2; "max" when unlimited
+  std::string limit;
+  if (cgroup >> limit && limit != "max") {
+    char* end = nullptr;
+    const double v = std::strtod(limit.c_str(), &end);
+    if (end != limit.c_str() && v > 0) bytes = std::min(bytes, v);
+  }
+  return bytes;
+}
+
+InputSizes input_sizes(const std::vector<std::string>& inputs) {
+  InputSizes sizes;
+  for (const auto& path : inputs) {
+    try {
+      const std::string kind = io::file_kind(path);
+      const io::File file = io::File::open_read(path);
+      if ((kind == "packing" || kind == "model") && file.exists("particles/radius")) {
+        sizes.particles = static_cast<double>(file.info("particles/radius").shape.at(0));
+      } else if (kind == "grid" && file.exists("grid/phase")) {
+        double cells = 1;
+        for (auto n : file.info("grid/phase").shape) cells *= static_cast<double>(n);
+        sizes.voxels = std::cbrt(cells);
+      }
+    } catch (const std::exception&) {
+      // Not an sfrc file, or not readable: the tool's own reading says so.
+    }
+  }
+  return sizes;
 }
 
 namespace {
@@ -78,7 +137,8 @@ int run_tool(int argc, char** argv, const ToolInfo& info, const ToolMain& main) 
   CLI::App cli{info.summary, info.name};
   std::vector<std::string> positional;
   std::vector<std::string> overrides;
-  Invocation inv{Config::empty("(command line)"), "", {}, info.default_output, "", false, {}};
+  Invocation inv{Config::empty("(command line)"), "", {}, info.default_output, "", false, {}, false, info.estimate,
+                 info.size_keys};
   int verbose = 0;
   bool quiet = false;
   bool show_version = false;

@@ -181,3 +181,25 @@
     --set "box_size=[5 mm, 1 mm, 1 mm]" && {bin}/sfrc-phases p.h5 f.h5 -o m.h5 -q && {bin}/sfrc-dem lin.yaml m.h5 -o run.h5
   stderr: [links brittle in mode I, "bonds shorter than 3.34 um"]
   creates: ["{tmp}/run.h5"]
+
+# The memory guard of every tool (libs/app): the cost model with the input's own size, against
+# the budget SFRC_MEMORY_BYTES sets (a batch job's limit). 14.5 kB per particle for a
+# linear-static run (docs/benchmarks.md): 300 particles need ~4.4 MB and run under a 10 MB
+# budget, 2,000 need ~29 MB and are refused before anything is written; with the cost model's
+# default size (10,000) the first would be refused too.
+- name: dem_memory_budget_from_the_input_size
+  run: >-
+    sfrc-pack -o small.h5 --set particles=300 --set compacity=0.55 -q &&
+    {bin}/sfrc-pack -o large.h5 --set particles=2000 --set compacity=0.55 -q &&
+    SFRC_MEMORY_BYTES=1e7 {bin}/sfrc-dem small.h5 -o small-run.h5 --set scene=tensile --set material.E_mu="10 GPa" --set material.r_mu=0.5 -q &&
+    SFRC_MEMORY_BYTES=1e7 {bin}/sfrc-dem large.h5 -o large-run.h5 --set scene=tensile --set material.E_mu="10 GPa" --set material.r_mu=0.5
+  exit: 1
+  stderr: ["the specimen input's particles", "about 0.029 GB", "at most 0.01 GB", "nothing was written"]
+  creates: ["{tmp}/small-run.h5"]
+  absent: ["{tmp}/large-run.h5", "{tmp}/large-run.xdmf", "{tmp}/.large-run.h5.work"]
+
+- name: dem_memory_budget_not_a_number
+  run: sfrc-pack --version > /dev/null && SFRC_MEMORY_BYTES=lots {bin}/sfrc-pack -o p.h5
+  exit: 1
+  stderr: [SFRC_MEMORY_BYTES, lots, "(0, inf) bytes"]
+  absent: ["{tmp}/p.h5"]

@@ -68,3 +68,10 @@
   exit: 1
   stderr: [box_size, wrong unit]
   absent: ["{tmp}/p.h5"]
+
+# The memory guard before anything is allocated: the particles named, nothing written.
+- name: pack_refused_above_the_memory_budget
+  run: sfrc-pack --version > /dev/null && SFRC_MEMORY_BYTES=1e6 {bin}/sfrc-pack -o p.h5 --set particles=20000
+  exit: 1
+  stderr: ["field 'particles'", "more memory than the 0.001 GB", "nothing was written"]
+  absent: ["{tmp}/p.h5", "{tmp}/p.xdmf"]

@@ -26,7 +26,10 @@ struct ToolInfo {
   // folder the tool checks itself (sfrc-post).
   bool output_is_folder = false;
   // The tool's cost model (--check --estimate prints its answer as JSON); none: a small job.
+  // A run whose estimated peak memory exceeds the memory it may use (memory_budget()) is refused
+  // before it allocates, naming `size_keys`: the keys and inputs that set the size.
   CostModel estimate;
+  std::string size_keys;
   std::vector<std::pair<std::string, std::string>> flags;  // extra boolean flags: name, help
 };
 
@@ -42,9 +45,23 @@ struct Invocation {
   bool has_flag(const std::string& name) const;
 
   // Tools call this once they have read their whole configuration (before reading inputs or
-  // computing): unknown keys are reported, and with --check the tool stops here, exit 0.
+  // computing): unknown keys are reported, with --check the tool stops here, exit 0, and a run
+  // whose cost model expects more memory than memory_budget() is refused.
   void config_complete();
+
+  // Set by run_tool from the ToolInfo.
+  CostModel estimate;
+  std::string size_keys;
 };
+
+// The memory a run may plan for, bytes: SFRC_MEMORY_BYTES when set (a batch job's limit), else
+// the smaller of the machine's memory and its control group's limit (containers, Slurm).
+double memory_budget();
+
+// The sizes of a run's inputs as the cost models take them: the particles of a packing or a
+// phase model, the voxels per edge of a grid; the defaults where an input is neither (or is not
+// readable: the tool reports that itself).
+InputSizes input_sizes(const std::vector<std::string>& inputs);
 
 using ToolMain = std::function<Json(Invocation&)>;
 
