@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,22 @@ const sfrc::Json* json_at(const sfrc::Json& j, const std::string& p) {
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
+// Every file and folder under `dir` with its content ("" for a folder), but the driver's captures.
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    const std::string name = fs::relative(entry.path(), dir).string();
+    if (name == "stdout.txt" || name == "stderr.txt") continue;
+    std::string content;
+    if (entry.is_regular_file()) {
+      std::ifstream in(entry.path(), std::ios::binary);
+      content.assign((std::istreambuf_iterator<char>(in)), {});
+    }
+    out[name] = content;
+  }
+  return out;
+}
+
 class ToolCli : public testing::TestWithParam<Case> {};
 
 TEST_P(ToolCli, Behaves) {
@@ -97,9 +114,24 @@ TEST_P(ToolCli, Behaves) {
       std::ofstream(dir / f.first.as<std::string>()) << expand(f.second.as<std::string>());
     }
   std::string command = std::string(SFRC_TEST_BIN_DIR) + "/" + expand(c.node["run"].as<std::string>());
-  const Result r = run(command, dir.string());
   const int want = c.node["exit"] ? c.node["exit"].as<int>() : 0;
+  // A refused run of one tool leaves the folder as it found it: nothing created, changed or
+  // removed (the driver's own stdout.txt and stderr.txt aside).
+  const bool one_command = command.find_first_of("&;|()") == std::string::npos;
+  const auto before = want != 0 && one_command ? snapshot(dir) : std::map<std::string, std::string>{};
+  const Result r = run(command, dir.string());
   EXPECT_EQ(r.status, want) << command << "\nstderr:\n" << r.err;
+  if (want != 0 && one_command) {
+    const auto after = snapshot(dir);
+    for (const auto& [path, content] : after) {
+      const auto was = before.find(path);
+      EXPECT_TRUE(was != before.end()) << "the refused run created " << path;
+      if (was != before.end()) {
+        EXPECT_TRUE(was->second == content) << "the refused run changed " << path;
+      }
+    }
+    for (const auto& [path, content] : before) EXPECT_TRUE(after.count(path)) << "the refused run removed " << path;
+  }
   if (c.node["stderr"])
     for (const auto& word : c.node["stderr"]) {
       const std::string w = expand(word.as<std::string>());
