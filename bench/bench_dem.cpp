@@ -2,6 +2,7 @@
 // slender cantilevers, scaling with N. Prints Markdown tables (results in docs/benchmarks.md).
 //   bench_dem explicit [n ...]     ns per bond-step on 1 and 2 threads (random packings, z 8.2)
 //   bench_dem explicit-dcb [n ...] the same on the DCB's beam, with and without its interface links
+//   bench_dem explicit-loop n s    the plain step alone for s seconds (for perf stat -p)
 //   bench_dem linear [n ...]       linear-static tensile solve of a cube: AMG-CG (and CHOLMOD up to 30k)
 //   bench_dem cantilever [n ...]   slender cantilever (length / thickness 20) under a tip load
 //   bench_dem beams                the analytical beam checks (values)
@@ -131,6 +132,32 @@ void bench_explicit(const std::vector<std::size_t>& sizes, bool dcb) {
       }
     }
   }
+}
+
+// The plain step alone, for `seconds` after the set-up (which "stepping" on stderr marks): for a
+// profiler attached to the process then (perf stat -p).
+void bench_explicit_loop(std::size_t n, double seconds) {
+  const double edge = 1e-3 * std::cbrt(static_cast<double>(n) / 1e5);
+  const Specimen sp = specimen(n, {edge, edge, edge});
+  BuildReport br;
+  Model m = build_model(sp, {kLaw, kLaw, kLaw}, {1000, 1000}, {}, &br);
+  ExplicitSettings s;
+  s.mass_scaling = 0.05;
+  s.track_energy = false;
+  s.lanczos_iterations = 50;
+  ExplicitSolver solver(m, tensile_boundary(m, 1e-4, 1e-6), s);
+  solver.run(20);
+  std::fprintf(stderr, "stepping\n");
+  std::fflush(stderr);
+  std::uint64_t steps = 0;
+  const double t0 = bench::now();
+  while (bench::now() - t0 < seconds) {
+    solver.run(10);
+    steps += 10;
+  }
+  const double t = bench::now() - t0;
+  std::printf("%zu particles, %zu bonds: %llu steps in %.2f s, %.1f ns per bond-step\n", n, m.bond_count(),
+              static_cast<unsigned long long>(steps), t, 1e9 * t / (static_cast<double>(steps) * static_cast<double>(m.bond_count())));
 }
 
 void bench_linear(const std::vector<std::size_t>& sizes, bool cantilever) {
@@ -282,6 +309,8 @@ int main(int argc, char** argv) {
                                            : "sfrc-dem explicit step (the DCB's 45 x 6 x 3 mm beam, compacity 0.59, links on its mid-plane)",
                         argc, argv);
     bench_explicit(sizes, what == "explicit-dcb");
+  } else if (what == "explicit-loop") {
+    bench_explicit_loop(sizes.empty() ? 100000 : sizes[0], argc > 3 ? std::atof(argv[3]) : 20.0);
   } else if (what == "linear" || what == "cantilever") {
     if (sizes.empty()) sizes = {10000, 30000, 100000};
     bench::print_header(what == "linear" ? "sfrc-dem linear-static tensile solve of a cube"
