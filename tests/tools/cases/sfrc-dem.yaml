@@ -117,10 +117,11 @@
   stderr: [configuration ok]
 
 - name: dem_estimate_of_an_explicit_run
-  # The cost model beside the solver (dem::run_cost): 8e4 steps per period at 4e6
-  # particle-steps/s, 852 B per particle: 1,000 particles over 5 periods, 100 s and 852 kB.
+  # The cost model beside the solver (dem::run_cost): 8e4 steps per period at 6.4e6
+  # particle-steps/s (one thread), 1,282 B per particle: 1,000 particles over 5 periods, 62.5 s
+  # and 1.282 MB.
   run: sfrc-dem --check --estimate --input-particles 1000 --set scene=tensile --set solver=explicit --set material.E_mu="1 GPa" --set material.r_mu=0.5 --set material.density="1000 kg/m^3" --set loading.periods=5
-  values: {seconds: [100, 1e-9], bytes: [852000, 1e-6]}
+  values: {seconds: [62.5, 1e-9], bytes: [1282000, 1e-6]}
 
 - name: dem_two_runs_on_one_output
   # The first run holds the output's lock; the second, started while it runs, refuses at once

@@ -28,7 +28,9 @@ CostEstimate run_cost(const Config& c, const InputSizes& inputs) {
   const std::string solver = c.has("solver") ? c.string("solver") : "linear-static";
   if (solver == "explicit") {
     const double periods = c.has("loading") ? cost_number(c.section("loading"), "periods", 20.0) : 20.0;
-    return {n * periods * 8e4 / 4e6, 852.0 * n};
+    // One thread: 37.9 ns per bond-step at 4.1 bonds per particle, 6.4e6 particle-steps/s; the
+    // state with the force pass's scratch 1,282 B per particle (docs/benchmarks.md).
+    return {n * periods * 8e4 / 6.4e6, 1282.0 * n};
   }
   const std::optional<Config> qs = c.optional_section("quasi_static");
   if (solver == "quasi-static" && qs && qs->has("control") && qs->string("control") != "displacement")
