@@ -60,7 +60,11 @@ struct Child {
 };
 
 // Starts `argv` with stdout and stderr to files; returns the pid.
-// The threads of a step: the cores shared among the jobs that run at once (those running and
+// Jobs whose tool expects them to take less than this do not take a share of the cores: a long
+// step started beside a short one gets them all (the two overlap for seconds).
+constexpr double kShortJobSeconds = 30;
+
+// The threads of a step: the cores shared among the long jobs that run at once (those running and
 // those ready to start, at most -j), unless the user set OMP_NUM_THREADS (docs/user-guide.md).
 std::string step_threads(std::size_t jobs_at_once) {
   if (const char* set = std::getenv("OMP_NUM_THREADS")) return set;
@@ -270,6 +274,7 @@ RunReport run_plan(const Plan& plan, const RunOptions& o) {
   for (std::size_t i = 0; i < plan.jobs.size(); ++i) remaining += state[i] == 0 || state[i] == 1;
   Progress progress("pipeline " + plan.name, static_cast<double>(remaining));
   std::vector<Child> running;
+  std::map<std::size_t, double> seconds_of;  // the tools' estimates of the jobs, once asked
   std::size_t finished = 0;
   auto stop_children = [&]() {
     for (const auto& c : running) kill(c.pid, SIGTERM);
@@ -288,10 +293,16 @@ RunReport run_plan(const Plan& plan, const RunOptions& o) {
         if (state[j] != 2) return false;
       return true;
     };
-    std::size_t ready_count = 0;
-    for (std::size_t i = 0; i < plan.jobs.size(); ++i) ready_count += is_ready(i);
+    // The long jobs among those running and those ready (the tools' estimates, asked once per job).
+    auto is_long = [&](std::size_t i) {
+      if (!seconds_of.count(i)) seconds_of[i] = estimate(plan, o, plan.jobs[i]).seconds;
+      return seconds_of[i] >= kShortJobSeconds;
+    };
+    std::size_t long_jobs = 0;
+    for (const Child& c : running) long_jobs += is_long(c.job);
+    for (std::size_t i = 0; i < plan.jobs.size(); ++i) long_jobs += is_ready(i) && is_long(i);
     const std::size_t jobs_at_once =
-        std::min<std::size_t>(static_cast<std::size_t>(std::max(1, o.parallel)), running.size() + ready_count);
+        std::clamp<std::size_t>(long_jobs, 1, static_cast<std::size_t>(std::max(1, o.parallel)));
     for (std::size_t i = 0; i < plan.jobs.size() && static_cast<int>(running.size()) < std::max(1, o.parallel); ++i) {
       if (!is_ready(i)) continue;
       const JobStatus& st = report.jobs[i];
