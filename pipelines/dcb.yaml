@@ -10,11 +10,11 @@
 # (E h^3 G_Ic / sigma^2)^(1/4) (h = 1.5 mm): 3 mean diameters at the paper's 22 particles across
 # the thickness (d = 0.14 mm) for the paper's 3e3 MPa, but less than one at the reduced size here,
 # where a strength scaled by (d_paper / d)^2 keeps the same number of diameters.
-#   sfrc-run pipelines/dcb.yaml                                        (reduced: 5,000 particles, about 5 min)
+#   sfrc-run pipelines/dcb.yaml                                        (reduced: 5,000 particles, about 2.2 min)
 #   sfrc-run pipelines/dcb.yaml --set particles=400000 --set strength="3e3 MPa" --dry-run   (paper)
 name: dcb
 description: DCB mode I delamination by DEM (interface links) against beam theory
-cost: "reduced default (5,000 particles, explicit over 2 periods, 189,000 steps): about 5 min on 2 cores (4 min the DEM run); paper size (400,000 particles, 22 across the thickness): about 80x the particle-steps, days here"
+cost: "reduced default (5,000 particles, explicit over 2 periods, 189,000 steps): 2 min 12 s on 2 cores (108 s the DEM run, measured); paper size (400,000 particles, 22 across the thickness): about 80x the particle-steps: about 2.4 h here"
 parameters:
   particles: 5000
   seed: 1

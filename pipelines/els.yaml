@@ -17,7 +17,7 @@
 #                     (the rate-independent answer by path following: about 13 min, RMS of F 14 % against 34 %; docs/validation.md)
 name: els
 description: ELS mode II delamination by DEM (interface links, contact) against beam theory
-cost: "reduced default (4,000 particles, width 5 mm, 243,000 steps): about 5 min on 2 cores; paper size (198,000 particles, w = 20 mm): about 50x the particle-steps"
+cost: "reduced default (4,000 particles, width 5 mm, 243,000 steps): 2 min 6 s on 2 cores (106 s the DEM run, measured); paper size (198,000 particles, w = 20 mm): about 50x the particle-steps"
 parameters:
   particles: 4000
   seed: 1

@@ -18,7 +18,7 @@
 #                     (the rate-independent answer by path following; docs/validation.md)
 name: mmb
 description: MMB mixed-mode delamination by DEM (interface links) against beam theory
-cost: "reduced default (5,000 particles, width 5 mm, explicit over 4 periods): about 5 min on 2 cores; paper size (237,000 particles): about 50x"
+cost: "reduced default (5,000 particles, width 5 mm, explicit over 4 periods): about 4 min on 2 cores (193 s the DEM run, measured); paper size (237,000 particles): about 50x"
 parameters:
   particles: 5000
   seed: 1
