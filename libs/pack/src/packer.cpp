@@ -79,7 +79,11 @@ PackSettings read_pack_settings(const Config& c) {
   } else {
     s.particles = static_cast<std::size_t>(c.integer("particles", 10000, Range::closed(1, 4.0e9)));
   }
-  s.compacity = c.number("compacity", 0.64, Range{0.0, kKeplerLimit, false, true});
+  // The default: 0.64 in a periodic box (random close packing); a wall's looser layer costs a
+  // few hundredths, so 0.62 when a face is a wall (10,000 particles in a 1 mm cube with walls jam
+  // at 0.629).
+  const bool all_periodic = s.box.periodic[0] && s.box.periodic[1] && s.box.periodic[2];
+  s.compacity = c.number("compacity", all_periodic ? 0.64 : 0.62, Range{0.0, kKeplerLimit, false, true});
   s.polydispersity = c.number("polydispersity", 0.3, Range::closed(0.0, 1.0));
   s.truncation = c.number("truncation", 3.0, Range{0.0, 10.0, false, true});
   if (c.has("coordination") && c.has("epsilon")) c.fail("coordination", "give only one of coordination, epsilon");

@@ -75,3 +75,12 @@
   exit: 1
   stderr: ["field 'particles'", "more memory than the 0.001 GB", "nothing was written"]
   absent: ["{tmp}/p.h5", "{tmp}/p.xdmf"]
+
+# Every default together packs: 10,000 particles in a 1 mm cube with walls at the walls' default
+# compacity 0.62 (0.64, the periodic default, jams there at 0.629), met exactly, and removing a
+# key with `~` falls back to its default.
+- name: pack_defaults_pack
+  run: sfrc-pack -o p.h5 --set 'particles=~' --json
+  json: [particles, compacity, coordination]
+  values: {particles: [10000, 0], compacity: [0.62, 1e-9], coordination: [8.2, 1e-12]}
+  creates: ["{tmp}/p.h5"]
