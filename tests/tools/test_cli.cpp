@@ -116,7 +116,18 @@ TEST_P(ToolCli, Behaves) {
   std::string command = std::string(SFRC_TEST_BIN_DIR) + "/" + expand(c.node["run"].as<std::string>());
   const int want = c.node["exit"] ? c.node["exit"].as<int>() : 0;
   // A refused run of one tool leaves the folder as it found it: nothing created, changed or
-  // removed (the driver's own stdout.txt and stderr.txt aside).
+  // removed (the driver's own stdout.txt and stderr.txt aside). When a failure case is a set-up
+  // chain ending in `&& TOOL ...`, the set-up runs first and the folder is compared around the
+  // last command.
+  const std::size_t last_and = command.rfind("&&");
+  const bool ends_in_one_command =
+      want != 0 && last_and != std::string::npos && command.find_first_of("&;|()", last_and + 2) == std::string::npos;
+  if (ends_in_one_command) {
+    const std::string setup = command.substr(0, last_and);
+    const Result s = run(setup, dir.string());
+    ASSERT_EQ(s.status, 0) << "the set-up of a failure case failed: " << setup << "\nstderr:\n" << s.err;
+    command = command.substr(last_and + 2);
+  }
   const bool one_command = command.find_first_of("&;|()") == std::string::npos;
   const auto before = want != 0 && one_command ? snapshot(dir) : std::map<std::string, std::string>{};
   const Result r = run(command, dir.string());
