@@ -84,7 +84,7 @@ struct BeamPass {
 namespace {
 
 // Beams per tile of the vector kernel: its inputs and outputs, structure of arrays, stay in the
-// first-level cache (at most 68 doubles per beam: 17 kB).
+// first-level cache (62 doubles per beam: 16 kB).
 constexpr std::size_t kTile = 32;
 
 struct BeamTile {
