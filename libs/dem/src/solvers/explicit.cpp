@@ -269,9 +269,10 @@ void ExplicitSolver::damping_forces(const double* v, const double* w, double t) 
   if (stability_.beta_K > 0) model_.stiffness_product(v, w, stability_.beta_K, fd_.data(), md_.data());
 }
 
-void ExplicitSolver::compute_forces(bool energy) {
+void ExplicitSolver::compute_forces(bool energy, const Damping* damping) {
   bond_energy_ = BondEnergy{};
-  model_.forces(f_.data(), m_.data(), energy ? &bond_energy_ : nullptr);
+  if (damping) model_.forces_and_damping(f_.data(), m_.data(), energy ? &bond_energy_ : nullptr, *damping);
+  else model_.forces(f_.data(), m_.data(), energy ? &bond_energy_ : nullptr);
   energy_current_ = energy;
 }
 
@@ -403,11 +404,8 @@ void ExplicitSolver::step() {
   const double t_damping = t0 + 0.5 * dt;
   if (stability_.beta_K > 0 && settings_.local_damping == 0) {
     mass_and_local_damping(v, w, t_damping);
-    bond_energy_ = BondEnergy{};
-    const bool energy = settings_.track_energy || check;
-    model_.forces_and_damping(f_.data(), m_.data(), energy ? &bond_energy_ : nullptr,
-                              Damping{v, w, stability_.beta_K, fd_.data(), md_.data()});
-    energy_current_ = energy;
+    const Damping damping{v, w, stability_.beta_K, fd_.data(), md_.data()};
+    compute_forces(settings_.track_energy || check, &damping);
     model_.commit();
   } else {
     compute_forces(settings_.track_energy || check);

@@ -124,7 +124,9 @@ class ExplicitSolver {
   void load(const io::Group& g);
 
  private:
-  void compute_forces(bool energy);
+  // f_, m_ (and with `damping` its stiffness-proportional forces into fd_, md_) at the current
+  // configuration; the bond energies when `energy`.
+  void compute_forces(bool energy, const Damping* damping = nullptr);
   // fd_, md_ = the damping forces and moments at velocities v, w (Rayleigh and local damping).
   void damping_forces(const double* v, const double* w, double t);
   void mass_and_local_damping(const double* v, const double* w, double t);  // damping_forces without K
