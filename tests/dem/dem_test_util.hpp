@@ -1,11 +1,13 @@
 #pragma once
 // Small bonded models for the libs/dem tests: chains, cubic lattices, random rigid motions.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
 #include "sfrc/core/rng.hpp"
 #include "sfrc/dem/bonds/beam.hpp"
+#include "sfrc/dem/boundary/boundary.hpp"
 #include "sfrc/dem/model/model.hpp"
 
 namespace sfrc::dem::test {
@@ -75,6 +77,28 @@ inline double max_abs(const std::vector<double>& v) {
   double m = 0;
   for (double x : v) m = std::max(m, std::fabs(x));
   return m;
+}
+
+// The particles within `layer` of the bottom (z = 0) clamped, those within `layer` of the top
+// pulled along z by `u` over `duration` (smooth profile).
+inline Boundary pull(const Model& m, double u, double duration, double layer) {
+  Boundary b;
+  const auto fixed = b.add_motion({});
+  Motion mo;
+  mo.kind = Motion::Kind::displacement;
+  mo.value = u;
+  mo.duration = duration;
+  mo.profile = Motion::Profile::smooth;
+  const auto up = b.add_motion(mo);
+  double zmax = 0;
+  for (std::size_t i = 0; i < m.size(); ++i) zmax = std::max(zmax, m.particles.x[3 * i + 2]);
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const double z = m.particles.x[3 * i + 2];
+    if (z < layer)
+      for (int d = 0; d < 6; ++d) b.constrain(static_cast<std::uint32_t>(i), d, fixed, m.particles.x[3 * i + d % 3]);
+    if (z > zmax - layer) b.constrain(static_cast<std::uint32_t>(i), uz, up, z);
+  }
+  return b;
 }
 
 }  // namespace sfrc::dem::test

@@ -33,27 +33,6 @@ double mechanical_energy(ExplicitSolver& s) {
   return e.kinetic + e.elastic;
 }
 
-// Bottom layer (z = 0) clamped, top layer pulled along z by `u` over `duration`.
-Boundary pull(const Model& m, double u, double duration) {
-  Boundary b;
-  const auto fixed = b.add_motion({});
-  Motion mo;
-  mo.kind = Motion::Kind::displacement;
-  mo.value = u;
-  mo.duration = duration;
-  mo.profile = Motion::Profile::smooth;
-  const auto up = b.add_motion(mo);
-  double zmax = 0;
-  for (std::size_t i = 0; i < m.size(); ++i) zmax = std::max(zmax, m.particles.x[3 * i + 2]);
-  for (std::size_t i = 0; i < m.size(); ++i) {
-    const double z = m.particles.x[3 * i + 2];
-    if (z < 0.5 * kR)
-      for (int d = 0; d < 6; ++d) b.constrain(static_cast<std::uint32_t>(i), d, fixed, m.particles.x[3 * i + d % 3]);
-    if (z > zmax - 0.5 * kR) b.constrain(static_cast<std::uint32_t>(i), uz, up, z);
-  }
-  return b;
-}
-
 }  // namespace
 
 TEST(Explicit, MomentumIsConservedWithoutBoundaryForces) {
@@ -111,7 +90,7 @@ TEST(Explicit, EnergyBalanceClosesWithBoundaryWorkAndDamping) {
     s.beta = variant == 1 ? 4.0 : 0.0;  // stiffness-proportional (eq. 10)
     s.alpha = variant == 2 ? 2e4 : 0.0;  // mass-proportional
     s.local_damping = variant == 3 ? 0.3 : 0.0;  // Cundall's local damping
-    Boundary b = pull(m, 1e-3 * 10 * kR, 2e-5);
+    Boundary b = pull(m, 1e-3 * 10 * kR, 2e-5, 0.5 * kR);
     ExplicitSolver solver(m, b, s);
     const std::uint64_t steps = static_cast<std::uint64_t>(4e-5 / solver.dt());
     solver.run(steps);
@@ -267,7 +246,7 @@ TEST(Explicit, WeakBondBrokenAtFirstLoadingActsAsNoBond) {
   Model a = make(true), b = make(false);
   ExplicitSettings s;
   s.time_step = 0.2 * b.critical_time_step();
-  ExplicitSolver sa(a, pull(a, 1e-6, 1e-5), s), sb(b, pull(b, 1e-6, 1e-5), s);
+  ExplicitSolver sa(a, pull(a, 1e-6, 1e-5, 0.5 * kR), s), sb(b, pull(b, 1e-6, 1e-5, 0.5 * kR), s);
   EXPECT_EQ(a.beams()->intact(), b.beams()->intact() + 1);
   sa.step();
   sb.step();
@@ -286,7 +265,7 @@ TEST(Explicit, SameInputSameBits) {
     ExplicitSettings s;
     s.beta = 3;
     s.alpha = 1e3;
-    ExplicitSolver solver(m, pull(m, 1e-6, 1e-5), s);
+    ExplicitSolver solver(m, pull(m, 1e-6, 1e-5, 0.5 * kR), s);
     solver.run(500);
     return std::make_pair(m.particles.x, solver.reactions());
   };
@@ -346,7 +325,7 @@ struct LeverBlock {
   Boundary c;
   Lever l;
   LeverBlock() {
-    const Boundary b = pull(m, 0.0, 1e-5);  // bottom clamped, top held only along z at 0 motion
+    const Boundary b = pull(m, 0.0, 1e-5, 0.5 * kR);  // bottom clamped, top held only along z at 0 motion
     c.motions = b.motions;
     double zmax = 0;
     for (std::size_t i = 0; i < m.size(); ++i) zmax = std::max(zmax, m.particles.x[3 * i + 2]);

@@ -114,27 +114,12 @@ TEST(Threads, ExplicitRunGivesTheSameBitsOnOneAndTwoThreads) {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
     Model m = deformed_lattice();
-    // The top layer pulled along z, the bottom one held: stretch, damping and their energies.
-    Boundary b;
-    const auto fixed = b.add_motion({});
-    Motion pull;
-    pull.kind = Motion::Kind::displacement;
-    pull.value = 1e-3 * kR;
-    pull.duration = 1e-5;
-    const auto up = b.add_motion(pull);
-    double zmax = 0;
-    for (std::size_t i = 0; i < m.size(); ++i) zmax = std::max(zmax, m.particles.x[3 * i + 2]);
-    for (std::size_t i = 0; i < m.size(); ++i) {
-      const double z = m.particles.x[3 * i + 2];
-      if (z < 0.5 * kR)
-        for (int d = 0; d < 3; ++d) b.constrain(static_cast<std::uint32_t>(i), d, fixed, m.particles.x[3 * i + d]);
-      if (z > zmax - 0.5 * kR) b.constrain(static_cast<std::uint32_t>(i), uz, up, z);
-    }
     ExplicitSettings s;
     s.alpha = 1e3;
     s.beta = 2;
     s.lanczos_iterations = 30;
-    ExplicitSolver solver(m, b, s);
+    // The top layer pulled along z, the bottom one held: stretch, damping and their energies.
+    ExplicitSolver solver(m, pull(m, 1e-3 * kR, 1e-5, 0.5 * kR), s);
     solver.run(200);
     return Result{m.particles.x, m.particles.q, m.particles.v, m.particles.w, solver.reactions(), solver.energies(),
                   m.beams()->intact()};
