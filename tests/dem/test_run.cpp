@@ -67,6 +67,54 @@ TEST(RunTensile, ExplicitAndQuasiStaticAgreeWithLinearStatic) {
   EXPECT_NEAR(number(ex, "solver_report", "loading_periods"), 10.0, 1e-9);
 }
 
+// The volumetric beam term (beam.hpp) through every solver: the linear-static operator applies
+// its strain averaging beside the assembled elements (direct: conjugate gradients preconditioned
+// by the factor), the quasi-static Newton matrix the same, the explicit solver its two passes.
+TEST(RunTensile, VolumetricTermGivesTheSameModuliOnEverySolver) {
+  const std::string pk = packing_file(1500, 1);
+  const std::string base = R"(
+scene: tensile
+material: {E_mu: 10 GPa, r_mu: 0.5, density: 1000 kg/m^3, volumetric: -0.5}
+tensile: {axis: x, strain: 1e-4}
+)";
+  const Json plain = run(with(kTensile, "solver: linear-static\n"), {pk}, temp_path("vol_plain.h5"));
+  const Json d = run(with(base, "solver: linear-static\nlinear: {solver: direct}\n"), {pk}, temp_path("vol_d.h5"));
+  const Json a = run(with(base, "solver: linear-static\nlinear: {solver: amg, tolerance: 1e-10}\n"), {pk}, temp_path("vol_a.h5"));
+  const Json qs = run(with(base, "solver: quasi-static\nquasi_static: {increments: 3}\n"), {pk}, temp_path("vol_q.h5"));
+  const Json ex = run(with(base, "solver: explicit\nloading: {periods: 10}\n"), {pk}, temp_path("vol_e.h5"));
+  const double E = number(d, "tensile", "E"), nu = number(d, "tensile", "nu");
+  // b = -0.5 softens the deviatoric response: nu rises (0.21 -> ~0.31 at r_mu 0.5), E falls.
+  EXPECT_GT(nu, number(plain, "tensile", "nu") + 0.05);
+  EXPECT_LT(E, number(plain, "tensile", "E"));
+  EXPECT_NEAR(number(a, "tensile", "E"), E, 1e-6 * E);
+  EXPECT_NEAR(number(a, "tensile", "nu"), nu, 1e-6);
+  // As without the term: the co-rotational solution differs by O(strain), the explicit one by
+  // its loading rate.
+  EXPECT_NEAR(number(qs, "tensile", "E"), E, 1e-3 * E);
+  EXPECT_NEAR(number(qs, "tensile", "nu"), nu, 1e-3);
+  EXPECT_NEAR(number(ex, "tensile", "E"), E, 0.01 * E);
+  EXPECT_NEAR(number(ex, "tensile", "nu"), nu, 0.01);
+  // Equilibrium with the coupling in the reactions: the faces carry opposite forces.
+  EXPECT_NEAR(number(d, "tensile", "force_top"), -number(d, "tensile", "force_bottom"), 1e-9 * number(d, "tensile", "force_top"));
+}
+
+TEST(RunTensile, VolumetricTermKeepsTheUndampedEnergyBalanceAndTheTimeStep) {
+  const std::string pk = packing_file(1000, 2);
+  const std::string volumetric = R"(
+scene: tensile
+material: {E_mu: 10 GPa, r_mu: 0.5, density: 1000 kg/m^3, volumetric: -0.5}
+tensile: {axis: x, strain: 1e-4}
+)";
+  const std::string explicit_run = "solver: explicit\nloading: {periods: 3}\nexplicit: {beta: 0}\n";
+  const Json plain = run(with(kTensile, explicit_run), {pk}, temp_path("drift_plain.h5"));
+  const Json with_term = run(with(volumetric, explicit_run), {pk}, temp_path("drift_vol.h5"));
+  const double drift_plain = std::fabs(number(plain, "solver_report", "energy_balance_error"));
+  const double drift = std::fabs(number(with_term, "solver_report", "energy_balance_error"));
+  EXPECT_LT(drift, 1e-3);
+  EXPECT_LT(drift, 2 * drift_plain + 1e-6) << "plain " << drift_plain;
+  EXPECT_GE(number(with_term, "solver_report", "dt_limit"), number(plain, "solver_report", "dt_limit"));
+}
+
 // Crack-tip and dissipation control need interface links, and their settings are range-checked;
 // the errors name the field.
 TEST(RunTensile, CrackTipControlWithoutInterfaceLinksIsRefused) {

@@ -64,7 +64,51 @@ BeamBonds::BeamBonds(const Particles& p, std::vector<std::uint32_t> pairs, std::
     strength_[b] = law.strength;
     if (std::isfinite(law.strength)) breakable_ = true;
   }
+  bool negative = false, positive = false;
+  for (const BeamLaw& law : law_of_kind) {
+    negative = negative || law.volumetric < 0;
+    positive = positive || law.volumetric > 0;
+  }
+  if (negative && positive)
+    throw Error(ErrorContext{"", "volumetric", "b of both signs", "one sign for every bond kind (or 0)"},
+                "the volumetric term averages over a particle's bonds with weights proportional to b");
+  if (negative || positive) {
+    volumetric_.resize(2 * m);
+    for (std::size_t b = 0; b < m; ++b) {
+      const double kv_over_L0 = law_of_kind[kind_[b]].volumetric * k_[b].kn;  // b kn
+      volumetric_[2 * b] = kv_over_L0;
+      volumetric_[2 * b + 1] = kv_over_L0 * L0_[b];
+    }
+  }
   gather_ = BondGather(ij_, p.size());
+  if (volumetric()) refresh_weights(p.size());
+}
+
+void BeamBonds::refresh_weights(std::size_t particles) const {
+  std::vector<double> weight(particles, 0.0);
+  for (std::size_t b = 0; b < L0_.size(); ++b) {
+    if (!alive_[b]) continue;
+    const double c = 0.5 * volumetric_[2 * b + 1] * L0_[b];  // c_b = kv L0 / 2
+    weight[ij_[2 * b]] += c;
+    weight[ij_[2 * b + 1]] += c;
+  }
+  inverse_weight_.assign(particles, 0.0);
+  for (std::size_t k = 0; k < particles; ++k)
+    if (weight[k] != 0.0) inverse_weight_[k] = 1.0 / weight[k];
+}
+
+void BeamBonds::mean_strains(const Particles& p, const double* field, std::size_t width) const {
+  const std::size_t nb = L0_.size();
+#pragma omp for schedule(static)
+  for (std::size_t b = 0; b < nb; ++b) {
+    const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
+    const double half_kv = alive_[b] ? 0.5 * volumetric_[2 * b + 1] : 0.0;
+    const V3 d = load3(&p.x[3 * j]) - load3(&p.x[3 * i]);
+    const double L = norm(d);
+    bond_strain_[width * b] = half_kv * (L - L0_[b]);  // c_b eps_b
+    if (width == 2) bond_strain_[width * b + 1] = half_kv * dot((1.0 / L) * d, load3(field + 3 * j) - load3(field + 3 * i));
+  }
+  gather_.weighted_sum(bond_strain_.data(), width, inverse_weight_.data(), mean_strain_.data(), p.size());
 }
 
 std::size_t BeamBonds::intact() const { return intact_; }
@@ -76,6 +120,9 @@ struct BeamPass {
   const double *x, *q, *dir, *c, *L0;
   const BeamStiffness* k;
   const std::uint8_t* alive;
+  const double* volumetric = nullptr;  // [m][2] kv / L0, kv (the volumetric term)
+  const double* mean = nullptr;        // [n][mean_width] ebar, then d ebar of the product's field
+  std::size_t mean_width = 1;
   const double *u = nullptr, *theta = nullptr;  // the field K is applied to
   double scale = 0;                             // the product is -scale K [u; theta]
   double *force = nullptr, *product = nullptr, *energy = nullptr;
@@ -91,6 +138,7 @@ struct BeamTile {
   double xi[3][kTile], xj[3][kTile], qi[4][kTile], qj[4][kTile], di[3][kTile], dj[3][kTile], c[4][kTile];
   double ui[3][kTile], uj[3][kTile], ti[3][kTile], tj[3][kTile];
   double L0[kTile], kn[kTile], kb[kTile], kt[kTile], live[kTile];
+  double kvl[kTile], kv[kTile], mean_i[kTile], mean_j[kTile], dmean_i[kTile], dmean_j[kTile];
   double force[kContributionStride][kTile], product[kContributionStride][kTile], energy[3][kTile];
 };
 
@@ -115,7 +163,17 @@ struct BeamTile {
 // velocities). Both at once share the gathered positions and the chord. Each tile is copied into
 // structure of arrays, evaluated by a loop without branches that vectorises across beams, and
 // copied out; a broken beam contributes exact zeros.
-template <bool Forces, bool Product>
+// The volumetric term's energy of one bond: c_b / 2 [(eps - ebar_i)^2 + (eps - ebar_j)^2], c_b
+// = kv L0 / 2 (its share of both particles' sums, beam.hpp).
+[[gnu::always_inline]] inline double volumetric_energy(double L, double L0, double kv, double mean_i, double mean_j) {
+  const double eps = (L - L0) / L0;
+  const double gap_i = eps - mean_i, gap_j = eps - mean_j;
+  return 0.25 * kv * L0 * (gap_i * gap_i + gap_j * gap_j);
+}
+
+// With Volumetric, the axial force gains the volumetric term of the particles' mean strains
+// (beam.hpp) and e_axial its energy, c_b / 2 [(eps - ebar_i)^2 + (eps - ebar_j)^2].
+template <bool Forces, bool Product, bool Volumetric>
 [[gnu::always_inline]] inline void beam_tiles(const BeamPass& a, std::size_t begin, std::size_t end) {
   BeamTile t;
   const double scale = a.scale;
@@ -151,27 +209,41 @@ template <bool Forces, bool Product>
       t.kb[l] = a.k[b].kb;
       t.kt[l] = a.k[b].kt;
       t.live[l] = a.alive[b] ? 1.0 : 0.0;
+      if constexpr (Volumetric) {
+        const std::size_t w = a.mean_width;
+        t.kvl[l] = a.volumetric[2 * b];
+        t.kv[l] = a.volumetric[2 * b + 1];
+        t.mean_i[l] = a.mean[w * i];
+        t.mean_j[l] = a.mean[w * j];
+        if constexpr (Product) {
+          t.dmean_i[l] = a.mean[w * i + w - 1];
+          t.dmean_j[l] = a.mean[w * j + w - 1];
+        }
+      }
     }
     for (std::size_t l = 0; l < count; ++l) {
       const bool live = t.live[l] != 0.0;
       const V3 xi{t.xi[0][l], t.xi[1][l], t.xi[2][l]}, xj{t.xj[0][l], t.xj[1][l], t.xj[2][l]};
       const BeamStiffness k{t.kn[l], t.kb[l], t.kt[l]};
       if constexpr (Forces) {
-        const BeamResult r = beam_evaluate(xi, xj, {t.qi[0][l], t.qi[1][l], t.qi[2][l], t.qi[3][l]},
-                                           {t.qj[0][l], t.qj[1][l], t.qj[2][l], t.qj[3][l]},
-                                           {t.di[0][l], t.di[1][l], t.di[2][l]}, {t.dj[0][l], t.dj[1][l], t.dj[2][l]},
-                                           {t.c[0][l], t.c[1][l], t.c[2][l], t.c[3][l]}, t.L0[l], k);
+        const BeamResult r = beam_evaluate<Volumetric>(
+            xi, xj, {t.qi[0][l], t.qi[1][l], t.qi[2][l], t.qi[3][l]}, {t.qj[0][l], t.qj[1][l], t.qj[2][l], t.qj[3][l]},
+            {t.di[0][l], t.di[1][l], t.di[2][l]}, {t.dj[0][l], t.dj[1][l], t.dj[2][l]},
+            {t.c[0][l], t.c[1][l], t.c[2][l], t.c[3][l]}, t.L0[l], k, t.kvl[l], 0.5 * t.kv[l] * (t.mean_i[l] + t.mean_j[l]));
         store_contribution(t.force, l, live, r.fj, r.mi, r.mj);
-        t.energy[0][l] = live ? r.e_axial : 0.0;
+        double e_axial = r.e_axial;
+        if constexpr (Volumetric) e_axial += volumetric_energy(r.length, t.L0[l], t.kv[l], t.mean_i[l], t.mean_j[l]);
+        t.energy[0][l] = live ? e_axial : 0.0;
         t.energy[1][l] = live ? r.e_bending : 0.0;
         t.energy[2][l] = live ? r.e_torsion : 0.0;
       }
       if constexpr (Product) {
         const V3 d = xj - xi;
         const double L = norm(d);
-        const BeamLinear r = beam_linear((1.0 / L) * d, L, {t.ui[0][l], t.ui[1][l], t.ui[2][l]},
-                                         {t.uj[0][l], t.uj[1][l], t.uj[2][l]}, {t.ti[0][l], t.ti[1][l], t.ti[2][l]},
-                                         {t.tj[0][l], t.tj[1][l], t.tj[2][l]}, k);
+        const BeamLinear r = beam_linear<Volumetric>(
+            (1.0 / L) * d, L, {t.ui[0][l], t.ui[1][l], t.ui[2][l]}, {t.uj[0][l], t.uj[1][l], t.uj[2][l]},
+            {t.ti[0][l], t.ti[1][l], t.ti[2][l]}, {t.tj[0][l], t.tj[1][l], t.tj[2][l]}, k, t.kvl[l],
+            0.5 * t.kv[l] * (t.dmean_i[l] + t.dmean_j[l]));
         store_contribution(t.product, l, live, scale * r.fj, scale * r.mi, scale * r.mj);  // r holds -K u
       }
     }
@@ -192,19 +264,41 @@ template <bool Forces, bool Product>
 // gives the bits of the scalar loop.
 #define SFRC_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 SFRC_VECTOR_CLONES void beam_forces(const BeamPass& a, std::size_t begin, std::size_t end) {
-  beam_tiles<true, false>(a, begin, end);
+  beam_tiles<true, false, false>(a, begin, end);
 }
 SFRC_VECTOR_CLONES void beam_forces_and_product(const BeamPass& a, std::size_t begin, std::size_t end) {
-  beam_tiles<true, true>(a, begin, end);
+  beam_tiles<true, true, false>(a, begin, end);
 }
 SFRC_VECTOR_CLONES void beam_product(const BeamPass& a, std::size_t begin, std::size_t end) {
-  beam_tiles<false, true>(a, begin, end);
+  beam_tiles<false, true, false>(a, begin, end);
+}
+SFRC_VECTOR_CLONES void volumetric_beam_forces(const BeamPass& a, std::size_t begin, std::size_t end) {
+  beam_tiles<true, false, true>(a, begin, end);
+}
+SFRC_VECTOR_CLONES void volumetric_beam_forces_and_product(const BeamPass& a, std::size_t begin, std::size_t end) {
+  beam_tiles<true, true, true>(a, begin, end);
+}
+SFRC_VECTOR_CLONES void volumetric_beam_product(const BeamPass& a, std::size_t begin, std::size_t end) {
+  beam_tiles<false, true, true>(a, begin, end);
 }
 #undef SFRC_VECTOR_CLONES
 
+void forces_kernel(const BeamPass& a, std::size_t begin, std::size_t end) {
+  if (a.volumetric) volumetric_beam_forces(a, begin, end);
+  else beam_forces(a, begin, end);
+}
+void forces_and_product_kernel(const BeamPass& a, std::size_t begin, std::size_t end) {
+  if (a.volumetric) volumetric_beam_forces_and_product(a, begin, end);
+  else beam_forces_and_product(a, begin, end);
+}
+void product_kernel(const BeamPass& a, std::size_t begin, std::size_t end) {
+  if (a.volumetric) volumetric_beam_product(a, begin, end);
+  else beam_product(a, begin, end);
+}
+
 }  // namespace
 
-BeamPass BeamBonds::pass(const Particles& p) const {
+BeamPass BeamBonds::pass(const Particles& p, std::size_t mean_width) const {
   BeamPass a;
   a.ij = ij_.data();
   a.x = p.x.data();
@@ -214,14 +308,22 @@ BeamPass BeamBonds::pass(const Particles& p) const {
   a.L0 = L0_.data();
   a.k = k_.data();
   a.alive = alive_.data();
+  if (volumetric()) {
+    if (inverse_weight_.size() != p.size()) refresh_weights(p.size());
+    bond_strain_.resize(mean_width * L0_.size());
+    mean_strain_.resize(mean_width * p.size());
+    a.volumetric = volumetric_.data();
+    a.mean = mean_strain_.data();
+    a.mean_width = mean_width;
+  }
   return a;
 }
 
 // The hot loop: each beam's forces (and, with `damping`, its stiffness product) into its slot,
 // parallel over bonds, then the gather onto the particles in bond order (bond_gather.hpp): the
-// same bits on any number of threads. Breakable beams go through a scalar loop that breaks a
-// bond before it contributes (and never with the product: a beam that breaks must leave both).
-template <bool Energy, bool Breakable>
+// same bits on any number of threads. With the volumetric term, the particles' mean strains
+// first (and those of the damping's velocities).
+template <bool Energy>
 void BeamBonds::forces_loop(const Particles& p, double* f, double* m, BondEnergy* energy, const Damping* damping) {
   const std::size_t nb = L0_.size();
   const std::size_t blocks = (nb + kSumBlock - 1) / kSumBlock;
@@ -229,7 +331,7 @@ void BeamBonds::forces_loop(const Particles& p, double* f, double* m, BondEnergy
   if (damping) product_.resize(kContributionStride * nb);
   bond_energy_.resize(3 * nb);
   if constexpr (Energy) block_energy_.assign(3 * blocks, 0.0);
-  BeamPass a = pass(p);
+  BeamPass a = pass(p, damping ? 2 : 1);
   a.force = contributions_.data();
   a.energy = bond_energy_.data();
   if (damping) {
@@ -238,23 +340,54 @@ void BeamBonds::forces_loop(const Particles& p, double* f, double* m, BondEnergy
     a.scale = damping->scale;
     a.product = product_.data();
   }
-  std::size_t broken = 0;
-#pragma omp parallel if (nb > kParallelBonds) reduction(+ : broken)
+#pragma omp parallel if (nb > kParallelBonds)
   {
+    if (a.volumetric) mean_strains(p, damping ? damping->v : nullptr, a.mean_width);
 #pragma omp for schedule(static)
     for (std::size_t block = 0; block < blocks; ++block) {
-      double ea = 0, eb = 0, et = 0;
       const std::size_t begin = block * kSumBlock, end = std::min(nb, (block + 1) * kSumBlock);
-      if constexpr (!Breakable) {
-        if (damping) beam_forces_and_product(a, begin, end);
-        else beam_forces(a, begin, end);
-        if constexpr (Energy)
-          for (std::size_t b = begin; b < end; ++b) {
-            ea += bond_energy_[3 * b];
-            eb += bond_energy_[3 * b + 1];
-            et += bond_energy_[3 * b + 2];
-          }
-      } else {
+      if (damping) forces_and_product_kernel(a, begin, end);
+      else forces_kernel(a, begin, end);
+      if constexpr (Energy) {
+        double ea = 0, eb = 0, et = 0;
+        for (std::size_t b = begin; b < end; ++b) {
+          ea += bond_energy_[3 * b];
+          eb += bond_energy_[3 * b + 1];
+          et += bond_energy_[3 * b + 2];
+        }
+        block_energy_[3 * block] = ea;
+        block_energy_[3 * block + 1] = eb;
+        block_energy_[3 * block + 2] = et;
+      }
+    }
+    if (damping) gather_.add(a.force, f, m, a.product, damping->f, damping->m);
+    else gather_.add(a.force, f, m);
+  }
+  if constexpr (Energy) add_block_energies(blocks, energy);
+}
+
+// Breakable beams: a scalar loop that breaks a bond before it contributes (and never with the
+// product: a beam that breaks must leave both). With the volumetric term a broken beam leaves
+// the means, which changes its neighbours' forces: the pass is repeated until no beam breaks,
+// so a beam broken at its first loading acts as no beam.
+template <bool Energy>
+void BeamBonds::breakable_loop(const Particles& p, double* f, double* m, BondEnergy* energy) {
+  const std::size_t nb = L0_.size();
+  const std::size_t blocks = (nb + kSumBlock - 1) / kSumBlock;
+  contributions_.resize(kContributionStride * nb);
+  if constexpr (Energy) block_energy_.assign(3 * blocks, 0.0);
+  BeamPass a = pass(p, 1);
+  a.force = contributions_.data();
+  std::size_t broken_total = 0;
+  for (;;) {
+    std::size_t broken = 0;
+#pragma omp parallel if (nb > kParallelBonds) reduction(+ : broken)
+    {
+      if (a.volumetric) mean_strains(p, nullptr, 1);
+#pragma omp for schedule(static)
+      for (std::size_t block = 0; block < blocks; ++block) {
+        double ea = 0, eb = 0, et = 0;
+        const std::size_t begin = block * kSumBlock, end = std::min(nb, (block + 1) * kSumBlock);
         for (std::size_t b = begin; b < end; ++b) {
           double* out = a.force + kContributionStride * b;
           if (!alive_[b]) {
@@ -262,8 +395,18 @@ void BeamBonds::forces_loop(const Particles& p, double* f, double* m, BondEnergy
             continue;
           }
           const std::uint32_t i = a.ij[2 * b], j = a.ij[2 * b + 1];
-          const BeamResult r = beam_evaluate(load3(a.x + 3 * i), load3(a.x + 3 * j), load4(a.q + 4 * i), load4(a.q + 4 * j),
-                                             load3(&dir_[6 * b]), load3(&dir_[6 * b + 3]), load4(&c_[4 * b]), L0_[b], k_[b]);
+          const V3 xi = load3(a.x + 3 * i), xj = load3(a.x + 3 * j);
+          const Q4 qi = load4(a.q + 4 * i), qj = load4(a.q + 4 * j);
+          const V3 di = load3(&dir_[6 * b]), dj = load3(&dir_[6 * b + 3]);
+          const Q4 c = load4(&c_[4 * b]);
+          BeamResult r;
+          if (a.volumetric) {
+            r = beam_evaluate<true>(xi, xj, qi, qj, di, dj, c, L0_[b], k_[b], a.volumetric[2 * b],
+                                    0.5 * a.volumetric[2 * b + 1] * (a.mean[i] + a.mean[j]));
+            r.e_axial += volumetric_energy(r.length, L0_[b], a.volumetric[2 * b + 1], a.mean[i], a.mean[j]);
+          } else {
+            r = beam_evaluate(xi, xj, qi, qj, di, dj, c, L0_[b], k_[b]);
+          }
           const double sigma = r.axial_force * stress_scale_[2 * b] + r.bending_moment * stress_scale_[2 * b + 1];
           if (sigma > strength_[b]) {  // André et al. 2012: largest normal stress in the section
             alive_[b] = 0;
@@ -280,37 +423,42 @@ void BeamBonds::forces_loop(const Particles& p, double* f, double* m, BondEnergy
             et += r.e_torsion;
           }
         }
-      }
-      if constexpr (Energy) {
-        block_energy_[3 * block] = ea;
-        block_energy_[3 * block + 1] = eb;
-        block_energy_[3 * block + 2] = et;
+        if constexpr (Energy) {
+          block_energy_[3 * block] = ea;
+          block_energy_[3 * block + 1] = eb;
+          block_energy_[3 * block + 2] = et;
+        }
       }
     }
-    if (damping) gather_.add(a.force, f, m, a.product, damping->f, damping->m);
-    else gather_.add(a.force, f, m);
+    broken_total += broken;
+    if (broken == 0 || !a.volumetric) break;
+    refresh_weights(p.size());
   }
-  intact_ -= broken;
-  if constexpr (Energy) {
-    double ea = 0, eb = 0, et = 0;
-    for (std::size_t block = 0; block < blocks; ++block) {
-      ea += block_energy_[3 * block];
-      eb += block_energy_[3 * block + 1];
-      et += block_energy_[3 * block + 2];
-    }
-    energy->axial += ea;
-    energy->bending += eb;
-    energy->torsion += et;
+  intact_ -= broken_total;
+#pragma omp parallel if (nb > kParallelBonds)
+  gather_.add(a.force, f, m);
+  if constexpr (Energy) add_block_energies(blocks, energy);
+}
+
+void BeamBonds::add_block_energies(std::size_t blocks, BondEnergy* energy) const {
+  double ea = 0, eb = 0, et = 0;
+  for (std::size_t block = 0; block < blocks; ++block) {
+    ea += block_energy_[3 * block];
+    eb += block_energy_[3 * block + 1];
+    et += block_energy_[3 * block + 2];
   }
+  energy->axial += ea;
+  energy->bending += eb;
+  energy->torsion += et;
 }
 
 void BeamBonds::add_forces(const Particles& p, double* f, double* m, BondEnergy* energy) {
   if (energy) {
-    if (breakable_) forces_loop<true, true>(p, f, m, energy, nullptr);
-    else forces_loop<true, false>(p, f, m, energy, nullptr);
+    if (breakable_) breakable_loop<true>(p, f, m, energy);
+    else forces_loop<true>(p, f, m, energy, nullptr);
   } else {
-    if (breakable_) forces_loop<false, true>(p, f, m, nullptr, nullptr);
-    else forces_loop<false, false>(p, f, m, nullptr, nullptr);
+    if (breakable_) breakable_loop<false>(p, f, m, nullptr);
+    else forces_loop<false>(p, f, m, nullptr, nullptr);
   }
 }
 
@@ -320,15 +468,15 @@ void BeamBonds::add_forces_and_damping(const Particles& p, double* f, double* m,
     BondSet::add_forces_and_damping(p, f, m, energy, damping);
     return;
   }
-  if (energy) forces_loop<true, false>(p, f, m, energy, &damping);
-  else forces_loop<false, false>(p, f, m, nullptr, &damping);
+  if (energy) forces_loop<true>(p, f, m, energy, &damping);
+  else forces_loop<false>(p, f, m, nullptr, &damping);
 }
 
 void BeamBonds::add_stiffness_product(const Particles& p, const double* u, const double* theta, double scale,
                                       double* f, double* m) const {
   const std::size_t nb = L0_.size();
   product_.resize(kContributionStride * nb);
-  BeamPass a = pass(p);
+  BeamPass a = pass(p, 2);
   a.u = u;
   a.theta = theta;
   a.scale = scale;
@@ -336,9 +484,10 @@ void BeamBonds::add_stiffness_product(const Particles& p, const double* u, const
   const std::size_t blocks = (nb + kSumBlock - 1) / kSumBlock;
 #pragma omp parallel if (nb > kParallelBonds)
   {
+    if (a.volumetric) mean_strains(p, u, 2);
 #pragma omp for schedule(static)
     for (std::size_t block = 0; block < blocks; ++block)
-      beam_product(a, block * kSumBlock, std::min(nb, (block + 1) * kSumBlock));
+      product_kernel(a, block * kSumBlock, std::min(nb, (block + 1) * kSumBlock));
     gather_.add(a.product, f, m);
   }
 }
@@ -353,7 +502,10 @@ void BeamBonds::add_frequency_bounds(const Particles& p, double* lt, double* lr)
     const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
     const BeamStiffness& k = k_[b];
     const double L = L0_[b];
-    const double ktt = std::fmax(k.kn, 12.0 * k.kb / (L * L));
+    // The volumetric term: its stiffness lies between the element's with kn (1 + b) (b > 0) and
+    // none (b < 0), since a weighted mean minimises the weighted squares (beam.hpp).
+    const double kn = volumetric() ? k.kn + std::fmax(volumetric_[2 * b], 0.0) : k.kn;
+    const double ktt = std::fmax(kn, 12.0 * k.kb / (L * L));
     const double ktr = 6.0 * k.kb / L;
     const double krr_same = std::fmax(k.kt, 4.0 * k.kb), krr_other = std::fmax(k.kt, 2.0 * k.kb);
     const double mi = p.mass[i], mj = p.mass[j], Ii = p.inertia[i], Ij = p.inertia[j];
@@ -374,10 +526,12 @@ void BeamBonds::for_each_element(const Particles& p, const ElementSink& sink) co
     const V3 d = load3(&p.x[3 * j]) - load3(&p.x[3 * i]);
     const double L = norm(d);
     const V3 n = (1.0 / L) * d;
+    BeamStiffness kb = k_[b];
+    if (volumetric()) kb.kn += volumetric_[2 * b];  // kn (1 + b); the coupling is strain_averaging()
     for (int col = 0; col < 12; ++col) {
       double e[12] = {0};
       e[col] = 1.0;
-      const BeamLinear r = beam_linear(n, L, load3(e), load3(e + 6), load3(e + 3), load3(e + 9), k_[b]);
+      const BeamLinear r = beam_linear(n, L, load3(e), load3(e + 6), load3(e + 3), load3(e + 9), kb);
       const V3 fi = -r.fj;
       const double out[12] = {fi.x, fi.y, fi.z, r.mi.x, r.mi.y, r.mi.z, r.fj.x, r.fj.y, r.fj.z, r.mj.x, r.mj.y, r.mj.z};
       for (int row = 0; row < 12; ++row) k[12 * row + col] = -out[row];
@@ -392,15 +546,25 @@ std::vector<BondArray> BeamBonds::outputs(const Particles& p) const {
   BondArray moment{"bending_moment", "N m", std::vector<double>(nb, 0.0), 1};
   BondArray strain{"axial_strain", "1", std::vector<double>(nb, 0.0), 1};
   BondArray state{"broken", "1", std::vector<double>(nb, 0.0), 1};
+  if (volumetric()) {
+    pass(p, 1);  // sizes the scratch
+    mean_strains(p, nullptr, 1);
+  }
   for (std::size_t b = 0; b < nb; ++b) {
     state.values[b] = alive_[b] ? 0.0 : 1.0;
     if (!alive_[b]) continue;
     const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
-    const BeamResult r = beam_evaluate(load3(&p.x[3 * i]), load3(&p.x[3 * j]), load4(&p.q[4 * i]), load4(&p.q[4 * j]),
-                                       load3(&dir_[6 * b]), load3(&dir_[6 * b + 3]), load4(&c_[4 * b]), L0_[b], k_[b]);
+    const V3 xi = load3(&p.x[3 * i]), xj = load3(&p.x[3 * j]);
+    const Q4 qi = load4(&p.q[4 * i]), qj = load4(&p.q[4 * j]);
+    const V3 di = load3(&dir_[6 * b]), dj = load3(&dir_[6 * b + 3]);
+    const BeamResult r = beam_evaluate(xi, xj, qi, qj, di, dj, load4(&c_[4 * b]), L0_[b], k_[b]);
     normal.values[b] = r.axial_force;
     moment.values[b] = r.bending_moment;
     strain.values[b] = r.axial_force / (k_[b].kn * L0_[b]);
+    if (volumetric())
+      normal.values[b] = beam_evaluate<true>(xi, xj, qi, qj, di, dj, load4(&c_[4 * b]), L0_[b], k_[b], volumetric_[2 * b],
+                                             0.5 * volumetric_[2 * b + 1] * (mean_strain_[i] + mean_strain_[j]))
+                             .axial_force;
   }
   return {normal, moment, strain, state};
 }
@@ -423,6 +587,7 @@ void BeamBonds::save(io::Group& g) const {
   g.write("strength", strength_, {m}, "Pa");
   g.write("kind", kind_, {m}, "1");
   g.write("intact", alive_, {m}, "1");
+  if (volumetric()) g.write("volumetric", volumetric_, {m, 2}, "N/m, N");
 }
 
 void BeamBonds::load(const io::Group& g) {
@@ -444,12 +609,34 @@ void BeamBonds::load(const io::Group& g) {
     intact_ += alive_[b];
     if (std::isfinite(strength_[b])) breakable_ = true;
   }
+  volumetric_.clear();
+  inverse_weight_.clear();
+  if (g.exists("volumetric")) volumetric_ = g.read<double>("volumetric", {m, 2});
   gather_ = BondGather(ij_);
+}
+
+StrainAveraging BeamBonds::strain_averaging(const Particles& p) const {
+  StrainAveraging s;
+  if (!volumetric()) return s;
+  if (inverse_weight_.size() != p.size()) refresh_weights(p.size());
+  const std::size_t nb = L0_.size();
+  s.pairs = ij_;
+  s.weighted_chord.assign(3 * nb, 0.0);
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (!alive_[b]) continue;
+    const V3 d = load3(&p.x[3 * ij_[2 * b + 1]]) - load3(&p.x[3 * ij_[2 * b]]);
+    // t_i = sum c_b d eps_b, d eps_b = n . (u_j - u_i) / L0: w_b = c_b / L0 = kv / 2
+    store3(&s.weighted_chord[3 * b], (0.5 * volumetric_[2 * b + 1] / norm(d)) * d);
+  }
+  s.particle_scale.resize(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) s.particle_scale[k] = -inverse_weight_[k];
+  return s;
 }
 
 std::size_t BeamBonds::bytes() const {
   return ij_.size() * 4 + (L0_.size() + dir_.size() + c_.size() + stress_scale_.size() + strength_.size()) * 8 +
          k_.size() * sizeof(BeamStiffness) + kind_.size() + alive_.size() + gather_.bytes() +
+         (volumetric_.size() + inverse_weight_.size() + bond_strain_.size() + mean_strain_.size()) * 8 +
          (kContributionStride + 3) * L0_.size() * sizeof(double);  // force and energy scratch
 }
 

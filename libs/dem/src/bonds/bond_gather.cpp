@@ -86,4 +86,18 @@ void BondGather::add(const double* contributions, double* f, double* m, const do
   }
 }
 
+void BondGather::weighted_sum(const double* per_bond, std::size_t width, const double* scale, double* out,
+                              std::size_t particles) const {
+  const std::size_t n = offset_.empty() ? 0 : offset_.size() - 1;
+#pragma omp for schedule(static)
+  for (std::size_t k = 0; k < particles; ++k) {
+    for (std::size_t w = 0; w < width; ++w) {
+      double sum = 0;
+      if (k < n)
+        for (std::uint32_t e = offset_[k]; e < offset_[k + 1]; ++e) sum += per_bond[width * (entry_[e] >> 1) + w];
+      out[width * k + w] = scale[k] * sum;
+    }
+  }
+}
+
 }  // namespace sfrc::dem

@@ -311,7 +311,15 @@ CgReport conjugate_gradients(const BlockMatrix& a, const double* b, double* x,
                              const std::function<void(const double*, double*)>& preconditioner, double tolerance,
                              int max_iterations, const std::function<double(const double*)>& balance,
                              double balance_tolerance, int check_every) {
-  const std::size_t n = 6 * a.rows;
+  return conjugate_gradients([&a](const double* in, double* out) { a.multiply(in, out); }, 6 * a.rows, b, x,
+                             preconditioner, tolerance, max_iterations, balance, balance_tolerance, check_every);
+}
+
+CgReport conjugate_gradients(const std::function<void(const double*, double*)>& product, std::size_t n,
+                             const double* b, double* x,
+                             const std::function<void(const double*, double*)>& preconditioner, double tolerance,
+                             int max_iterations, const std::function<double(const double*)>& balance,
+                             double balance_tolerance, int check_every) {
   CgReport rep;
   std::vector<double> r(n), z(n), p(n), q(n);
   double nb = 0;
@@ -322,14 +330,14 @@ CgReport conjugate_gradients(const BlockMatrix& a, const double* b, double* x,
     rep.converged = true;
     return rep;
   }
-  a.multiply(x, r.data());
+  product(x, r.data());
   for (std::size_t k = 0; k < n; ++k) r[k] = b[k] - r[k];
   preconditioner(r.data(), z.data());
   p = z;
   double rz = 0;
   for (std::size_t k = 0; k < n; ++k) rz += r[k] * z[k];
   for (int it = 1; it <= max_iterations; ++it) {
-    a.multiply(p.data(), q.data());
+    product(p.data(), q.data());
     double pq = 0;
     for (std::size_t k = 0; k < n; ++k) pq += p[k] * q[k];
     if (!(pq > 0) || !(rz > 0)) break;  // breakdown: the residual is at rounding level

@@ -77,6 +77,7 @@ PhaseSpec read_phase(const Config& c, const std::string& key) {
   s.nu_mu = b.number("nu_mu", 0.3, Range::open(-1.0, 0.5));
   if (b.has("density")) s.density = b.quantity("density", dim::density, Range::positive());
   if (b.has("strength")) s.strength = b.quantity("strength", dim::pressure, Range::positive());
+  if (b.has("volumetric")) s.volumetric = b.number("volumetric", Range::closed(kVolumetricMin, kVolumetricMax));
   b.mark_used("source");
   if (s.E_mu.has_value() != s.r_mu.has_value())
     b.fail(s.E_mu ? "r_mu" : "E_mu", "the beam parameters come in pairs", "both E_mu and r_mu, or E and nu");
@@ -90,6 +91,7 @@ ResolvedPhase resolve_phase(const PhaseSpec& s, const CalibrationTable* cal, con
   r.density = s.density;
   r.law.nu = s.nu_mu;
   r.law.strength = s.strength;
+  r.law.volumetric = s.volumetric.value_or(0.0);
   if (s.E_mu) {
     r.law.E = *s.E_mu;
     r.law.r = *s.r_mu;
@@ -123,6 +125,7 @@ std::vector<BeamLaw> bond_kind_laws(const BeamLaw& m, const BeamLaw& f, const st
     i.r = 0.5 * (m.r + f.r);  // eq. 8
     i.nu = 0.5 * (m.nu + f.nu);
     i.strength = std::min(m.strength, f.strength);
+    i.volumetric = 0.5 * (m.volumetric + f.volumetric);
   }
   return {m, f, i};
 }

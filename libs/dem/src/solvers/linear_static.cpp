@@ -64,6 +64,26 @@ struct LinearSystem::Impl {
   std::unique_ptr<Amg> amg;
   std::vector<double> dinv;
   LinearReport setup;
+  // Couplings of a particle's bonds that K leaves out (StrainAveraging): applied as products,
+  // and the solve is then conjugate gradients on K + K_avg preconditioned by K's factor or
+  // hierarchy (K_avg is a small part of the stiffness: a few iterations).
+  std::vector<StrainAveraging> averaging;
+
+  // y (unscaled, [N]) += K_avg x with the prescribed DOFs of x and y taken as given (x's
+  // entries there are used, y's are not masked: the caller picks the rows it needs).
+  void add_averaging(const double* x, double* y) const {
+    for (const auto& a : averaging) a.add_product(x, y);
+  }
+  // The scaled system's product A y = S (K + K_avg) S y, identity on the prescribed DOFs.
+  void multiply(const double* y, double* out) const {
+    K.multiply(y, out);
+    if (averaging.empty()) return;
+    std::vector<double> x(N), w(N, 0.0);
+    for (std::size_t k = 0; k < N; ++k) x[k] = fixed[k] ? 0.0 : y[k] * scale[k];
+    add_averaging(x.data(), w.data());
+    for (std::size_t k = 0; k < N; ++k)
+      if (!fixed[k]) out[k] += scale[k] * w[k];
+  }
 };
 
 LinearSystem::LinearSystem(const Model& model, const Boundary& boundary_in, const LinearSettings& s)
@@ -83,6 +103,11 @@ LinearSystem::LinearSystem(const Model& model, const Boundary& boundary_in, cons
   m.particles.x = p.x;
   m.particles.radius = p.radius;
   BlockMatrix K = assemble_stiffness(model);
+  for (const auto& set : model.bonds)
+    if (set->has_strain_averaging()) m.averaging.push_back(set->strain_averaging(p));
+  if (!m.averaging.empty() && s.indefinite)
+    throw Error(ErrorContext{"", "quasi_static.tangent", "true", "false with the volumetric term"},
+                "the volumetric term's solves are conjugate gradients, which need a positive definite matrix");
   m.setup.seconds_assemble = seconds_since(t0);
   m.fixed.assign(N, 0);
   for (const auto& c : boundary.constraints) m.fixed[6 * c.particle + c.dof] = 1;
@@ -200,16 +225,27 @@ LinearSolution LinearSystem::solve(const std::vector<double>& prescribed, const 
   for (std::size_t k = 0; k < cons.size(); ++k)
     if (prescribed[k] != 0.0)
       for (const auto& [dof, v] : m.rows[k].entries) b[dof] -= v * prescribed[k];
+  if (!m.averaging.empty()) {
+    std::vector<double> w(N, 0.0);
+    m.add_averaging(up.data(), w.data());
+    for (std::size_t k = 0; k < N; ++k) b[k] -= w[k];
+  }
   for (std::size_t k = 0; k < N; ++k) b[k] = m.fixed[k] ? up[k] : b[k] * m.scale[k];
 
   // Reactions and their balance for a solution y of the scaled system.
   std::vector<double> u(N);
+  std::vector<double> coupled;  // K_avg u
   auto reactions = [&](const double* y, std::vector<double>& out) {
     for (std::size_t k = 0; k < N; ++k) u[k] = y[k] * m.scale[k];
+    if (!m.averaging.empty()) {
+      coupled.assign(N, 0.0);
+      m.add_averaging(u.data(), coupled.data());
+    }
     out.resize(m.rows.size());
     for (std::size_t k = 0; k < m.rows.size(); ++k) {
       double s2 = -f[m.rows[k].dof];
       for (const auto& [dof, v] : m.rows[k].entries) s2 += v * u[dof];
+      if (!coupled.empty()) s2 += coupled[m.rows[k].dof];
       out[k] = s2;
     }
   };
@@ -223,7 +259,7 @@ LinearSolution LinearSystem::solve(const std::vector<double>& prescribed, const 
   for (std::size_t k = 0; k < N; ++k)
     if (m.fixed[k]) y[k] = b[k];
   const auto t2 = std::chrono::steady_clock::now();
-  if (m.chol) {
+  if (m.chol && m.averaging.empty()) {
     m.chol->solve(b.data(), y.data());
     rep.seconds_solve = seconds_since(t2);
     std::vector<double> r(N);
@@ -238,6 +274,10 @@ LinearSolution LinearSystem::solve(const std::vector<double>& prescribed, const 
     rep.converged = true;
   } else {
     auto precondition = [&](const double* r, double* z) {
+      if (m.chol) {
+        m.chol->solve(r, z);
+        return;
+      }
       if (m.amg) {
         m.amg->apply(r, z);
         return;
@@ -252,8 +292,13 @@ LinearSolution LinearSystem::solve(const std::vector<double>& prescribed, const 
       }
     };
     const LinearSettings& s = m.settings;
-    const CgReport cg = conjugate_gradients(m.K, b.data(), y.data(), precondition, s.tolerance, s.max_iterations,
-                                            balance, s.balance_tolerance, 1);
+    // Preconditioned by the factor, the iterations converge in a handful: solve as tightly as
+    // the direct solver would.
+    constexpr double kFactorPreconditionedTolerance = 1e-12;
+    const double tolerance = m.chol ? std::min(s.tolerance, kFactorPreconditionedTolerance) : s.tolerance;
+    const CgReport cg = conjugate_gradients([&m](const double* in, double* out) { m.multiply(in, out); }, N, b.data(),
+                                            y.data(), precondition, tolerance, s.max_iterations, balance,
+                                            s.balance_tolerance, 1);
     rep.seconds_solve = seconds_since(t2);
     rep.iterations = cg.iterations;
     rep.residual = cg.residual;
@@ -283,7 +328,7 @@ std::vector<double> LinearSystem::solve_held(const std::vector<double>& loads, s
   const std::size_t N = m.N, n = m.n;
   if (loads.size() != N * columns) throw Error("LinearSystem::solve_held: loads must be [columns][n][6]");
   std::vector<double> x(N * columns);
-  if (!m.chol) {
+  if (!m.chol || !m.averaging.empty()) {
     const std::vector<double> held(m.boundary.constraints.size(), 0.0);
     for (std::size_t c = 0; c < columns; ++c) {
       const LinearSolution s = solve(held, std::vector<double>(loads.begin() + c * N, loads.begin() + (c + 1) * N));

@@ -12,6 +12,16 @@
 // end rotations; forces and moments are its exact derivatives, so linear and angular momentum
 // and energy are conserved and a rigid motion gives exactly zero force. Swapping i and j gives
 // the same forces.
+//
+// Volumetric term (option per bond kind, b = BeamLaw::volumetric; bonded spheres alone cannot
+// pass nu ~0.29): with eps_b = (L - L0) / L0 and c_b = (1/2) b E A L0 = kv L0 / 2 (kv = b kn
+// L0), each particle's mean strain over its intact bonds ebar_i = sum_b c_b eps_b / C_i, C_i =
+// sum_b c_b, and the energy U_vol = sum_i (1/2) sum_b c_b (eps_b - ebar_i)^2. Its exact
+// gradient is an axial force along each chord, F_b = kv [eps_b - (ebar_i + ebar_j) / 2] (the
+// terms from d ebar / d eps vanish: sum_b c_b (eps_b - ebar_i) = 0), zero under a uniform
+// dilation and a rigid motion. b < 0 softens the deviatoric response more than the volumetric
+// one and raises the Poisson ratio (docs/validation.md, "Volumetric term"). Its stiffness is the
+// element's axial kn (1 + b) plus StrainAveraging (bond_set.hpp), s_i = -1 / C_i.
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -22,12 +32,18 @@
 
 namespace sfrc::dem {
 
+// The range of the volumetric term's b where bonded packings stay positive definite
+// (docs/validation.md, "Volumetric term": measured on packings of coordination 8.2).
+constexpr double kVolumetricMin = -0.9;
+constexpr double kVolumetricMax = 4.0;
+
 // Microscopic parameters of one bond kind.
 struct BeamLaw {
   double E = 0.0;         // E_mu, Pa
   double r = 0.0;         // r_mu, beam radius over the mean particle radius (eq. 3)
   double nu = 0.3;        // nu_mu, for G = E / (2 (1 + nu)) (André et al. 2012 use 0.3)
   double strength = std::numeric_limits<double>::infinity();  // largest normal stress in the section, Pa
+  double volumetric = 0.0;  // b of the volumetric term (0: off)
 };
 
 // The stiffness coefficients of one beam.
@@ -46,10 +62,15 @@ struct BeamResult {
   double axial_force = 0;                  // N = kn (L - L0), positive in tension
   double bending_moment = 0;               // largest end bending moment, N m
   double e_axial = 0, e_bending = 0, e_torsion = 0;
+  double length = 0;                       // L
 };
 
 // One beam at the configuration (xi, qi), (xj, qj) (see the header comment for the symbols).
-[[gnu::always_inline]] inline BeamResult beam_evaluate(V3 xi, V3 xj, Q4 qi, Q4 qj, V3 di, V3 dj, Q4 c, double L0, BeamStiffness k) {
+// Volumetric: the axial force gains kv [eps - mean] = kv_over_L0 (L - L0) - kv_mean (kv_mean =
+// kv (ebar_i + ebar_j) / 2); e_axial stays the beam's own, the term's energy is the caller's.
+template <bool Volumetric = false>
+[[gnu::always_inline]] inline BeamResult beam_evaluate(V3 xi, V3 xj, Q4 qi, Q4 qj, V3 di, V3 dj, Q4 c, double L0, BeamStiffness k,
+                                                       double kv_over_L0 = 0, double kv_mean = 0) {
   BeamResult r;
   const V3 d = xj - xi;
   const double L = std::sqrt(dot(d, d));
@@ -65,7 +86,9 @@ struct BeamResult {
   const V3 dv = dq.vec();
   const double tau = 2.0 * dot(dv, n);
   const double kt_tau = k.kt * tau;
-  const double N = k.kn * (L - L0);
+  const double N_beam = k.kn * (L - L0);
+  double N = N_beam;
+  if constexpr (Volumetric) N = N_beam + (kv_over_L0 * (L - L0) - kv_mean);
   // dU/dd: the axial part along n, the bending and twist parts perpendicular to it.
   V3 s = cross(ei, gi) + cross(ej, gj) + (2.0 * kt_tau) * dv;
   s = s - dot(s, n) * n;
@@ -76,7 +99,8 @@ struct BeamResult {
   r.mj = tx - tw - cross(ej, cross(gj, n));
   r.axial_force = N;
   r.bending_moment = std::sqrt(std::fmax(dot(gi, gi), dot(gj, gj)));
-  r.e_axial = 0.5 * N * (L - L0);
+  r.e_axial = 0.5 * N_beam * (L - L0);
+  r.length = L;
   r.e_bending = k.kb * (2.0 * dot(phi_i, phi_i) + 2.0 * dot(phi_i, phi_j) + 2.0 * dot(phi_j, phi_j));
   r.e_torsion = 0.5 * kt_tau * tau;
   return r;
@@ -84,10 +108,14 @@ struct BeamResult {
 
 // The linearised beam (material stiffness at the chord n, length L) applied to small
 // displacements ui, uj and rotations ti, tj: the textbook 12 x 12 matrix in the chord frame.
+// Volumetric: the axial force gains kv_over_L0 e - kv_dmean (kv_dmean = kv (d ebar_i + d ebar_j)
+// / 2 of the field).
 struct BeamLinear {
   V3 fj, mi, mj;  // f_i = -f_j
 };
-inline BeamLinear beam_linear(V3 n, double L, V3 ui, V3 uj, V3 ti, V3 tj, BeamStiffness k) {
+template <bool Volumetric = false>
+inline BeamLinear beam_linear(V3 n, double L, V3 ui, V3 uj, V3 ti, V3 tj, BeamStiffness k, double kv_over_L0 = 0,
+                              double kv_dmean = 0) {
   const V3 du = uj - ui;
   const V3 chord = (1.0 / L) * cross(du, n);  // rotation of the chord, perpendicular to n
   const V3 pi = ti - dot(ti, n) * n, pj = tj - dot(tj, n) * n;
@@ -96,7 +124,9 @@ inline BeamLinear beam_linear(V3 n, double L, V3 ui, V3 uj, V3 ti, V3 tj, BeamSt
   const double e = dot(du, n);
   const double t = k.kt * dot(tj - ti, n);
   BeamLinear r;
-  r.fj = (-k.kn * e) * n + (1.0 / L) * cross(gi + gj, n);
+  double axial = k.kn * e;
+  if constexpr (Volumetric) axial = axial + (kv_over_L0 * e - kv_dmean);
+  r.fj = (-axial) * n + (1.0 / L) * cross(gi + gj, n);
   r.mi = t * n - gi;
   r.mj = -t * n - gj;
   return r;
@@ -134,12 +164,25 @@ class BeamBonds final : public BondSet {
   V3 reference_direction(std::size_t b, int end) const { return load3(&dir_[6 * b + 3 * end]); }  // end 0: i, 1: j
   Q4 reference_rotation(std::size_t b) const { return load4(&c_[4 * b]); }
   bool broken(std::size_t b) const { return alive_[b] == 0; }
+  bool volumetric() const { return !volumetric_.empty(); }
+  bool has_strain_averaging() const override { return volumetric(); }
+  StrainAveraging strain_averaging(const Particles& p) const override;
   std::uint8_t kind(std::size_t b) const override { return kind_[b]; }
 
  private:
-  template <bool Energy, bool Breakable>
+  template <bool Energy>
   void forces_loop(const Particles& p, double* f, double* m, BondEnergy* energy, const Damping* damping);
-  BeamPass pass(const Particles& p) const;
+  template <bool Energy>
+  void breakable_loop(const Particles& p, double* f, double* m, BondEnergy* energy);
+  void add_block_energies(std::size_t blocks, BondEnergy* energy) const;
+  // The arrays of a pass; mean_width: the volumetric means per particle it needs (1: of the
+  // configuration, 2: and of a field).
+  BeamPass pass(const Particles& p, std::size_t mean_width = 1) const;
+  // The volumetric term's particle means: mean_strain_[k][0] = ebar_k at the configuration and,
+  // with `field`, [k][1] = its change under the small displacements `field`. A work-sharing
+  // pass (call inside a parallel region or serially).
+  void mean_strains(const Particles& p, const double* field, std::size_t width) const;
+  void refresh_weights(std::size_t particles) const;  // inverse_weight_ from the intact bonds
 
   std::vector<std::uint32_t> ij_;     // [m][2]
   std::vector<double> L0_;            // [m]
@@ -150,6 +193,10 @@ class BeamBonds final : public BondSet {
   std::vector<double> strength_;      // [m] Pa (infinite: unbreakable)
   std::vector<std::uint8_t> kind_;    // [m]
   std::vector<std::uint8_t> alive_;   // [m] 1 intact, 0 broken
+  std::vector<double> volumetric_;  // [m][2]: kv / L0 = b kn (N/m) and kv = b kn L0 (N); empty: term off
+  mutable std::vector<double> inverse_weight_;  // [n] 1 / C_i over the intact bonds (0: none takes part)
+  mutable std::vector<double> bond_strain_;     // [m][width] scratch: c_b eps_b (and c_b d eps_b)
+  mutable std::vector<double> mean_strain_;     // [n][width] scratch: ebar_i (and d ebar_i)
   bool breakable_ = false;
   std::size_t intact_ = 0;
   BondGather gather_;

@@ -39,6 +39,12 @@ class BondGather {
   // the stiffness product into (fd, md).
   void add(const double* contributions, double* f, double* m, const double* product, double* fd, double* md) const;
 
+  // out[k][w] = scale[k] x the sum, in ascending bond order, of per_bond[b][w] over particle k's
+  // bonds (both ends get the bond's value), w < width; out holds `particles` rows (those no bond
+  // refers to get 0). A work-sharing loop, as add().
+  void weighted_sum(const double* per_bond, std::size_t width, const double* scale, double* out,
+                    std::size_t particles) const;
+
   std::size_t bytes() const { return (offset_.size() + entry_.size()) * sizeof(std::uint32_t); }
 
  private:

@@ -57,6 +57,21 @@ struct Damping {
   double* m;        // [n][3] damping moments
 };
 
+// The part of a bond set's linearised stiffness that couples a particle's bonds with one another
+// (beyond the 12 x 12 element of each bond): with t_i = sum over the bonds b of particle i of
+// w_b n_b . (u_j - u_i) (n_b the chord),
+//   K_avg = sum_i s_i grad(t_i) grad(t_i)^T,
+// the stiffness of the volumetric beam term (beam.hpp; s_i = -1 / C_i). Its pattern reaches the
+// neighbours of neighbours, so linear solvers apply it as a product beside the assembled
+// elements instead of storing it.
+struct StrainAveraging {
+  std::vector<std::uint32_t> pairs;         // [m][2]
+  std::vector<double> weighted_chord;       // [m][3] w_b n_b (0 for a bond that does not take part)
+  std::vector<double> particle_scale;       // [n] s_i
+  // y ([n][6]: forces then moments per particle) += K_avg x (x [n][6], translations used).
+  void add_product(const double* x, double* y) const;
+};
+
 class BondSet {
  public:
   virtual ~BondSet() = default;
@@ -87,6 +102,10 @@ class BondSet {
   virtual void add_frequency_bounds(const Particles& p, double* lt, double* lr) const = 0;
   // The element stiffness of every intact bond (same matrix as add_stiffness_product).
   virtual void for_each_element(const Particles& p, const ElementSink& sink) const = 0;
+  // The part of the stiffness that for_each_element leaves out (StrainAveraging), at the current
+  // configuration; none for most laws.
+  virtual bool has_strain_averaging() const { return false; }
+  virtual StrainAveraging strain_averaging(const Particles&) const { return {}; }
   // Called after an accepted step or increment (damage laws update their history here).
   virtual void commit(const Particles&) {}
   // Energy dissipated by damage so far (J; committed steps only).

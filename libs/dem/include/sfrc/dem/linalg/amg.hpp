@@ -68,6 +68,12 @@ struct CgReport {
   bool converged = false;
   std::vector<double> history;  // relative residual per iteration
 };
+// The same with the operator as a product y = A x on `size` unknowns.
+CgReport conjugate_gradients(const std::function<void(const double*, double*)>& product, std::size_t size,
+                             const double* b, double* x,
+                             const std::function<void(const double*, double*)>& preconditioner, double tolerance,
+                             int max_iterations, const std::function<double(const double*)>& balance = {},
+                             double balance_tolerance = 0, int check_every = 1);
 CgReport conjugate_gradients(const BlockMatrix& a, const double* b, double* x,
                              const std::function<void(const double*, double*)>& preconditioner, double tolerance,
                              int max_iterations, const std::function<double(const double*)>& balance = {},

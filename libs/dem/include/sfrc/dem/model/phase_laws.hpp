@@ -43,6 +43,7 @@ struct PhaseSpec {
   double nu_mu = 0.3;
   double density = 0;          // kg/m^3 (0: not given)
   double strength = std::numeric_limits<double>::infinity();
+  std::optional<double> volumetric;  // b of the volumetric beam term (beam.hpp); with a calibration, chosen
   std::string field;           // configuration key, for errors
 };
 // Reads `key` of c: a map {E_mu, r_mu, nu_mu, density, strength} or {E, nu, ...}, or the name
