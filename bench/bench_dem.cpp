@@ -1,6 +1,7 @@
 // DEM solver benchmarks: explicit step throughput, linear-static solves of blocks and
 // slender cantilevers, scaling with N. Prints Markdown tables (results in docs/benchmarks.md).
-//   bench_dem explicit [n ...]     ns per bond-step on 1 and 2 threads (random packings, z 8.2)
+//   bench_dem explicit [n ...]     ns per bond-step on 1 and 2 threads (random packings, z 8.2),
+//                                  with and without the volumetric term
 //   bench_dem explicit-dcb [n ...] the same on the DCB's beam, with and without its interface links
 //   bench_dem explicit-loop n s    the plain step alone for s seconds (for perf stat -p)
 //   bench_dem linear [n ...]       linear-static tensile solve of a cube: AMG-CG (and CHOLMOD up to 30k)
@@ -91,12 +92,19 @@ void bench_explicit(const std::vector<std::size_t>& sizes, bool dcb) {
     // The DCB pipeline's 45 x 6 x 3 mm beam at compacity 0.59, or a cube.
     const Specimen sp = dcb ? specimen(n, {45e-3, 6e-3, 3e-3}, 0.59) : specimen(n, {edge, edge, edge});
     const int steps = n >= 300000 ? 100 : n >= 100000 ? 200 : 1000;
-    const char* names[4] = {"plain", "energies tracked", "energies + stiffness damping (beta 2)", "DCB mix, energies tracked"};
+    const char* names[6] = {"plain",
+                            "energies tracked",
+                            "energies + stiffness damping (beta 2)",
+                            "DCB mix, energies tracked",
+                            "volumetric term (b -0.4)",
+                            "volumetric term, energies + stiffness damping"};
+    BeamLaw volumetric_law = kLaw;
+    volumetric_law.volumetric = -0.4;
     for (int threads : {1, 2}) {
       omp_set_num_threads(threads);
       double plain = 0;
-      for (int variant = 0; variant < (dcb ? 4 : 3); ++variant) {
-        if (dcb && (variant == 1 || variant == 2)) continue;
+      for (int variant = 0; variant < 6; ++variant) {
+        if (dcb ? (variant != 0 && variant != 3) : variant == 3) continue;
         BuildReport br;
         BuildOptions o;
         Model m;
@@ -113,13 +121,15 @@ void bench_explicit(const std::vector<std::size_t>& sizes, bool dcb) {
           m = build_model(sp, {kLaw, kLaw, kLaw}, {1000, 1000}, o, &br);
           for (const auto& ph : physics.physics) ph->add_bonds(PhysicsBuild{sp, {kLaw, kLaw, kLaw}, br, "bench"}, m);
           links = m.bond_count() - m.beams()->size();
+        } else if (variant >= 4) {
+          m = build_model(sp, {volumetric_law, volumetric_law, volumetric_law}, {1000, 1000}, o, &br);
         } else {
           m = build_model(sp, {kLaw, kLaw, kLaw}, {1000, 1000}, o, &br);
         }
         ExplicitSettings s;
         s.mass_scaling = 0.05;
-        s.track_energy = variant >= 1;
-        s.beta = variant == 2 ? 2.0 : 0.0;
+        s.track_energy = variant >= 1 && variant != 4;
+        s.beta = variant == 2 || variant == 5 ? 2.0 : 0.0;
         s.lanczos_iterations = 50;
         const StepTiming t = time_steps(m, s, steps);
         const double bonds = static_cast<double>(m.bond_count());

@@ -73,12 +73,8 @@ BeamBonds::BeamBonds(const Particles& p, std::vector<std::uint32_t> pairs, std::
     throw Error(ErrorContext{"", "volumetric", "b of both signs", "one sign for every bond kind (or 0)"},
                 "the volumetric term averages over a particle's bonds with weights proportional to b");
   if (negative || positive) {
-    volumetric_.resize(2 * m);
-    for (std::size_t b = 0; b < m; ++b) {
-      const double kv_over_L0 = law_of_kind[kind_[b]].volumetric * k_[b].kn;  // b kn
-      volumetric_[2 * b] = kv_over_L0;
-      volumetric_[2 * b + 1] = kv_over_L0 * L0_[b];
-    }
+    volumetric_.resize(m);
+    for (std::size_t b = 0; b < m; ++b) volumetric_[b] = law_of_kind[kind_[b]].volumetric * k_[b].kn;  // kv / L0 = b kn
   }
   gather_ = BondGather(ij_, p.size());
   if (volumetric()) refresh_weights(p.size());
@@ -88,27 +84,13 @@ void BeamBonds::refresh_weights(std::size_t particles) const {
   std::vector<double> weight(particles, 0.0);
   for (std::size_t b = 0; b < L0_.size(); ++b) {
     if (!alive_[b]) continue;
-    const double c = 0.5 * volumetric_[2 * b + 1] * L0_[b];  // c_b = kv L0 / 2
+    const double c = 0.5 * (volumetric_[b] * L0_[b]) * L0_[b];  // c_b = kv L0 / 2
     weight[ij_[2 * b]] += c;
     weight[ij_[2 * b + 1]] += c;
   }
   inverse_weight_.assign(particles, 0.0);
   for (std::size_t k = 0; k < particles; ++k)
     if (weight[k] != 0.0) inverse_weight_[k] = 1.0 / weight[k];
-}
-
-void BeamBonds::mean_strains(const Particles& p, const double* field, std::size_t width) const {
-  const std::size_t nb = L0_.size();
-#pragma omp for schedule(static)
-  for (std::size_t b = 0; b < nb; ++b) {
-    const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
-    const double half_kv = alive_[b] ? 0.5 * volumetric_[2 * b + 1] : 0.0;
-    const V3 d = load3(&p.x[3 * j]) - load3(&p.x[3 * i]);
-    const double L = norm(d);
-    bond_strain_[width * b] = half_kv * (L - L0_[b]);  // c_b eps_b
-    if (width == 2) bond_strain_[width * b + 1] = half_kv * dot((1.0 / L) * d, load3(field + 3 * j) - load3(field + 3 * i));
-  }
-  gather_.weighted_sum(bond_strain_.data(), width, inverse_weight_.data(), mean_strain_.data(), p.size());
 }
 
 std::size_t BeamBonds::intact() const { return intact_; }
@@ -120,7 +102,7 @@ struct BeamPass {
   const double *x, *q, *dir, *c, *L0;
   const BeamStiffness* k;
   const std::uint8_t* alive;
-  const double* volumetric = nullptr;  // [m][2] kv / L0, kv (the volumetric term)
+  const double* volumetric = nullptr;  // [m] kv / L0 = b kn (the volumetric term)
   const double* mean = nullptr;        // [n][mean_width] ebar, then d ebar of the product's field
   std::size_t mean_width = 1;
   const double *u = nullptr, *theta = nullptr;  // the field K is applied to
@@ -211,8 +193,8 @@ template <bool Forces, bool Product, bool Volumetric>
       t.live[l] = a.alive[b] ? 1.0 : 0.0;
       if constexpr (Volumetric) {
         const std::size_t w = a.mean_width;
-        t.kvl[l] = a.volumetric[2 * b];
-        t.kv[l] = a.volumetric[2 * b + 1];
+        t.kvl[l] = a.volumetric[b];
+        t.kv[l] = a.volumetric[b] * a.L0[b];
         t.mean_i[l] = a.mean[w * i];
         t.mean_j[l] = a.mean[w * j];
         if constexpr (Product) {
@@ -283,6 +265,35 @@ SFRC_VECTOR_CLONES void volumetric_beam_product(const BeamPass& a, std::size_t b
 }
 #undef SFRC_VECTOR_CLONES
 
+// The volumetric term's first pass over beams [begin, end): c_b eps_b and, with Width 2, c_b d eps_b
+// of the field (broken beams: 0).
+template <std::size_t Width>
+[[gnu::always_inline]] inline void bond_strains(const std::uint32_t* ij, const double* x, const double* field,
+                                                const double* L0, const double* volumetric, const std::uint8_t* alive,
+                                                double* out, std::size_t begin, std::size_t end) {
+  for (std::size_t b = begin; b < end; ++b) {
+    const std::uint32_t i = ij[2 * b], j = ij[2 * b + 1];
+    const double half_kv = alive[b] ? 0.5 * (volumetric[b] * L0[b]) : 0.0;
+    const V3 d = load3(x + 3 * j) - load3(x + 3 * i);
+    const double L = norm(d);
+    out[Width * b] = half_kv * (L - L0[b]);
+    if constexpr (Width == 2) out[Width * b + 1] = half_kv * dot((1.0 / L) * d, load3(field + 3 * j) - load3(field + 3 * i));
+  }
+}
+#define SFRC_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+SFRC_VECTOR_CLONES void configuration_strains(const std::uint32_t* ij, const double* x, const double* L0,
+                                              const double* volumetric, const std::uint8_t* alive, double* out,
+                                              std::size_t begin, std::size_t end) {
+  bond_strains<1>(ij, x, nullptr, L0, volumetric, alive, out, begin, end);
+}
+SFRC_VECTOR_CLONES void configuration_and_field_strains(const std::uint32_t* ij, const double* x, const double* field,
+                                                        const double* L0, const double* volumetric,
+                                                        const std::uint8_t* alive, double* out, std::size_t begin,
+                                                        std::size_t end) {
+  bond_strains<2>(ij, x, field, L0, volumetric, alive, out, begin, end);
+}
+#undef SFRC_VECTOR_CLONES
+
 void forces_kernel(const BeamPass& a, std::size_t begin, std::size_t end) {
   if (a.volumetric) volumetric_beam_forces(a, begin, end);
   else beam_forces(a, begin, end);
@@ -297,6 +308,22 @@ void product_kernel(const BeamPass& a, std::size_t begin, std::size_t end) {
 }
 
 }  // namespace
+
+void BeamBonds::mean_strains(const Particles& p, const double* field, std::size_t width) const {
+  const std::size_t nb = L0_.size();
+  const std::size_t blocks = (nb + kSumBlock - 1) / kSumBlock;
+#pragma omp for schedule(static)
+  for (std::size_t block = 0; block < blocks; ++block) {
+    const std::size_t begin = block * kSumBlock, end = std::min(nb, (block + 1) * kSumBlock);
+    if (width == 2)
+      configuration_and_field_strains(ij_.data(), p.x.data(), field, L0_.data(), volumetric_.data(), alive_.data(),
+                                      bond_strain_.data(), begin, end);
+    else
+      configuration_strains(ij_.data(), p.x.data(), L0_.data(), volumetric_.data(), alive_.data(), bond_strain_.data(),
+                            begin, end);
+  }
+  gather_.weighted_sum(bond_strain_.data(), width, inverse_weight_.data(), mean_strain_.data(), p.size());
+}
 
 BeamPass BeamBonds::pass(const Particles& p, std::size_t mean_width) const {
   BeamPass a;
@@ -401,9 +428,9 @@ void BeamBonds::breakable_loop(const Particles& p, double* f, double* m, BondEne
           const Q4 c = load4(&c_[4 * b]);
           BeamResult r;
           if (a.volumetric) {
-            r = beam_evaluate<true>(xi, xj, qi, qj, di, dj, c, L0_[b], k_[b], a.volumetric[2 * b],
-                                    0.5 * a.volumetric[2 * b + 1] * (a.mean[i] + a.mean[j]));
-            r.e_axial += volumetric_energy(r.length, L0_[b], a.volumetric[2 * b + 1], a.mean[i], a.mean[j]);
+            const double kv = volumetric_[b] * L0_[b];
+            r = beam_evaluate<true>(xi, xj, qi, qj, di, dj, c, L0_[b], k_[b], volumetric_[b], 0.5 * kv * (a.mean[i] + a.mean[j]));
+            r.e_axial += volumetric_energy(r.length, L0_[b], kv, a.mean[i], a.mean[j]);
           } else {
             r = beam_evaluate(xi, xj, qi, qj, di, dj, c, L0_[b], k_[b]);
           }
@@ -504,7 +531,7 @@ void BeamBonds::add_frequency_bounds(const Particles& p, double* lt, double* lr)
     const double L = L0_[b];
     // The volumetric term: its stiffness lies between the element's with kn (1 + b) (b > 0) and
     // none (b < 0), since a weighted mean minimises the weighted squares (beam.hpp).
-    const double kn = volumetric() ? k.kn + std::fmax(volumetric_[2 * b], 0.0) : k.kn;
+    const double kn = volumetric() ? k.kn + std::fmax(volumetric_[b], 0.0) : k.kn;
     const double ktt = std::fmax(kn, 12.0 * k.kb / (L * L));
     const double ktr = 6.0 * k.kb / L;
     const double krr_same = std::fmax(k.kt, 4.0 * k.kb), krr_other = std::fmax(k.kt, 2.0 * k.kb);
@@ -527,7 +554,7 @@ void BeamBonds::for_each_element(const Particles& p, const ElementSink& sink) co
     const double L = norm(d);
     const V3 n = (1.0 / L) * d;
     BeamStiffness kb = k_[b];
-    if (volumetric()) kb.kn += volumetric_[2 * b];  // kn (1 + b); the coupling is strain_averaging()
+    if (volumetric()) kb.kn += volumetric_[b];  // kn (1 + b); the coupling is strain_averaging()
     for (int col = 0; col < 12; ++col) {
       double e[12] = {0};
       e[col] = 1.0;
@@ -562,8 +589,8 @@ std::vector<BondArray> BeamBonds::outputs(const Particles& p) const {
     moment.values[b] = r.bending_moment;
     strain.values[b] = r.axial_force / (k_[b].kn * L0_[b]);
     if (volumetric())
-      normal.values[b] = beam_evaluate<true>(xi, xj, qi, qj, di, dj, load4(&c_[4 * b]), L0_[b], k_[b], volumetric_[2 * b],
-                                             0.5 * volumetric_[2 * b + 1] * (mean_strain_[i] + mean_strain_[j]))
+      normal.values[b] = beam_evaluate<true>(xi, xj, qi, qj, di, dj, load4(&c_[4 * b]), L0_[b], k_[b], volumetric_[b],
+                                             0.5 * (volumetric_[b] * L0_[b]) * (mean_strain_[i] + mean_strain_[j]))
                              .axial_force;
   }
   return {normal, moment, strain, state};
@@ -587,7 +614,7 @@ void BeamBonds::save(io::Group& g) const {
   g.write("strength", strength_, {m}, "Pa");
   g.write("kind", kind_, {m}, "1");
   g.write("intact", alive_, {m}, "1");
-  if (volumetric()) g.write("volumetric", volumetric_, {m, 2}, "N/m, N");
+  if (volumetric()) g.write("volumetric", volumetric_, {m}, "N/m");
 }
 
 void BeamBonds::load(const io::Group& g) {
@@ -611,7 +638,7 @@ void BeamBonds::load(const io::Group& g) {
   }
   volumetric_.clear();
   inverse_weight_.clear();
-  if (g.exists("volumetric")) volumetric_ = g.read<double>("volumetric", {m, 2});
+  if (g.exists("volumetric")) volumetric_ = g.read<double>("volumetric", {m}, "N/m");
   gather_ = BondGather(ij_);
 }
 
@@ -626,7 +653,7 @@ StrainAveraging BeamBonds::strain_averaging(const Particles& p) const {
     if (!alive_[b]) continue;
     const V3 d = load3(&p.x[3 * ij_[2 * b + 1]]) - load3(&p.x[3 * ij_[2 * b]]);
     // t_i = sum c_b d eps_b, d eps_b = n . (u_j - u_i) / L0: w_b = c_b / L0 = kv / 2
-    store3(&s.weighted_chord[3 * b], (0.5 * volumetric_[2 * b + 1] / norm(d)) * d);
+    store3(&s.weighted_chord[3 * b], (0.5 * (volumetric_[b] * L0_[b]) / norm(d)) * d);
   }
   s.particle_scale.resize(p.size());
   for (std::size_t k = 0; k < p.size(); ++k) s.particle_scale[k] = -inverse_weight_[k];

@@ -193,7 +193,7 @@ class BeamBonds final : public BondSet {
   std::vector<double> strength_;      // [m] Pa (infinite: unbreakable)
   std::vector<std::uint8_t> kind_;    // [m]
   std::vector<std::uint8_t> alive_;   // [m] 1 intact, 0 broken
-  std::vector<double> volumetric_;  // [m][2]: kv / L0 = b kn (N/m) and kv = b kn L0 (N); empty: term off
+  std::vector<double> volumetric_;  // [m] kv / L0 = b kn (N/m; kv = b kn L0); empty: term off
   mutable std::vector<double> inverse_weight_;  // [n] 1 / C_i over the intact bonds (0: none takes part)
   mutable std::vector<double> bond_strain_;     // [m][width] scratch: c_b eps_b (and c_b d eps_b)
   mutable std::vector<double> mean_strain_;     // [n][width] scratch: ebar_i (and d ebar_i)
