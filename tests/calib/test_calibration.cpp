@@ -5,9 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
 
+#include <fmt/format.h>
+
 #include "sfrc/calib/calibration.hpp"
+#include "sfrc/core/error.hpp"
 #include "sfrc/dem/model/build.hpp"
 #include "sfrc/pack/packing.hpp"
 
@@ -122,4 +126,74 @@ TEST(Calibration, FitsInversionAndReachableRange) {
   const dem::ResolvedPhase phase = dem::resolve_phase(spec, &back, "");
   EXPECT_DOUBLE_EQ(phase.law.r, grid.r_mu);
   EXPECT_DOUBLE_EQ(phase.law.E, grid.E_mu);
+}
+
+// The calibration over (r_mu, b) with the volumetric beam term: targets from nu 0.20 (the
+// beams alone) to 0.40 (past the bonded-sphere limit of ~0.26 on this packing) are reached
+// within 0.01 and E within 2 % (mean over the axes); the grid and its fits survive the file.
+TEST(Calibration, VolumetricTermReachesPoissonRatiosPastTheBeamsLimit) {
+  CalibrationSettings s;
+  s.r_mu = {0.05, 0.1, 0.2, 0.35, 0.5, 0.7, 0.9};
+  s.volumetric = {-0.8, -0.6, -0.4, -0.2, 0.0};
+  s.degree_S = 2;
+  s.check = true;
+  const double E = 3e9;
+  for (double nu : {0.20, 0.25, 0.30, 0.33, 0.358, 0.40}) s.targets.push_back({fmt::format("nu{}", nu), E, nu});
+  const CalibrationResult r = calibrate(small_specimen(), s);
+  const dem::CalibrationTable& t = r.table;
+  ASSERT_TRUE(t.volumetric.has_value());
+  EXPECT_LT(t.nu_max, 0.3);                    // the beams alone stop short of PA6
+  EXPECT_EQ(t.r_mu.size(), s.r_mu.size());     // the b = 0 column is the paper's table
+  EXPECT_LT(t.volumetric->fit_error_nu, 2e-3);
+  EXPECT_LT(t.volumetric->fit_error_E, 0.01);
+  // nu rises as b falls at every r_mu (the term softens the deviatoric response most).
+  const std::size_t nb = s.volumetric.size();
+  for (std::size_t i = 0; i < s.r_mu.size(); ++i)
+    for (std::size_t q = 1; q < nb; ++q)
+      EXPECT_LT(t.volumetric->nu_M[i * nb + q], t.volumetric->nu_M[i * nb + q - 1]) << "r " << s.r_mu[i] << " b " << s.volumetric[q];
+  for (const TargetResult& target : r.targets) {
+    SCOPED_TRACE(target.target.name);
+    EXPECT_TRUE(target.note.empty()) << target.note;
+    EXPECT_NEAR(target.nu_check, target.target.nu, 0.01);
+    EXPECT_NEAR(target.E_check, E, 0.02 * E);
+    // The spread over x, y, z is the packing's: 0.018 at b = 0 (nu 0.20) on these 800 particles
+    // in a walled box, growing to 0.048 at nu 0.40 (docs/validation.md gives it on 20,000).
+    const auto [lo, hi] = std::minmax_element(target.nu_check_axes.begin(), target.nu_check_axes.end());
+    EXPECT_LE(*hi - *lo, 0.06);
+    // The beams alone where they reach the target, the term only past them.
+    if (target.target.nu <= t.nu_max) EXPECT_EQ(target.volumetric, 0.0);
+    else EXPECT_LT(target.volumetric, 0.0);
+  }
+
+  // The file round trip and sfrc-dem's mapping of (E, nu) and of (E, nu, r_mu) through it.
+  const std::string path = (std::filesystem::path(testing::TempDir()) / "sfrc_calibration_volumetric.h5").string();
+  write_calibration(path, r, "test", "", "", "test packing");
+  const dem::CalibrationTable back = dem::read_calibration(path);
+  ASSERT_TRUE(back.volumetric.has_value());
+  EXPECT_EQ(back.volumetric->b, t.volumetric->b);
+  EXPECT_EQ(back.volumetric->N, t.volumetric->N);
+  EXPECT_EQ(back.volumetric->T, t.volumetric->T);
+  dem::PhaseSpec spec;
+  spec.E = E;
+  spec.nu = 0.33;
+  spec.field = "matrix";
+  const dem::ResolvedPhase pa6 = dem::resolve_phase(spec, &back, "scene.yaml");
+  EXPECT_DOUBLE_EQ(pa6.law.volumetric, r.targets[3].volumetric);
+  EXPECT_DOUBLE_EQ(pa6.law.r, r.targets[3].r_mu);
+  spec.r_mu = 0.35;  // b chosen at the phase's own r_mu: a stronger term at a thicker beam
+  const dem::ResolvedPhase thick = dem::resolve_phase(spec, &back, "scene.yaml");
+  EXPECT_DOUBLE_EQ(thick.law.r, 0.35);
+  EXPECT_LT(thick.law.volumetric, pa6.law.volumetric);
+  EXPECT_NEAR(back.volumetric->nu_at(0.35, thick.law.volumetric), 0.33, 1e-9);
+  // Outside the calibrated region: an error naming the key, the value and the range.
+  spec.r_mu.reset();
+  spec.nu = 0.47;
+  try {
+    dem::resolve_phase(spec, &back, "scene.yaml");
+    ADD_FAILURE() << "nu 0.47 accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.context().field, "matrix.nu");
+    EXPECT_EQ(e.context().value, "0.47");
+    EXPECT_NE(e.context().allowed.find("at r_mu = 0.05"), std::string::npos) << e.context().allowed;
+  }
 }

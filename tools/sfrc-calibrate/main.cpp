@@ -24,11 +24,12 @@ int main(int argc, char** argv) {
     spdlog::info("{} particles, {} bonds (coordination {:.3f}, compacity {:.4f}): {} r_mu values x {} axes", sp.radius.size(),
                  sp.pairs.size() / 2, 2.0 * static_cast<double>(sp.pairs.size() / 2) / static_cast<double>(sp.radius.size()),
                  sp.box.compacity, s.r_mu.size(), s.axes.size());
-    Progress progress("calibration", static_cast<double>(s.r_mu.size()));
+    Progress progress("calibration", static_cast<double>(s.r_mu.size() * s.volumetric.size()));
     std::size_t done = 0;
     const calib::CalibrationResult r = calib::calibrate(sp, s, [&](const calib::GridPoint& p) {
-      progress.update(static_cast<double>(++done), fmt::format("r_mu {} nu {:.4f} E/E_mu {:.4g}", p.r, p.nu_mean, p.E_mean));
-      spdlog::debug("r_mu {}: nu_M {:.5f}, E_M / E_mu {:.5g} ({:.2f} s)", p.r, p.nu_mean, p.E_mean, p.seconds);
+      progress.update(static_cast<double>(++done),
+                      fmt::format("r_mu {} b {} nu {:.4f} E/E_mu {:.4g}", p.r, p.b, p.nu_mean, p.E_mean));
+      spdlog::debug("r_mu {}, b {}: nu_M {:.5f}, E_M / E_mu {:.5g} ({:.2f} s)", p.r, p.b, p.nu_mean, p.E_mean, p.seconds);
     });
     progress.finish();
     calib::write_calibration(inv.output, r, "sfrc-calibrate", inv.command_line, inv.config.dump(), inv.inputs[0]);
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
     for (const auto& p : r.points) {
       Json g = Json::object();
       g["r_mu"] = p.r;
+      g["volumetric"] = p.b;
       g["nu_M"] = p.nu_mean;
       g["E_M_over_E_mu"] = p.E_mean;
       g["seconds"] = p.seconds;
@@ -50,6 +52,12 @@ int main(int argc, char** argv) {
     j["nu_max"] = t.nu_max;
     j["fit_error_r"] = t.fit_error_r;
     j["fit_error_E"] = t.fit_error_E;
+    if (t.volumetric) {
+      j["fit_error_nu_over_b"] = t.volumetric->fit_error_nu;
+      j["fit_error_E_over_b"] = t.volumetric->fit_error_E;
+      spdlog::info("fits over (r_mu, b in [{}, {}]): nu_M within {:.2e}, E_M / E_mu within {:.2e} (relative)",
+                   t.volumetric->b.front(), t.volumetric->b.back(), t.volumetric->fit_error_nu, t.volumetric->fit_error_E);
+    }
     j["P"] = Json::Array(t.P.begin(), t.P.end());
     j["S"] = Json::Array(t.S.begin(), t.S.end());
     Json targets = Json::object();
@@ -60,6 +68,7 @@ int main(int argc, char** argv) {
       k["nu_used"] = tr.nu_used;
       k["r_mu"] = tr.r_mu;
       k["E_mu"] = tr.E_mu;
+      k["volumetric"] = tr.volumetric;
       if (!tr.note.empty()) {
         k["note"] = tr.note;
         spdlog::warn("{}", tr.note);
@@ -68,8 +77,8 @@ int main(int argc, char** argv) {
         k["E_check"] = tr.E_check;
         k["nu_check"] = tr.nu_check;
       }
-      spdlog::info("{}: E = {:.4g} GPa, nu = {} -> r_mu = {:.4f}, E_mu = {:.5g} GPa{}", tr.target.name, tr.target.E / 1e9,
-                   tr.target.nu, tr.r_mu, tr.E_mu / 1e9,
+      spdlog::info("{}: E = {:.4g} GPa, nu = {} -> r_mu = {:.4f}, E_mu = {:.5g} GPa, b = {:.4f}{}", tr.target.name,
+                   tr.target.E / 1e9, tr.target.nu, tr.r_mu, tr.E_mu / 1e9, tr.volumetric,
                    tr.E_check > 0 ? fmt::format(" (check: E = {:.4g} GPa, nu = {:.4f})", tr.E_check / 1e9, tr.nu_check) : "");
       targets[tr.target.name] = k;
     }

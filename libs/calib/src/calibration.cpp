@@ -34,6 +34,14 @@ CalibrationSettings read_calibration_settings(const Config& c) {
   // The fits need distinct grid points: a repeated r_mu adds a point that says nothing new.
   if (std::adjacent_find(s.r_mu.begin(), s.r_mu.end()) != s.r_mu.end())
     c.fail("r_mu", "a value is given twice: the fits need distinct grid points", "3 or more distinct values in (0, 1]");
+  if (c.has("volumetric")) {
+    s.volumetric = c.quantities("volumetric", dim::none, Range::closed(dem::kVolumetricMin, dem::kVolumetricMax));
+    s.volumetric.push_back(0.0);
+    std::sort(s.volumetric.begin(), s.volumetric.end());
+    s.volumetric.erase(std::unique(s.volumetric.begin(), s.volumetric.end()), s.volumetric.end());
+    if (s.volumetric.size() < 2)
+      c.fail("volumetric", "no value of b besides 0", fmt::format("values in [{}, {}]", dem::kVolumetricMin, dem::kVolumetricMax));
+  }
   s.nu_mu = c.number("nu_mu", 0.3, Range::open(-1.0, 0.5));
   s.E_mu = c.quantity("E_mu", "1 GPa", dim::pressure, Range::positive());
   s.axes.clear();
@@ -48,10 +56,14 @@ CalibrationSettings read_calibration_settings(const Config& c) {
   if (const auto d = c.optional_section("degree")) {
     s.degree_P = static_cast<int>(d->integer("P", 3, Range::closed(1, 8)));
     s.degree_S = static_cast<int>(d->integer("S", 3, Range::closed(0, 8)));
+    s.degree_r = static_cast<int>(d->integer("r", 3, Range::closed(1, 8)));
+    s.degree_b = static_cast<int>(d->integer("b", 3, Range::closed(1, 8)));
   }
+  s.degree_b = std::min(s.degree_b, static_cast<int>(s.volumetric.size()) - 1);
   const int points = static_cast<int>(s.r_mu.size());
-  if (s.degree_P >= points || s.degree_S >= points)
-    c.fail("degree", fmt::format("a degree of {} needs more than {} grid points", std::max(s.degree_P, s.degree_S), points),
+  if (s.degree_P >= points || s.degree_S >= points || (s.volumetric.size() > 1 && s.degree_r >= points))
+    c.fail("degree", fmt::format("a degree of {} needs more than {} grid points",
+                       std::max({s.degree_P, s.degree_S, s.volumetric.size() > 1 ? s.degree_r : 0}), points),
            "degrees below the number of r_mu values");
   s.check = c.boolean("check", true);
   if (const auto l = c.optional_section("linear")) {
@@ -100,6 +112,45 @@ std::vector<double> fit_polynomial(const std::vector<double>& x, const std::vect
   return std::vector<double>(c.data(), c.data() + c.size());
 }
 
+std::vector<double> fit_polynomial_2d(const std::vector<double>& x, const std::vector<double>& y,
+                                      const std::vector<double>& z, int dx, int dy) {
+  const std::size_t n = x.size();
+  const int columns = (dx + 1) * (dy + 1);
+  Eigen::MatrixXd V(static_cast<Eigen::Index>(n), columns);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int p = 0; p <= dx; ++p)
+      for (int q = 0; q <= dy; ++q)
+        V(static_cast<Eigen::Index>(i), p * (dy + 1) + q) = std::pow(x[i], p) * std::pow(y[i], q);
+    b(static_cast<Eigen::Index>(i)) = z[i];
+  }
+  const Eigen::VectorXd c = V.colPivHouseholderQr().solve(b);
+  return std::vector<double>(c.data(), c.data() + c.size());
+}
+
+namespace {
+// The tensile tests of one law over the settings' axes.
+GridPoint grid_point(const dem::Specimen& sp, double r, double b, const CalibrationSettings& s) {
+  const auto tp = std::chrono::steady_clock::now();
+  GridPoint p;
+  p.r = r;
+  p.b = b;
+  dem::BeamLaw law{s.E_mu, r, s.nu_mu};
+  law.volumetric = b;
+  for (int a : s.axes) {
+    const TensileValues v = tensile_values(sp, law, a, s);
+    p.nu.push_back(v.nu);
+    p.E_over_E_mu.push_back(v.E_over_E_mu);
+  }
+  for (std::size_t k = 0; k < p.nu.size(); ++k) {
+    p.nu_mean += p.nu[k] / static_cast<double>(p.nu.size());
+    p.E_mean += p.E_over_E_mu[k] / static_cast<double>(p.nu.size());
+  }
+  p.seconds = seconds_since(tp);
+  return p;
+}
+}  // namespace
+
 CalibrationResult calibrate(const dem::Specimen& sp, const CalibrationSettings& s,
                             const std::function<void(const GridPoint&)>& on_point) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -110,26 +161,39 @@ CalibrationResult calibrate(const dem::Specimen& sp, const CalibrationSettings& 
   res.compacity = sp.box.compacity;
   dem::CalibrationTable& t = res.table;
   t.nu_mu = s.nu_mu;
-  for (double r : s.r_mu) {
-    const auto tp = std::chrono::steady_clock::now();
-    GridPoint p;
-    p.r = r;
-    const dem::BeamLaw law{s.E_mu, r, s.nu_mu};
-    for (int a : s.axes) {
-      const TensileValues v = tensile_values(sp, law, a, s);
-      p.nu.push_back(v.nu);
-      p.E_over_E_mu.push_back(v.E_over_E_mu);
+  const bool over_b = s.volumetric.size() > 1;
+  dem::CalibrationTable::VolumetricGrid grid;
+  grid.b = s.volumetric;
+  for (double r : s.r_mu)
+    for (double b : s.volumetric) {
+      const GridPoint p = grid_point(sp, r, b, s);
+      res.points.push_back(p);
+      if (b == 0.0) {
+        t.r_mu.push_back(r);
+        t.nu_M.push_back(p.nu_mean);
+        t.E_M_over_E_mu.push_back(p.E_mean);
+      }
+      grid.nu_M.push_back(p.nu_mean);
+      grid.E_M_over_E_mu.push_back(p.E_mean);
+      if (on_point) on_point(p);
     }
-    for (std::size_t k = 0; k < p.nu.size(); ++k) {
-      p.nu_mean += p.nu[k] / static_cast<double>(p.nu.size());
-      p.E_mean += p.E_over_E_mu[k] / static_cast<double>(p.nu.size());
+  if (over_b) {
+    std::vector<double> rr, bb, ratio;
+    for (const auto& p : res.points) {
+      rr.push_back(p.r);
+      bb.push_back(p.b);
+      ratio.push_back(p.E_mean / (p.r * p.r));
     }
-    p.seconds = seconds_since(tp);
-    res.points.push_back(p);
-    t.r_mu.push_back(r);
-    t.nu_M.push_back(p.nu_mean);
-    t.E_M_over_E_mu.push_back(p.E_mean);
-    if (on_point) on_point(p);
+    grid.degree_r = s.degree_r;
+    grid.degree_b = s.degree_b;
+    grid.N = fit_polynomial_2d(rr, bb, grid.nu_M, s.degree_r, s.degree_b);
+    grid.T = fit_polynomial_2d(rr, bb, ratio, s.degree_r, s.degree_b);
+    for (std::size_t k = 0; k < rr.size(); ++k) {
+      grid.fit_error_nu = std::max(grid.fit_error_nu, std::fabs(grid.nu_at(rr[k], bb[k]) - grid.nu_M[k]));
+      grid.fit_error_E = std::max(grid.fit_error_E, std::fabs(grid.stiffness_ratio(rr[k], bb[k]) - grid.E_M_over_E_mu[k]) /
+                                                        grid.E_M_over_E_mu[k]);
+    }
+    t.volumetric = std::move(grid);
   }
   // eq. 5: r = P(nu); eq. 6 through E_M / E_mu = r^2 S(r) (E_M ~ r^2 as r -> 0: axial beams).
   t.P = fit_polynomial(t.nu_M, t.r_mu, s.degree_P);
@@ -156,6 +220,7 @@ CalibrationResult calibrate(const dem::Specimen& sp, const CalibrationSettings& 
     tr.nu_used = r.nu_used;
     tr.r_mu = r.law.r;
     tr.E_mu = r.law.E;
+    tr.volumetric = r.law.volumetric;
     tr.note = r.note;
     if (s.check) {
       double E = 0, nu = 0;
@@ -163,6 +228,7 @@ CalibrationResult calibrate(const dem::Specimen& sp, const CalibrationSettings& 
         const TensileValues v = tensile_values(sp, r.law, a, s);
         E += v.E_over_E_mu * r.law.E / static_cast<double>(s.axes.size());
         nu += v.nu / static_cast<double>(s.axes.size());
+        tr.nu_check_axes.push_back(v.nu);
       }
       tr.E_check = E;
       tr.nu_check = nu;
@@ -198,11 +264,36 @@ void write_calibration(const std::string& path, const CalibrationResult& r, cons
   const std::size_t axes = r.points.empty() ? 0 : r.points[0].nu.size();
   std::vector<double> nu_axes, E_axes;
   for (const auto& p : r.points) {
+    if (p.b != 0.0) continue;
     nu_axes.insert(nu_axes.end(), p.nu.begin(), p.nu.end());
     E_axes.insert(E_axes.end(), p.E_over_E_mu.begin(), p.E_over_E_mu.end());
   }
   g.write("nu_M_per_axis", nu_axes, {k, axes}, "1");
   g.write("E_M_over_E_mu_per_axis", E_axes, {k, axes}, "1");
+  if (t.volumetric) {
+    const auto& v = *t.volumetric;
+    const std::size_t nb = v.b.size();
+    io::Group vg = g.create_group("volumetric");
+    vg.write("b", v.b, {nb}, "1");
+    vg.write("nu_M", v.nu_M, {k, nb}, "1");
+    vg.write("E_M_over_E_mu", v.E_M_over_E_mu, {k, nb}, "1");
+    const std::size_t rows = static_cast<std::size_t>(v.degree_r + 1), cols = static_cast<std::size_t>(v.degree_b + 1);
+    vg.write("N", v.N, {rows, cols}, "1");
+    vg.write("T", v.T, {rows, cols}, "1");
+    std::vector<double> nu_b_axes, E_b_axes;
+    for (const auto& p : r.points) {
+      nu_b_axes.insert(nu_b_axes.end(), p.nu.begin(), p.nu.end());
+      E_b_axes.insert(E_b_axes.end(), p.E_over_E_mu.begin(), p.E_over_E_mu.end());
+    }
+    vg.write("nu_M_per_axis", nu_b_axes, {k, nb, axes}, "1");
+    vg.write("E_M_over_E_mu_per_axis", E_b_axes, {k, nb, axes}, "1");
+    vg.set_attribute("degree_r", static_cast<std::int64_t>(v.degree_r));
+    vg.set_attribute("degree_b", static_cast<std::int64_t>(v.degree_b));
+    vg.set_attribute("fit_error_nu", v.fit_error_nu);
+    vg.set_attribute("fit_error_E", v.fit_error_E);
+    vg.set_attribute("N_meaning", "nu_M = sum_pq N[p][q] r_mu^p b^q");
+    vg.set_attribute("T_meaning", "E_M / E_mu = r_mu^2 sum_pq T[p][q] r_mu^p b^q");
+  }
   f.set_attribute("source", source);
   f.set_attribute("particle_count", static_cast<std::int64_t>(r.particles));
   f.set_attribute("bond_count", static_cast<std::int64_t>(r.bonds));
@@ -217,6 +308,7 @@ void write_calibration(const std::string& path, const CalibrationResult& r, cons
     tg.set_attribute("reachable", tr.note.empty() ? std::int64_t{1} : std::int64_t{0});
     tg.set_attribute("r_mu", tr.r_mu);
     tg.set_attribute("E_mu", tr.E_mu);
+    tg.set_attribute("volumetric", tr.volumetric);
     tg.set_attribute("note", tr.note);
     if (tr.E_check > 0) {
       tg.set_attribute("E_check", tr.E_check);
@@ -230,7 +322,8 @@ CostEstimate calibration_cost(const Config& config, const InputSizes& inputs) {
   const double n = inputs.particles;
   const double solves =
       static_cast<double>(std::max<std::size_t>(1, config.has("r_mu") ? config.strings("r_mu").size() : 10)) *
-      static_cast<double>(std::max<std::size_t>(1, config.has("axes") ? config.strings("axes").size() : 3));
+      static_cast<double>(std::max<std::size_t>(1, config.has("axes") ? config.strings("axes").size() : 3)) *
+      static_cast<double>(config.has("volumetric") ? config.strings("volumetric").size() + 1 : 1);
   return {solves * 6.5e-5 * n, 14.5e3 * n};
 }
 

@@ -63,3 +63,33 @@
   exit: 1
   stderr: [f.h5, "the specimen is a 'packing'"]
   absent: ["{tmp}/cal.h5"]
+
+# The calibration over (r_mu, b): PA6's nu = 0.33, past the beams' limit on this packing
+# (~0.26), is reached with the volumetric term, and sfrc-dem maps (E, nu) through it to the
+# same b; its tensile test gives back nu and E (the inputs).
+- name: calibrate_over_b_reaches_pa6_poisson_ratio
+  files:
+    cal.yaml: |
+      r_mu: [0.05, 0.2, 0.4, 0.7]
+      volumetric: [-0.6, -0.3]
+      axes: [x]
+      degree: {P: 2, S: 2, r: 2, b: 2}
+      targets: {matrix: {E: 3 GPa, nu: 0.33}}
+    tensile.yaml: |
+      scene: tensile
+      material: {E: 3 GPa, nu: 0.33}
+      tensile: {axis: x}
+      solver: linear-static
+  run: >-
+    sfrc-pack -o pack.h5 --set particles=400 --set compacity=0.55 -q &&
+    {bin}/sfrc-calibrate cal.yaml pack.h5 -o cal.h5 -q &&
+    {bin}/sfrc-dem tensile.yaml pack.h5 cal.h5 -o run.h5 --json
+  json: [phases.0.volumetric, phases.0.r_mu, tensile.E]
+  values: {tensile.nu: [0.33, 0.01], tensile.E: [3.0e9, 0.09e9], phases.0.nu_used: [0.33, 1e-12]}
+  creates: ["{tmp}/cal.h5", "{tmp}/run.h5"]
+
+- name: calibrate_volumetric_out_of_range
+  run: sfrc-pack -o pack.h5 --set particles=300 --set compacity=0.55 -q && {bin}/sfrc-calibrate pack.h5 -o cal.h5 --set volumetric=[-1.5]
+  exit: 1
+  stderr: [volumetric, "-1.5", "[-0.9, 4]"]
+  absent: ["{tmp}/cal.h5"]

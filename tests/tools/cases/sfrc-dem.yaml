@@ -204,3 +204,27 @@
   exit: 1
   stderr: [SFRC_MEMORY_BYTES, lots, "(0, inf) bytes"]
   absent: ["{tmp}/p.h5"]
+
+# The volumetric beam term's b outside the range where bonded packings stay positive definite.
+- name: dem_volumetric_out_of_range
+  files:
+    tensile.yaml: |
+      scene: tensile
+      solver: linear-static
+      material: {E_mu: 10 GPa, r_mu: 0.5, volumetric: -2}
+  run: sfrc-pack -o pack.h5 --set particles=300 --set compacity=0.55 -q && {bin}/sfrc-dem tensile.yaml pack.h5 -o run.h5
+  exit: 1
+  stderr: [material.volumetric, "-2", "[-0.9, 4]"]
+  absent: ["{tmp}/run.h5"]
+
+# With E and nu the calibration chooses b: a b beside them is refused.
+- name: dem_volumetric_with_macroscopic_moduli
+  files:
+    tensile.yaml: |
+      scene: tensile
+      solver: linear-static
+      material: {E: 3 GPa, nu: 0.33, volumetric: -0.4}
+  run: sfrc-pack -o pack.h5 --set particles=300 --set compacity=0.55 -q && {bin}/sfrc-dem tensile.yaml pack.h5 -o run.h5
+  exit: 1
+  stderr: [material.volumetric, "the calibration chooses it"]
+  absent: ["{tmp}/run.h5"]

@@ -64,8 +64,9 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
                br.particles, br.bonds, br.bonds_by_kind[0], br.bonds_by_kind[1], br.bonds_by_kind[2],
                static_cast<double>(br.bytes) / 1048576.0, omp_get_max_threads());
   for (std::size_t k = 0; k < mat.phases.size(); ++k)
-    spdlog::info("phase {}: E_mu = {:.5g} GPa, r_mu = {:.4g}, nu_mu = {}{}", mat.phases[k].name, mat.phases[k].law.E / 1e9,
+    spdlog::info("phase {}: E_mu = {:.5g} GPa, r_mu = {:.4g}, nu_mu = {}{}{}", mat.phases[k].name, mat.phases[k].law.E / 1e9,
                  mat.phases[k].law.r, mat.phases[k].law.nu,
+                 mat.phases[k].law.volumetric != 0 ? fmt::format(", volumetric b = {:.4f}", mat.phases[k].law.volumetric) : "",
                  mat.phases[k].calibrated ? fmt::format(" (from E = {:.4g} GPa, nu = {:.4f} by {})", mat.phases[k].E_target / 1e9,
                                                         mat.phases[k].nu_used, in.calibration->source)
                                           : "");
@@ -84,6 +85,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
     j["E_mu"] = p.law.E;
     j["r_mu"] = p.law.r;
     j["nu_mu"] = p.law.nu;
+    j["volumetric"] = p.law.volumetric;
     if (p.calibrated) {
       j["nu_target"] = p.nu_target;
       j["nu_used"] = p.nu_used;

@@ -24,6 +24,11 @@ struct Target {
 
 struct CalibrationSettings {
   std::vector<double> r_mu{0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
+  // b of the volumetric beam term (beam.hpp): {0} is the paper's calibration; more values make
+  // the grid (r_mu, b), its fits nu_M(r, b) and E_M / E_mu (r, b), and let targets past the
+  // beams' Poisson limit be reached. 0 is always among them.
+  std::vector<double> volumetric{0.0};
+  int degree_r = 3, degree_b = 3;    // of the fits over (r, b) (degree_b at most the b values - 1)
   double nu_mu = 0.3;
   double E_mu = 1e9;                 // reference beam modulus (E_M scales with it)
   std::vector<int> axes{0, 1, 2};    // tensile directions averaged
@@ -35,12 +40,14 @@ struct CalibrationSettings {
   dem::LinearSettings linear;
   std::vector<Target> targets;
 };
-// Keys: r_mu (list), nu_mu, E_mu, axes ([x, y, z]), strain, faces, depth, gauge, degree {P, S},
-// check, linear {...} (as sfrc-dem), targets {name: material or {E, nu}}.
+// Keys: r_mu (list), volumetric (list of b), nu_mu, E_mu, axes ([x, y, z]), strain, faces,
+// depth, gauge, degree {P, S, r, b}, check, linear {...} (as sfrc-dem), targets {name: material
+// or {E, nu}}.
 CalibrationSettings read_calibration_settings(const Config& c);
 
 struct GridPoint {
   double r = 0;
+  double b = 0;  // of the volumetric term
   std::vector<double> nu, E_over_E_mu;  // per axis
   double nu_mean = 0, E_mean = 0;       // E_M / E_mu
   double seconds = 0;
@@ -50,7 +57,9 @@ struct TargetResult {
   Target target;
   double nu_used = 0;
   double r_mu = 0, E_mu = 0;
+  double volumetric = 0;                // b (0: the beams alone)
   std::string note;                     // out of reach: what was done
+  std::vector<double> nu_check_axes;    // the check per tensile axis
   double E_check = 0, nu_check = 0;     // the tensile test at (E_mu, r_mu), when checked
 };
 
@@ -75,6 +84,10 @@ CalibrationResult calibrate(const dem::Specimen& specimen, const CalibrationSett
 
 // Least-squares polynomial (ascending coefficients) of degree d through (x, y).
 std::vector<double> fit_polynomial(const std::vector<double>& x, const std::vector<double>& y, int degree);
+// Least-squares tensor-product polynomial z = sum_pq c[p][q] x^p y^q, p <= dx, q <= dy
+// (c row-major, (dx + 1) x (dy + 1)).
+std::vector<double> fit_polynomial_2d(const std::vector<double>& x, const std::vector<double>& y,
+                                      const std::vector<double>& z, int dx, int dy);
 
 // Writes a file of kind `calibration` (docs/file-formats.md).
 void write_calibration(const std::string& path, const CalibrationResult& result, const std::string& tool,

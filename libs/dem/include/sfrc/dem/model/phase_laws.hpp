@@ -30,6 +30,22 @@ struct CalibrationTable {
 
   double r_of_nu(double nu) const;                 // P
   double stiffness_ratio(double r) const;          // E_M / E_mu = r^2 S(r)
+
+  // With the volumetric beam term (sfrc-calibrate `volumetric: [b ...]`): the grid over (r_mu, b)
+  // and its least-squares fits, tensor-product polynomials in r and b,
+  //   nu_M(r, b) = sum_pq N[p][q] r^p b^q,   E_M / E_mu (r, b) = r^2 sum_pq T[p][q] r^p b^q.
+  // The 1-D fields above are then those of its b = 0 column.
+  struct VolumetricGrid {
+    std::vector<double> b;                 // [nb], ascending, holds 0
+    std::vector<double> nu_M, E_M_over_E_mu;  // [nr][nb]
+    std::vector<double> N, T;              // [degree_r + 1][degree_b + 1]
+    int degree_r = 0, degree_b = 0;
+    double fit_error_nu = 0;               // max |nu_M(r, b) - measured| over the grid
+    double fit_error_E = 0;                // max relative error of E_M / E_mu (r, b) over the grid
+    double nu_at(double r, double b) const;
+    double stiffness_ratio(double r, double b) const;
+  };
+  std::optional<VolumetricGrid> volumetric;
 };
 
 // Reads a file of kind `calibration` (checked).
@@ -58,10 +74,14 @@ struct ResolvedPhase {
   bool calibrated = false;
   double E_target = 0;                // with a calibration: the macroscopic modulus
   double nu_target = 0, nu_used = 0;  // with a calibration: the target and the reachable value used
+  double fit_error_nu = 0;            // with a calibration over b: the fit's error on nu_M at the grid points
   std::string note;                   // e.g. "nu 0.33 out of reach (max 0.276): 0.276 used"
 };
 // Resolves a phase: direct parameters, or (E, nu) through the calibration (a target nu outside
-// the reachable range is replaced by the nearest reachable value, and the note says so).
+// the reachable range is replaced by the nearest reachable value, and the note says so). With a
+// calibration over (r_mu, b): b = 0 and r_mu from the fit where that reaches nu (the paper's
+// beams), else the b that reaches it at the grid's r_mu of the highest (or lowest) nu, or at
+// the phase's own r_mu when it gives one; a target outside the calibrated region is an error.
 // Throws sfrc::Error naming the field when neither is possible.
 ResolvedPhase resolve_phase(const PhaseSpec& spec, const CalibrationTable* calibration, const std::string& config_file);
 
