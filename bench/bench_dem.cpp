@@ -4,11 +4,15 @@
 //                                  with and without the volumetric term
 //   bench_dem explicit-dcb [n ...] the same on the DCB's beam, with and without its interface links
 //   bench_dem explicit-loop n s    the plain step alone for s seconds (for perf stat -p)
+//   bench_dem volumetric-bound [n] smallest eigenvalue of the free stiffness against b of the
+//                                  volumetric term (dense, n particles: where positive definiteness ends)
 //   bench_dem linear [n ...]       linear-static tensile solve of a cube: AMG-CG (and CHOLMOD up to 30k)
 //   bench_dem cantilever [n ...]   slender cantilever (length / thickness 20) under a tip load
 //   bench_dem beams                the analytical beam checks (values)
 //   bench_dem timestep             eq. 9 against Lanczos; eq. 10 against Belytschko
 #include <omp.h>
+
+#include <Eigen/Dense>
 
 #include <cmath>
 #include <cstdio>
@@ -307,6 +311,46 @@ void bench_time_step() {
 
 }  // namespace
 
+// The free stiffness K (elements + strain averaging) of a packing, dense, for b down past the
+// range the readers accept: its lowest eigenvalue above the six rigid-body modes, relative to
+// the highest. Negative: the network is no longer positive definite.
+void bench_volumetric_bound(std::size_t n) {
+  const Specimen sp = specimen(n, {1e-3, 1e-3, 1e-3}, 0.5);
+  std::printf("| particles | z | r_mu | b | lowest eigenvalue / highest (7th of the spectrum) |\n|---:|---:|---:|---:|---:|\n");
+  for (double r : {0.05, 0.3, 0.5}) {
+    for (double b : {0.0, -0.5, -0.8, -0.9, -0.95, -1.0, -1.05, -1.1, -1.2, -1.4}) {
+      BeamLaw law{10e9, r, 0.3};
+      law.volumetric = b;
+      Model m = build_model(sp, {law, law, law}, {1000, 1000});
+      const std::size_t N = 6 * m.size();
+      const BlockMatrix K = assemble_stiffness(m);
+      const StrainAveraging avg = m.beams()->strain_averaging(m.particles);
+      Eigen::MatrixXd D(static_cast<Eigen::Index>(N), static_cast<Eigen::Index>(N));
+      std::vector<double> e(N, 0.0), y(N);
+      for (std::size_t c = 0; c < N; ++c) {
+        e[c] = 1.0;
+        std::fill(y.begin(), y.end(), 0.0);
+        K.multiply(e.data(), y.data());
+        avg.add_product(e.data(), y.data());
+        for (std::size_t r2 = 0; r2 < N; ++r2) D(static_cast<Eigen::Index>(r2), static_cast<Eigen::Index>(c)) = y[r2];
+        e[c] = 0.0;
+      }
+      if (D.diagonal().minCoeff() <= 0) {  // indefinite already on the diagonal
+        std::printf("| %zu | %.2f | %.2f | %.2f | a diagonal entry <= 0 |\n", m.size(),
+                    2.0 * static_cast<double>(m.bond_count()) / static_cast<double>(m.size()), r, b);
+        continue;
+      }
+      // Diagonal scaling (rotations and translations have different units).
+      Eigen::VectorXd s = D.diagonal().cwiseSqrt().cwiseInverse();
+      const Eigen::MatrixXd A = s.asDiagonal() * D * s.asDiagonal();
+      const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (A + A.transpose()), Eigen::EigenvaluesOnly).eigenvalues();
+      std::printf("| %zu | %.2f | %.2f | %.2f | %.3e |\n", m.size(), 2.0 * static_cast<double>(m.bond_count()) / static_cast<double>(m.size()),
+                  r, b, ev(6) / ev(static_cast<Eigen::Index>(N) - 1));
+      std::fflush(stdout);
+    }
+  }
+}
+
 int main(int argc, char** argv) {
   log::init(-1);
   Progress::set_mode(Progress::Mode::silent);
@@ -330,11 +374,14 @@ int main(int argc, char** argv) {
   } else if (what == "beams") {
     bench::print_header("Cohesive beams against Euler-Bernoulli (chain of 21 particles, clamped, tip load, CHOLMOD)", argc, argv);
     bench_beams();
+  } else if (what == "volumetric-bound") {
+    bench::print_header("The volumetric term's b against positive definiteness (dense spectrum of the free stiffness)", argc, argv);
+    bench_volumetric_bound(sizes.empty() ? 300 : sizes[0]);
   } else if (what == "timestep") {
     bench::print_header("Time step: eq. 9 against the highest frequency; eq. 10 against Belytschko's bound", argc, argv);
     bench_time_step();
   } else {
-    std::fprintf(stderr, "usage: bench_dem explicit|explicit-dcb|linear|cantilever|beams|timestep [n ...]\n");
+    std::fprintf(stderr, "usage: bench_dem explicit|explicit-dcb|linear|cantilever|beams|timestep|volumetric-bound [n ...]\n");
     return 2;
   }
   return 0;

@@ -1,25 +1,31 @@
 # The elastic REV of PA6/GF30 (paper sec. 3.4, Table 2): aligned fibres (SF 18, Vf 15.7 %, SR 1.5),
 # a random close packing (compacity 0.62 with walls, CV 0.3, z 8.2) whose particles take the phase
 # of the fibre they lie in (sfrc-phases), beams calibrated on a homogeneous packing of the same
-# kind (sfrc-calibrate; PA6's nu = 0.33 is out of reach: the nearest reachable value is used;
-# interface beams: the means of eqs. 7-8), and a linear-static tensile test along the fibres:
+# kind over (r_mu, b) (sfrc-calibrate; PA6's nu = 0.33, past the beams' limit of ~0.29, is
+# reached with the volumetric term, b = -0.27; `--set 'volumetric=[0]'` gives the paper's beams,
+# which use the nearest reachable 0.292; interface beams: the means of eqs. 7-8), and a
+# linear-static tensile test along the fibres:
 # E11 and nu12 against the number of particles, and in the Table 2 layout beside FFT on the same
 # fibres, Mori-Tanaka, Tandon-Weng and the paper.
 #   sfrc-run pipelines/elastic-rev.yaml                        (reduced: up to 180,000 particles, 96^3 voxels)
 #   sfrc-run pipelines/elastic-rev.yaml --set particles=[8000000] --set table_particles=8000000 --set voxels=500 --dry-run
-# Measured (docs/validation.md): the reduced default takes 1-2 min on 2 cores, sfrc-dem peaks at
-# 2.4 GiB (180,000 particles); 540,000 particles take 81 s and 7.3 GiB in sfrc-dem (14.5 kB per
-# particle). The paper's 8 million particles: about 115 GB for the linear-static multigrid, which
-# does not fit in the 23 GB here; the explicit solver's state is about 7 GB, at 2.0-2.5 million
+# Measured (docs/validation.md): the reduced default takes about 3 min on 2 cores (the
+# calibration over b 111 s), sfrc-dem peaks at 2.4 GiB (180,000 particles); 540,000 particles
+# take 116 s in sfrc-dem and 7.3 GiB (measured without the term; 14.5 kB per particle). The
+# paper's 8 million particles: about 115 GB for the linear-static multigrid, which does not fit
+# in the 23 GB here; the explicit solver's state is about 7 GB, at 2.0-2.5 million
 # particle-steps per second (docs/benchmarks.md) 0.9-1.1 h per 1000 steps.
 name: elastic-rev
 description: E11 and nu12 of the PA6/GF30 REV by DEM (calibrated beams) against N, FFT and mean-field, with Table 2
-cost: "reduced default: 1-2 min on 2 cores (sfrc-dem peak 2.4 GiB); paper size (8e6 particles): ~115 GB for the linear-static solve, does not fit here"
+cost: "reduced default: about 3 min on 2 cores (sfrc-dem peak 2.4 GiB); paper size (8e6 particles): ~115 GB for the linear-static solve, does not fit here"
 parameters:
   seed: 1
   particles: [20000, 60000, 180000]
   table_particles: 180000   # the table's DEM row (one of `particles` shares its runs)
   calibration_particles: 20000
+  # b of the volumetric beam term over which the beams are calibrated (beam.hpp): PA6's nu = 0.33
+  # is reached with it; [0] is the paper's calibration (nu 0.33 out of reach).
+  volumetric: [-0.6, -0.3]
   voxels: 96
 sweep:
   matrix: [particles]
@@ -34,8 +40,8 @@ steps:
   calibration:
     tool: sfrc-calibrate
     inputs: [calibration_packing]
-    with: {r_mu: [0.05, 0.075, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6], nu_mu: 0.3, axes: [x, y, z], degree: {P: 3, S: 3},
-           targets: {matrix: pa6, fibre: e-glass}, check: false}
+    with: {r_mu: [0.05, 0.075, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6], volumetric: "${volumetric}", nu_mu: 0.3, axes: [x, y, z],
+           degree: {P: 3, S: 3, r: 3, b: 2}, targets: {matrix: pa6, fibre: e-glass}, check: false}
   packing:
     tool: sfrc-pack
     with: {particles: "${particles}", compacity: 0.62, polydispersity: 0.3, coordination: 8.2, seed: "${seed}",

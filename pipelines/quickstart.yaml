@@ -1,17 +1,22 @@
-# Quickstart: PA6/GF30 in about a minute on 2 cores. Random aligned fibres (SF 18, Vf 15.7 %,
+# Quickstart: PA6/GF30 in about two minutes on 2 cores. Random aligned fibres (SF 18, Vf 15.7 %,
 # SR 1.5) -> voxels -> FFT (Eyre-Milton, uniaxial stress along the fibres) for 3 seeds and 3
-# resolutions; mean-field estimates; the paper's Table 2 beside ours; E11 and nu12 against voxels.
+# resolutions; mean-field estimates; a small DEM REV (20,000 particles, beams calibrated over
+# (r_mu, b) so that PA6 gets its nu = 0.33 through the volumetric term, a linear-static tensile
+# test along the fibres of seed 1); the paper's Table 2 beside ours (DEM, FFT, mean-field in one
+# table); E11 and nu12 against voxels. The DEM row is far from converged at this size (about 1
+# particle per fibre diameter; docs/validation.md, "The elastic REV").
 #   sfrc-run pipelines/quickstart.yaml            (outputs in runs/quickstart/)
 #   sfrc-run pipelines/quickstart.yaml --dry-run --set voxels=[128,256]   (plan and cost)
 name: quickstart
 description: fibres -> voxels -> FFT, mean-field, comparison table and convergence plot
-cost: "reduced default: about 1 min on 2 cores (24 jobs); see --dry-run --set voxels=[128,256] for larger grids"
+cost: "reduced default: about 2 min on 2 cores (29 jobs); see --dry-run --set voxels=[128,256] for larger grids"
 parameters:
   seed: [1, 2, 3]
   voxels: [32, 64, 96]
   table_voxels: 96       # resolution of the table's FFT row (one of `voxels` shares their runs)
   scale_ratio: 1.5
   composite: true        # exact fibre fraction per voxel, laminate rule
+  dem_particles: 20000   # the DEM REV row (the paper: 8 x 10^6)
 sweep:
   matrix: [seed, voxels]
 steps:
@@ -34,6 +39,27 @@ steps:
     tool: sfrc-fft
     inputs: [grid_table]
     with: {matrix: pa6, fibre: e-glass, load: uniaxial, axis: x, tolerance: 1e-5}
+  fibres_dem:
+    tool: sfrc-fibres
+    with: {fibre_diameter: 10 um, shape_factor: 18, volume_fraction: 0.157, scale_ratio: "${scale_ratio}", seed: 1}
+  packing_dem:
+    tool: sfrc-pack
+    with: {particles: "${dem_particles}", compacity: 0.62, polydispersity: 0.3, coordination: 8.2, seed: 1,
+           box_size: [1 mm, 1 mm, 1 mm], periodic: false}
+  calibration:
+    tool: sfrc-calibrate
+    inputs: [packing_dem]
+    with: {r_mu: [0.05, 0.3, 0.6], volumetric: [-0.6, -0.3], axes: [x, y, z], degree: {P: 2, S: 2, r: 2, b: 2},
+           targets: {matrix: pa6, fibre: e-glass}, check: false}
+  phases_dem:
+    tool: sfrc-phases
+    inputs: [packing_dem, fibres_dem]
+    with: {box_mapping: scale}
+  dem:
+    tool: sfrc-dem
+    inputs: [phases_dem, calibration]
+    with: {scene: tensile, solver: linear-static, matrix: pa6, fibre: e-glass, tensile: {axis: x, strain: 1e-4},
+           output: {kind: effective}}
   meanfield:
     tool: sfrc-meanfield
     with: {matrix: pa6, fibre: e-glass, volume_fraction: 0.157, shape_factor: 18,
@@ -41,7 +67,7 @@ steps:
   table:
     tool: sfrc-post
     gather: true
-    inputs: [fft_table, meanfield]
+    inputs: [dem, fft_table, meanfield]
     with: {report: effective-table, reference: paper-table2}
   convergence:
     tool: sfrc-post

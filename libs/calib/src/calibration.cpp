@@ -38,9 +38,7 @@ CalibrationSettings read_calibration_settings(const Config& c) {
     s.volumetric = c.quantities("volumetric", dim::none, Range::closed(dem::kVolumetricMin, dem::kVolumetricMax));
     s.volumetric.push_back(0.0);
     std::sort(s.volumetric.begin(), s.volumetric.end());
-    s.volumetric.erase(std::unique(s.volumetric.begin(), s.volumetric.end()), s.volumetric.end());
-    if (s.volumetric.size() < 2)
-      c.fail("volumetric", "no value of b besides 0", fmt::format("values in [{}, {}]", dem::kVolumetricMin, dem::kVolumetricMax));
+    s.volumetric.erase(std::unique(s.volumetric.begin(), s.volumetric.end()), s.volumetric.end());  // [0]: the paper's
   }
   s.nu_mu = c.number("nu_mu", 0.3, Range::open(-1.0, 0.5));
   s.E_mu = c.quantity("E_mu", "1 GPa", dim::pressure, Range::positive());

@@ -204,6 +204,7 @@ Scene read_scene(const Config& c) {
     law.r = i.number("r_mu", Range::open_closed(0.0, 1.0));
     law.nu = i.number("nu_mu", 0.3, Range::open(-1.0, 0.5));
     if (i.has("strength")) law.strength = i.quantity("strength", dim::pressure, Range::positive());
+    law.volumetric = i.number("volumetric", 0.0, Range::closed(kVolumetricMin, kVolumetricMax));
     s.interface = law;
   }
   if (c.has("calibration")) {
