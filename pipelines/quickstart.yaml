@@ -1,4 +1,4 @@
-# Quickstart: PA6/GF30 in about two minutes on 2 cores. Random aligned fibres (SF 18, Vf 15.7 %,
+# Quickstart: PA6/GF30 in about a minute on 2 cores. Random aligned fibres (SF 18, Vf 15.7 %,
 # SR 1.5) -> voxels -> FFT (Eyre-Milton, uniaxial stress along the fibres) for 3 seeds and 3
 # resolutions; mean-field estimates; a small DEM REV (20,000 particles, beams calibrated over
 # (r_mu, b) so that PA6 gets its nu = 0.33 through the volumetric term, a linear-static tensile
@@ -9,7 +9,7 @@
 #   sfrc-run pipelines/quickstart.yaml --dry-run --set voxels=[128,256]   (plan and cost)
 name: quickstart
 description: fibres -> voxels -> FFT, mean-field, comparison table and convergence plot
-cost: "reduced default: about 2 min on 2 cores (29 jobs); see --dry-run --set voxels=[128,256] for larger grids"
+cost: "reduced default: about 1 min on 2 cores (35 jobs, 49 s measured); see --dry-run --set voxels=[128,256] for larger grids"
 parameters:
   seed: [1, 2, 3]
   voxels: [32, 64, 96]

@@ -80,14 +80,29 @@ tensile: {axis: x, strain: 1e-4}
   const Json plain = run(with(kTensile, "solver: linear-static\n"), {pk}, temp_path("vol_plain.h5"));
   const Json d = run(with(base, "solver: linear-static\nlinear: {solver: direct}\n"), {pk}, temp_path("vol_d.h5"));
   const Json a = run(with(base, "solver: linear-static\nlinear: {solver: amg, tolerance: 1e-10}\n"), {pk}, temp_path("vol_a.h5"));
+  const Json j = run(with(base, "solver: linear-static\nlinear: {solver: jacobi, tolerance: 1e-10}\n"), {pk}, temp_path("vol_j.h5"));
   const Json qs = run(with(base, "solver: quasi-static\nquasi_static: {increments: 3}\n"), {pk}, temp_path("vol_q.h5"));
   const Json ex = run(with(base, "solver: explicit\nloading: {periods: 10}\n"), {pk}, temp_path("vol_e.h5"));
   const double E = number(d, "tensile", "E"), nu = number(d, "tensile", "nu");
   // b = -0.5 softens the deviatoric response: nu rises (0.21 -> ~0.31 at r_mu 0.5), E falls.
   EXPECT_GT(nu, number(plain, "tensile", "nu") + 0.05);
   EXPECT_LT(E, number(plain, "tensile", "E"));
-  EXPECT_NEAR(number(a, "tensile", "E"), E, 1e-6 * E);
-  EXPECT_NEAR(number(a, "tensile", "nu"), nu, 1e-6);
+  for (const Json* r : {&a, &j}) {
+    EXPECT_NEAR(number(*r, "tensile", "E"), E, 1e-6 * E);
+    EXPECT_NEAR(number(*r, "tensile", "nu"), nu, 1e-6);
+  }
+  // At a strain of 1e-7 the co-rotational Newton solution is the linear one to 1e-6 (its
+  // residual is then at the rounding of L - L0, ~1e-8 of the reactions).
+  const std::string tiny = base + "solver: quasi-static\nquasi_static: {increments: 1, tolerance: 1e-7}\n";
+  const std::string tiny_strain = "tensile: {axis: x, strain: 1e-7}\n";
+  auto replace_strain = [&](std::string text) {
+    return text.replace(text.find("tensile: {axis: x, strain: 1e-4}\n"), 33, tiny_strain);
+  };
+  const Json qs_tiny = run(replace_strain(tiny), {pk}, temp_path("vol_qt.h5"));
+  const Json lin_tiny = run(replace_strain(base + "solver: linear-static\nlinear: {solver: direct}\n"), {pk}, temp_path("vol_lt.h5"));
+  EXPECT_NEAR(number(qs_tiny, "tensile", "E"), number(lin_tiny, "tensile", "E"), 1e-6 * E);
+  EXPECT_NEAR(number(qs_tiny, "tensile", "nu"), number(lin_tiny, "tensile", "nu"), 1e-6);
+  EXPECT_NEAR(number(lin_tiny, "tensile", "E"), E, 1e-6 * E);  // linear: the same modulus at any strain
   // As without the term: the co-rotational solution differs by O(strain), the explicit one by
   // its loading rate.
   EXPECT_NEAR(number(qs, "tensile", "E"), E, 1e-3 * E);

@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
       if (tr.E_check > 0) {
         k["E_check"] = tr.E_check;
         k["nu_check"] = tr.nu_check;
+        k["nu_check_per_axis"] = Json::Array(tr.nu_check_axes.begin(), tr.nu_check_axes.end());
       }
       spdlog::info("{}: E = {:.4g} GPa, nu = {} -> r_mu = {:.4f}, E_mu = {:.5g} GPa, b = {:.4f}{}", tr.target.name,
                    tr.target.E / 1e9, tr.target.nu, tr.r_mu, tr.E_mu / 1e9, tr.volumetric,

@@ -311,6 +311,7 @@ void write_calibration(const std::string& path, const CalibrationResult& r, cons
     if (tr.E_check > 0) {
       tg.set_attribute("E_check", tr.E_check);
       tg.set_attribute("nu_check", tr.nu_check);
+      tg.set_attribute("nu_check_per_axis", tr.nu_check_axes);
     }
   }
   out.commit();
