@@ -13,6 +13,7 @@ endif()
 option(SFRC_WERROR "Treat warnings as errors" OFF)
 option(SFRC_BUILD_TESTS "Build the tests" ON)
 option(SFRC_BUILD_BENCH "Build the benchmarks" ON)
+option(SFRC_FUZZ "Build the fuzzers of tests/fuzz (clang with -fsanitize=fuzzer-no-link: the fuzz preset)" OFF)
 
 find_program(SFRC_CCACHE ccache)
 if(SFRC_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)

@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "sfrc/core/config.hpp"
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/hash.hpp"
@@ -256,7 +258,12 @@ std::vector<Step> read_steps(const YAML::Node& doc, const std::string& path, std
     s.with = n["with"] ? n["with"] : YAML::Node(YAML::NodeType::Map);
     if (n["inputs"])
       for (const auto& i : n["inputs"]) s.inputs.push_back(i.as<std::string>());
-    s.gather = n["gather"] && n["gather"].as<bool>();
+    if (n["gather"]) {
+      bool gather = false;
+      if (!n["gather"].IsScalar() || !YAML::convert<bool>::decode(n["gather"], gather))
+        fail(path, where + ".gather", emit(n["gather"]), "expected a boolean", "true or false");
+      s.gather = gather;
+    }
     index[s.name] = steps.size();
     steps.push_back(s);
   }
@@ -400,7 +407,8 @@ void expand_jobs(Plan& plan, const std::vector<Step>& steps, const std::vector<s
 
 }  // namespace
 
-Plan load_plan(const std::string& path, const std::vector<std::string>& overrides,
+namespace {
+Plan read_plan(const std::string& path, const std::vector<std::string>& overrides,
                const std::function<std::string(const std::string&)>& tool_version) {
   YAML::Node doc = read_document(path);
   apply_overrides(doc, overrides);
@@ -420,6 +428,19 @@ Plan load_plan(const std::string& path, const std::vector<std::string>& override
   step_dimensions(steps, order, index, params, sweep, path);
   expand_jobs(plan, steps, order, index, params, sweep, path, tool_version);
   return plan;
+}
+}  // namespace
+
+Plan load_plan(const std::string& path, const std::vector<std::string>& overrides,
+               const std::function<std::string(const std::string&)>& tool_version) {
+  try {
+    return read_plan(path, overrides, tool_version);
+  } catch (const YAML::Exception& e) {
+    // A node of the wrong type where the reader expects a scalar, a list or a map (a map as a
+    // step's tool, a scalar as its inputs): the mark is where it is in the file.
+    fail(path, e.mark.is_null() ? "" : fmt::format("line {}, column {}", e.mark.line + 1, e.mark.column + 1), "",
+         "malformed pipeline: " + e.msg, "the layout of docs/user-guide.md, \"sfrc-run and pipelines\"");
+  }
 }
 
 }  // namespace sfrc::pipeline

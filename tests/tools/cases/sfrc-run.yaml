@@ -49,6 +49,22 @@
   stderr: [steps.fft.with, eyre-miltn, "did you mean 'eyre-milton'"]
   absent: ["{tmp}/w"]
 
+# Found by tests/fuzz/fuzz_config: a node of the wrong type ended in yaml-cpp's exception
+# (terminate) instead of an error naming the field.
+- name: run_gather_is_not_a_boolean
+  files: {p.yaml: "name: t\nsteps:\n  a: {tool: sfrc-meanfield, gather: trud}\n"}
+  run: sfrc-run p.yaml --workdir w
+  exit: 1
+  stderr: [steps.a.gather, trud, true or false]
+  absent: ["{tmp}/w"]
+
+- name: run_tool_is_a_map
+  files: {p.yaml: "name: t\nsteps:\n  a: {tool: {x: 1}}\n"}
+  run: sfrc-run p.yaml --workdir w
+  exit: 1
+  stderr: [p.yaml, "line 3", malformed pipeline]
+  absent: ["{tmp}/w"]
+
 # Bad paths end in a clear error, never an abort, and create nothing.
 - name: run_tool_is_a_path
   files: {p.yaml: "name: t\nsteps:\n  a: {tool: /bin/sh}\n"}

@@ -1,0 +1,2 @@
+scene: tensile
+material: pa6

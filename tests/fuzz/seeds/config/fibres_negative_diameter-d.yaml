@@ -1,0 +1,1 @@
+fibre_diameter: -10 um

@@ -1,0 +1,2 @@
+scale_ratio: 1.5
+seeed: 3

@@ -1,0 +1,4 @@
+matrix: pa6
+fibre: e-glass
+volume_fraction: 0.157
+shape_factor: 0

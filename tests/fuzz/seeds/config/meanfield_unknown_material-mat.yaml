@@ -1,0 +1,3 @@
+matrix: pa66
+fibre: e-glass
+volume_fraction: 0.157

@@ -1,0 +1,3 @@
+matrix: {E: 2.03 mm, nu: 0.33}
+fibre: e-glass
+volume_fraction: 0.157

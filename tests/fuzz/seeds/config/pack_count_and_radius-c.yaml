@@ -1,0 +1,2 @@
+particles: 100
+mean_radius: 10 um

@@ -1,0 +1,2 @@
+particles: 100
+compacty: 0.6

@@ -1,0 +1,2 @@
+report: effective-table
+reference: paper-table2

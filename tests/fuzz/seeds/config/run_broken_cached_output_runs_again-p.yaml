@@ -1,0 +1,3 @@
+name: t
+steps:
+  fibres: {tool: sfrc-fibres}

@@ -1,0 +1,3 @@
+name: t
+steps:
+  pack: {tool: sfrc-pack, with: {particles: 40000, periodic: true}}

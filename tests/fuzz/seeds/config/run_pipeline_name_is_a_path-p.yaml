@@ -1,0 +1,3 @@
+name: ../../../x
+steps:
+  fibres: {tool: sfrc-fibres}

@@ -1,0 +1,4 @@
+name: t
+steps:
+  fibres: {tool: sfrc-fibres}
+  fibres: {tool: sfrc-fibres, with: {seed: 2}}

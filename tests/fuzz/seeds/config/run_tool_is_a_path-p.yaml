@@ -1,0 +1,3 @@
+name: t
+steps:
+  a: {tool: /bin/sh}
