@@ -173,6 +173,9 @@ TEST(Calibration, VolumetricTermReachesPoissonRatiosPastTheBeamsLimit) {
   EXPECT_EQ(back.volumetric->b, t.volumetric->b);
   EXPECT_EQ(back.volumetric->N, t.volumetric->N);
   EXPECT_EQ(back.volumetric->T, t.volumetric->T);
+  EXPECT_EQ(back.volumetric->nu_max, t.volumetric->nu_max);
+  EXPECT_GT(t.volumetric->nu_max, 0.4);  // the region reaches past the targets
+  EXPECT_LT(t.volumetric->nu_min, 0.2);
   dem::PhaseSpec spec;
   spec.E = E;
   spec.nu = 0.33;

@@ -54,32 +54,42 @@ TEST(Explicit, MomentumIsConservedWithoutBoundaryForces) {
   EXPECT_GT(solver.energies().elastic, 0.1 * mechanical_energy(solver));
 }
 
+// With the plain beams and with the volumetric term (b = -0.5, beam.hpp): its energy is conserved
+// as the beams' is, with no larger an error at the same time step.
 TEST(Explicit, EnergyIsConservedWithoutDampingToSecondOrder) {
-  double fluctuation[2];
-  for (int k = 0; k < 2; ++k) {
-    Model m = lattice(4, 3, 3, kR, kLaw, 0.3, 2, true, 1000, 0.2);
-    random_velocities(m.particles, 1.0, 1e3, 4);
-    ExplicitSettings s;
-    s.Ct = k == 0 ? 0.2 : 0.1;
-    ExplicitSolver solver(m, Boundary{}, s);
-    const double e0 = mechanical_energy(solver);
-    const std::uint64_t steps = k == 0 ? 4000 : 8000;  // the same physical time
-    double worst = 0, early = 0, late = 0;
-    for (std::uint64_t n = 1; n <= steps; ++n) {
-      solver.step();
-      const double e = mechanical_energy(solver);
-      worst = std::max(worst, std::fabs(e - e0) / e0);
-      if (n <= steps / 10) early += e;
-      if (n > steps - steps / 10) late += e;
+  BeamLaw volumetric = kLaw;
+  volumetric.volumetric = -0.5;
+  double largest[2] = {0, 0};
+  for (const BeamLaw& law : {kLaw, volumetric}) {
+    SCOPED_TRACE(law.volumetric);
+    double fluctuation[2];
+    for (int k = 0; k < 2; ++k) {
+      Model m = lattice(4, 3, 3, kR, law, 0.3, 2, true, 1000, 0.2);
+      random_velocities(m.particles, 1.0, 1e3, 4);
+      ExplicitSettings s;
+      s.Ct = k == 0 ? 0.2 : 0.1;
+      ExplicitSolver solver(m, Boundary{}, s);
+      const double e0 = mechanical_energy(solver);
+      const std::uint64_t steps = k == 0 ? 4000 : 8000;  // the same physical time
+      double worst = 0, early = 0, late = 0;
+      for (std::uint64_t n = 1; n <= steps; ++n) {
+        solver.step();
+        const double e = mechanical_energy(solver);
+        worst = std::max(worst, std::fabs(e - e0) / e0);
+        if (n <= steps / 10) early += e;
+        if (n > steps - steps / 10) late += e;
+      }
+      fluctuation[k] = worst;
+      EXPECT_LT(worst, 5e-3);
+      EXPECT_LT(std::fabs(late - early) / early, 1e-3) << "energy drift";
+      const Energies e = solver.energies();
+      EXPECT_LT(std::fabs(e.balance_error()), 5e-3 * e0);
     }
-    fluctuation[k] = worst;
-    EXPECT_LT(worst, 5e-3);
-    EXPECT_LT(std::fabs(late - early) / early, 1e-3) << "energy drift";
-    const Energies e = solver.energies();
-    EXPECT_LT(std::fabs(e.balance_error()), 5e-3 * e0);
+    // Velocity-Verlet: half the time step, a quarter of the energy error.
+    EXPECT_NEAR(fluctuation[0] / fluctuation[1], 4.0, 1.0);
+    largest[law.volumetric != 0] = fluctuation[0];
   }
-  // Velocity-Verlet: half the time step, a quarter of the energy error.
-  EXPECT_NEAR(fluctuation[0] / fluctuation[1], 4.0, 1.0);
+  EXPECT_LE(largest[1], largest[0]) << "the term's energy error at the same time step";
 }
 
 TEST(Explicit, EnergyBalanceClosesWithBoundaryWorkAndDamping) {

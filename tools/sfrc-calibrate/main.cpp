@@ -55,8 +55,12 @@ int main(int argc, char** argv) {
     if (t.volumetric) {
       j["fit_error_nu_over_b"] = t.volumetric->fit_error_nu;
       j["fit_error_E_over_b"] = t.volumetric->fit_error_E;
-      spdlog::info("fits over (r_mu, b in [{}, {}]): nu_M within {:.2e}, E_M / E_mu within {:.2e} (relative)",
-                   t.volumetric->b.front(), t.volumetric->b.back(), t.volumetric->fit_error_nu, t.volumetric->fit_error_E);
+      j["nu_min_over_b"] = t.volumetric->nu_min;
+      j["nu_max_over_b"] = t.volumetric->nu_max;
+      spdlog::info("with the volumetric term (b in [{}, {}]): reachable nu_M [{:.4f}, {:.4f}]; fits within {:.2e} in nu_M, "
+                   "{:.2e} in E_M / E_mu (relative)",
+                   t.volumetric->b.front(), t.volumetric->b.back(), t.volumetric->nu_min, t.volumetric->nu_max,
+                   t.volumetric->fit_error_nu, t.volumetric->fit_error_E);
     }
     j["P"] = Json::Array(t.P.begin(), t.P.end());
     j["S"] = Json::Array(t.S.begin(), t.S.end());

@@ -191,6 +191,8 @@ CalibrationResult calibrate(const dem::Specimen& sp, const CalibrationSettings& 
       grid.fit_error_E = std::max(grid.fit_error_E, std::fabs(grid.stiffness_ratio(rr[k], bb[k]) - grid.E_M_over_E_mu[k]) /
                                                         grid.E_M_over_E_mu[k]);
     }
+    grid.nu_min = *std::min_element(grid.nu_M.begin(), grid.nu_M.end());
+    grid.nu_max = *std::max_element(grid.nu_M.begin(), grid.nu_M.end());
     t.volumetric = std::move(grid);
   }
   // eq. 5: r = P(nu); eq. 6 through E_M / E_mu = r^2 S(r) (E_M ~ r^2 as r -> 0: axial beams).
@@ -289,6 +291,8 @@ void write_calibration(const std::string& path, const CalibrationResult& r, cons
     vg.set_attribute("degree_b", static_cast<std::int64_t>(v.degree_b));
     vg.set_attribute("fit_error_nu", v.fit_error_nu);
     vg.set_attribute("fit_error_E", v.fit_error_E);
+    vg.set_attribute("nu_min", v.nu_min);
+    vg.set_attribute("nu_max", v.nu_max);
     vg.set_attribute("N_meaning", "nu_M = sum_pq N[p][q] r_mu^p b^q");
     vg.set_attribute("T_meaning", "E_M / E_mu = r_mu^2 sum_pq T[p][q] r_mu^p b^q");
   }

@@ -1,5 +1,7 @@
 #include "sfrc/io/h5.hpp"
 
+#include <cmath>
+
 #include <hdf5.h>
 #include <signal.h>
 #include <unistd.h>
@@ -393,6 +395,14 @@ double Group::attribute_number(const std::string& name) const {
   const auto v = attribute_numbers(name);
   if (v.size() != 1) fail("@" + name, "attribute holds " + std::to_string(v.size()) + " values", "a single number");
   return v[0];
+}
+
+std::int64_t Group::attribute_integer(const std::string& name, std::int64_t min, std::int64_t max) const {
+  const double v = attribute_number(name);
+  if (!(v >= static_cast<double>(min) && v <= static_cast<double>(max)) || v != std::floor(v))
+    fail("@" + name, "not an integer in range (" + std::to_string(v) + ")",
+         "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  return static_cast<std::int64_t>(v);
 }
 
 std::string Group::attribute_string(const std::string& name) const {

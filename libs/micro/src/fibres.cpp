@@ -126,11 +126,16 @@ FibreSet read_fibres(const std::string& path) {
     f.box_size[k] = size[k];
     f.box_origin[k] = origin[k];
     f.periodic[k] = periodic[k] != 0;
-    if (!(size[k] > 0))
-      throw Error(ErrorContext{path, "/box/size", std::to_string(size[k]), "(0, inf) m"}, "box edge not positive");
+    if (!(size[k] > 0) || !std::isfinite(size[k]))
+      throw Error(ErrorContext{path, "/box/size", std::to_string(size[k]), "(0, inf) m, finite"}, "box edge not positive");
+    if (!std::isfinite(origin[k]))
+      throw Error(ErrorContext{path, "/box/origin", std::to_string(origin[k]), "a finite coordinate"}, "box origin not finite");
   }
   f.volume_fraction_target = file.attribute_number("volume_fraction_target");
-  f.seed = static_cast<std::uint64_t>(file.attribute_number("seed"));
+  if (!(f.volume_fraction_target >= 0 && f.volume_fraction_target <= 1))
+    throw Error(ErrorContext{path, "/@volume_fraction_target", std::to_string(f.volume_fraction_target), "[0, 1]"},
+                "not a volume fraction");
+  f.seed = static_cast<std::uint64_t>(file.attribute_integer("seed", 0, io::kLargestSeed));
   // All fibres must share one coordinate axis (the generator's case; voxeliser and phases
   // rely on it).
   f.axis = 0;

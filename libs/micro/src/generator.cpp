@@ -15,6 +15,7 @@
 #include "sfrc/core/log.hpp"
 #include "sfrc/core/progress.hpp"
 #include "sfrc/core/rng.hpp"
+#include "sfrc/io/h5.hpp"
 
 namespace sfrc::micro {
 
@@ -140,7 +141,7 @@ GeneratorSettings read_generator_settings(const Config& c) {
   s.scale_ratio = c.number("scale_ratio", 1.5, Range::positive());
   s.axis = axis_index(c.choice("axis", "x", {"x", "y", "z"}));
   s.min_gap = c.quantity("min_gap", "0 m", dim::length, Range::non_negative());
-  s.seed = static_cast<std::uint64_t>(c.integer("seed", 1, Range::closed(0, 9.007e15)));
+  s.seed = static_cast<std::uint64_t>(c.integer("seed", 1, Range::closed(0, static_cast<double>(io::kLargestSeed))));
   s.rsa_attempts = static_cast<int>(c.integer("rsa_attempts", 1000, Range::closed(1, 1e9)));
   s.relaxation_sweeps = static_cast<int>(c.integer("relaxation_sweeps", 4000, Range::closed(0, 1e9)));
   if (const auto sub = c.optional_section("subvolume")) {

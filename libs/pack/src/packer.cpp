@@ -20,6 +20,7 @@
 #include "sfrc/core/progress.hpp"
 #include "sfrc/core/rng.hpp"
 #include "sfrc/geom/spatial_order.hpp"
+#include "sfrc/io/h5.hpp"
 #include "space.hpp"
 
 namespace sfrc::pack {
@@ -93,7 +94,7 @@ PackSettings read_pack_settings(const Config& c) {
   } else {
     s.coordination = c.number("coordination", 8.2, Range{0.0, 64.0, false, true});
   }
-  s.seed = static_cast<std::uint64_t>(c.integer("seed", 1, Range::closed(0, 9.007e15)));
+  s.seed = static_cast<std::uint64_t>(c.integer("seed", 1, Range::closed(0, static_cast<double>(io::kLargestSeed))));
   s.overlap_tolerance = c.number("overlap_tolerance", 1e-3, Range::closed(1e-9, 0.5));
   s.start_compacity = c.number("start_compacity", 0.5, Range::open(0.0, kKeplerLimit));
   s.growth_stages = static_cast<int>(c.integer("growth_stages", 0, Range::closed(0, 1000)));

@@ -63,7 +63,7 @@ Packing read_content(const io::File& file, const std::string& path) {
     p.box.periodic[k] = periodic[k] != 0;
   }
   p.epsilon = file.attribute_number("epsilon");
-  p.seed = static_cast<std::uint64_t>(file.attribute_number("seed"));
+  p.seed = static_cast<std::uint64_t>(file.attribute_integer("seed", 0, io::kLargestSeed));
   file.attribute_number("compacity");
   file.attribute_number("coordination");
   for (std::size_t i = 0; i < n; ++i) {

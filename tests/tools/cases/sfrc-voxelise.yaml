@@ -68,3 +68,21 @@
   exit: 1
   stderr: [f.h5, /fibres/radius, row 0, positive and finite]
   absent: ["{tmp}/g.h5"]
+
+# Found by tests/fuzz/fuzz_files: an infinite seed attribute was cast to an integer (undefined
+# behaviour); an infinite box edge passed the positivity check.
+- name: voxelise_infinite_seed_names_the_seed
+  run: >-
+    sfrc-fibres -o f.h5 -q && /usr/bin/python3 -c "import h5py; f = h5py.File('f.h5', 'r+'); f.attrs['seed'] = float('inf')" &&
+    {bin}/sfrc-voxelise f.h5 -o g.h5
+  exit: 1
+  stderr: [f.h5, "@seed", "an integer in [0, 9007000000000000]"]
+  absent: ["{tmp}/g.h5"]
+
+- name: voxelise_infinite_box_names_the_box
+  run: >-
+    sfrc-fibres -o f.h5 -q && /usr/bin/python3 -c "import h5py; f = h5py.File('f.h5', 'r+'); f['box/size'][1] = float('inf')" &&
+    {bin}/sfrc-voxelise f.h5 -o g.h5
+  exit: 1
+  stderr: [f.h5, /box/size, inf]
+  absent: ["{tmp}/g.h5"]

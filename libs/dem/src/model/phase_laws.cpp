@@ -100,6 +100,8 @@ CalibrationTable read_calibration(const std::string& path) {
     grid.T = v.read<double>("T", {static_cast<std::size_t>(grid.degree_r + 1), static_cast<std::size_t>(grid.degree_b + 1)}, "1");
     grid.fit_error_nu = v.attribute_number("fit_error_nu");
     grid.fit_error_E = v.attribute_number("fit_error_E");
+    grid.nu_min = v.attribute_number("nu_min");
+    grid.nu_max = v.attribute_number("nu_max");
     if (nb < 2 || grid.N.size() != coefficients || !std::is_sorted(grid.b.begin(), grid.b.end()))
       throw Error(ErrorContext{path, "/calibration/volumetric", std::to_string(nb) + " values of b",
                                "2 or more ascending values and fitted N, T"},

@@ -8,6 +8,10 @@
 
 namespace sfrc::io {
 
+// The largest seed the tools accept: attributes come back as doubles, which hold every integer
+// up to 2^53 exactly.
+constexpr std::int64_t kLargestSeed = 9007000000000000;
+
 using hid = std::int64_t;  // hid_t (checked in h5.cpp)
 
 class Handle {
@@ -81,6 +85,8 @@ class Group {
   void set_attribute(const std::string& name, const std::vector<double>& values);
   bool has_attribute(const std::string& name) const;
   double attribute_number(const std::string& name) const;
+  // A number that must be an integer in [min, max] (a count, a seed), else an error naming it.
+  std::int64_t attribute_integer(const std::string& name, std::int64_t min, std::int64_t max) const;
   std::string attribute_string(const std::string& name) const;
   std::vector<double> attribute_numbers(const std::string& name) const;
 

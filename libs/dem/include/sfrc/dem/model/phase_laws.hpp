@@ -42,6 +42,7 @@ struct CalibrationTable {
     int degree_r = 0, degree_b = 0;
     double fit_error_nu = 0;               // max |nu_M(r, b) - measured| over the grid
     double fit_error_E = 0;                // max relative error of E_M / E_mu (r, b) over the grid
+    double nu_min = 0, nu_max = 0;         // the reachable region: nu_M over the whole grid
     double nu_at(double r, double b) const;
     double stiffness_ratio(double r, double b) const;
   };
