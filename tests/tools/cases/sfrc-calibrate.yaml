@@ -93,3 +93,24 @@
   exit: 1
   stderr: [volumetric, "-1.5", "[-0.9, 4]"]
   absent: ["{tmp}/cal.h5"]
+
+# Found by tests/fuzz/fuzz_files: a NaN fit degree in a calibration file was cast to an integer
+# (undefined behaviour); now an error naming the attribute and its range.
+- name: calibrate_file_with_nan_degree_is_refused_by_dem
+  files:
+    cal.yaml: |
+      r_mu: [0.1, 0.3, 0.5]
+      volumetric: [-0.3]
+      axes: [x]
+      degree: {P: 2, S: 2, r: 2, b: 1}
+    tensile.yaml: |
+      scene: tensile
+      material: {E: 3 GPa, nu: 0.3}
+  run: >-
+    sfrc-pack -o pack.h5 --set particles=300 --set compacity=0.55 -q &&
+    {bin}/sfrc-calibrate cal.yaml pack.h5 -o cal.h5 -q &&
+    /usr/bin/python3 -c "import h5py; f = h5py.File('cal.h5', 'r+'); f['calibration/volumetric'].attrs['degree_r'] = float('nan')" &&
+    {bin}/sfrc-dem tensile.yaml pack.h5 cal.h5 -o run.h5
+  exit: 1
+  stderr: [cal.h5, "@degree_r", "an integer in [0, 8]"]
+  absent: ["{tmp}/run.h5"]

@@ -23,6 +23,8 @@ double polynomial(const std::vector<double>& c, double x) {
 }  // namespace
 
 namespace {
+constexpr std::int64_t kLargestFitDegree = 8;  // sfrc-calibrate's `degree` range
+
 // sum_pq c[p][q] x^p y^q, c of (dx + 1) x (dy + 1)
 double polynomial_2d(const std::vector<double>& c, int dx, int dy, double x, double y) {
   double s = 0;
@@ -93,8 +95,8 @@ CalibrationTable read_calibration(const std::string& path) {
     const std::size_t nb = shape[0];
     grid.nu_M = v.read<double>("nu_M", {k, nb}, "1");
     grid.E_M_over_E_mu = v.read<double>("E_M_over_E_mu", {k, nb}, "1");
-    grid.degree_r = static_cast<int>(v.attribute_number("degree_r"));
-    grid.degree_b = static_cast<int>(v.attribute_number("degree_b"));
+    grid.degree_r = static_cast<int>(v.attribute_integer("degree_r", 0, kLargestFitDegree));
+    grid.degree_b = static_cast<int>(v.attribute_integer("degree_b", 0, kLargestFitDegree));
     const std::size_t coefficients = static_cast<std::size_t>((grid.degree_r + 1) * (grid.degree_b + 1));
     grid.N = v.read<double>("N", {static_cast<std::size_t>(grid.degree_r + 1), static_cast<std::size_t>(grid.degree_b + 1)}, "1");
     grid.T = v.read<double>("T", {static_cast<std::size_t>(grid.degree_r + 1), static_cast<std::size_t>(grid.degree_b + 1)}, "1");

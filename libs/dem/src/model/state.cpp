@@ -39,7 +39,7 @@ void load_model_state(const io::Group& g, Model& model) {
   p.w = s.read<double>("angular_velocity", {n, 3}, "rad/s");
   p.x0 = s.read<double>("reference_position", {n, 3}, "m");
   const io::Group b = g.group("bond_sets");
-  if (static_cast<std::size_t>(b.attribute_number("count")) != model.bonds.size())
+  if (static_cast<std::size_t>(b.attribute_integer("count", 0, io::kLargestExactInteger)) != model.bonds.size())
     throw Error(ErrorContext{g.file_name(), g.path() + "/bond_sets@count", "", std::to_string(model.bonds.size())},
                 "the checkpoint has another number of bond sets");
   for (std::size_t k = 0; k < model.bonds.size(); ++k) {

@@ -45,7 +45,7 @@ void write_frame(io::Group& g, const Model& model, double t, std::uint64_t step,
 
 void copy_frame(const io::Group& from, io::Group& to) {
   to.set_attribute("time", from.attribute_number("time"));
-  to.set_attribute("step", static_cast<std::int64_t>(from.attribute_number("step")));
+  to.set_attribute("step", from.attribute_integer("step", 0, io::kLargestExactInteger));
   for (const auto& name : from.children()) {
     io::Shape shape;
     const io::Group::Info info = from.info(name);

@@ -1,6 +1,7 @@
 // The quasi-static solver's run: increments of the prescribed motions (displacement control) or
 // of the load factor under path following (crack-tip or dissipation control) until it reaches 1,
 // each recorded, with checkpoints between increments.
+#include <limits>
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -63,9 +64,9 @@ SolveResult run_quasi_static(RunContext& c) {
     qs.load(resume_from->group("checkpoint"));
     c.rec.load(resume_from->group("series"));
     increments = Json::parse(resume_from->attribute_string("increments"));
-    k = static_cast<int>(resume_from->attribute_number("increment"));
-    newton = static_cast<int>(resume_from->attribute_number("newton_iterations"));
-    constrained = static_cast<int>(resume_from->attribute_number("constrained_increments"));
+    k = static_cast<int>(resume_from->attribute_integer("increment", 0, std::numeric_limits<int>::max()));
+    newton = static_cast<int>(resume_from->attribute_integer("newton_iterations", 0, std::numeric_limits<int>::max()));
+    constrained = static_cast<int>(resume_from->attribute_integer("constrained_increments", 0, std::numeric_limits<int>::max()));
     resume_from.reset();
     spdlog::info("resumed from {} at increment {} (load factor {:.4g})", c.checkpoint, k, load_factor());
   }

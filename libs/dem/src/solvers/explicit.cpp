@@ -488,7 +488,7 @@ void ExplicitSolver::load(const io::Group& g) {
     throw Error(ErrorContext{g.file_name(), "/checkpoint/explicit@time_step", seconds_text(dt), seconds_text(stability_.dt)},
                 "the checkpoint was made with another time step: the configuration changed");
   t_ = s.attribute_number("time");
-  step_ = static_cast<std::uint64_t>(s.attribute_number("step"));
+  step_ = static_cast<std::uint64_t>(s.attribute_integer("step", 0, io::kLargestExactInteger));
   external_ = s.attribute_number("external_work");
   damped_ = s.attribute_number("damped_energy");
   initial_ = s.attribute_number("initial_energy");

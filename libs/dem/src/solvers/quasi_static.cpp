@@ -1,5 +1,6 @@
 #include "sfrc/dem/solvers/quasi_static.hpp"
 
+#include <limits>
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -160,8 +161,8 @@ void QuasiStaticSolver::load(const io::Group& g) {
   t_ = s.attribute_number("time");
   lambda_ = s.attribute_number("load_factor");
   external_ = s.attribute_number("external_work");
-  factorisations_before_ = static_cast<int>(s.attribute_number("factorisations"));
-  column_solves_before_ = static_cast<int>(s.attribute_number("column_solves"));
+  factorisations_before_ = static_cast<int>(s.attribute_integer("factorisations", 0, std::numeric_limits<int>::max()));
+  column_solves_before_ = static_cast<int>(s.attribute_integer("column_solves", 0, std::numeric_limits<int>::max()));
   applied_ = s.read<double>("applied", {applied_.size()});
   reaction_ = s.read<double>("reaction", {reaction_.size()});
   residual({}, &bond_energy_);  // the elastic energy (and the links' trial state) of the loaded state

@@ -11,6 +11,8 @@ namespace sfrc::io {
 // The largest seed the tools accept: attributes come back as doubles, which hold every integer
 // up to 2^53 exactly.
 constexpr std::int64_t kLargestSeed = 9007000000000000;
+// The largest integer a double holds exactly (2^53): the bound of counts read from attributes.
+constexpr std::int64_t kLargestExactInteger = 9007199254740992;
 
 using hid = std::int64_t;  // hid_t (checked in h5.cpp)
 
