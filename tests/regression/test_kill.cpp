@@ -26,8 +26,10 @@ const std::string kBin = SFRC_TEST_BIN_DIR;
 
 // Runs `command` in `dir` through the shell; one tool is exec'd (the tool is the child itself, so
 // SIGKILL reaches it), a chain of commands is not. Kills it with SIGKILL after `kill_after` seconds
-// unless it ended before. Returns the exit status, or -1 when it was killed.
-int run(const std::string& command, const fs::path& dir, double kill_after = -1) {
+// (counted from when `wait_for` exists, when given: a checkpoint, so that the kill lands after it
+// on a machine of any speed) unless it ended before. Returns the exit status, or -1 when it was
+// killed.
+int run(const std::string& command, const fs::path& dir, double kill_after = -1, const fs::path& wait_for = {}) {
   const bool chain = command.find("&&") != std::string::npos;
   const std::string full = "cd '" + dir.string() + "' && " + (chain ? "" : "exec ") + command + " >>'" +
                            (dir / "log.txt").string() + "' 2>&1";
@@ -38,6 +40,11 @@ int run(const std::string& command, const fs::path& dir, double kill_after = -1)
   }
   int status = 0;
   if (kill_after >= 0) {
+    if (!wait_for.empty())
+      while (!fs::exists(wait_for)) {
+        if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -2;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(kill_after);
     while (std::chrono::steady_clock::now() < end) {
       if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -2;
@@ -112,13 +119,16 @@ TEST(KilledRuns, RerunOrResumeGivesTheBitsOfAnUninterruptedRun) {
     fs::remove(dir / s.output);
     fs::remove(dir / (fs::path(s.output).stem().string() + ".xdmf"));
 
-    // Killed up to three times at random moments past the first 40 % of its run (after the set-up
-    // and a checkpoint), each time started again; then to the end.
+    // Killed up to three times at random moments, each time started again; then to the end. A run
+    // that resumes is killed within the first quarter of its time after its first checkpoint
+    // (sfrc-dem's `.OUTPUT.work/checkpoint.h5`), the others past the first 40 % of their run.
     fs::remove(dir / "log.txt");
     int kills = 0;
     std::string command = s.command;
+    const fs::path checkpoint = s.resume.empty() ? fs::path() : dir / ("." + s.output + ".work") / "checkpoint.h5";
     for (int attempt = 0; attempt < 3; ++attempt) {
-      const int code = run(command, dir, rng.uniform(0.4, 0.9) * full);
+      const double after = s.resume.empty() ? rng.uniform(0.4, 0.9) * full : rng.uniform(0.0, 0.25) * full;
+      const int code = run(command, dir, after, checkpoint);
       if (code != -1) {
         ASSERT_EQ(code, 0) << s.name << ": attempt " << attempt << "\nsee " << (dir / "log.txt");
         break;
