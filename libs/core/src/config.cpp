@@ -1,11 +1,13 @@
 #include "sfrc/core/config.hpp"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -43,6 +45,28 @@ std::string repeated_key(const YAML::Node& n, const std::string& path) {
       if (const std::string r = repeated_key(item, path + "[" + std::to_string(i++) + "]"); !r.empty()) return r;
   }
   return "";
+}
+
+// The first mapping key that is not a plain scalar (YAML allows `? {a: 1}: b`), with where it is;
+// every reader takes keys as names.
+struct BadKey {
+  std::string path;
+  int line = 0, column = 0;
+};
+std::optional<BadKey> non_scalar_key(const YAML::Node& n, const std::string& path) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar())
+        return BadKey{path.empty() ? "(root)" : path, kv.first.Mark().line + 1, kv.first.Mark().column + 1};
+      const std::string at = path.empty() ? kv.first.Scalar() : path + "." + kv.first.Scalar();
+      if (const auto bad = non_scalar_key(kv.second, at)) return bad;
+    }
+  } else if (n.IsSequence()) {
+    std::size_t i = 0;
+    for (const auto& item : n)
+      if (const auto bad = non_scalar_key(item, path + "[" + std::to_string(i++) + "]")) return bad;
+  }
+  return std::nullopt;
 }
 
 std::string format_number(double x) {
@@ -96,6 +120,9 @@ Config Config::from_text(const std::string& text, const std::string& source) {
                 "malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
                     std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
+  if (const auto bad = non_scalar_key(state->root, ""))
+    throw Error(ErrorContext{source, bad->path, fmt::format("line {}, column {}", bad->line, bad->column), "a plain name"},
+                "a mapping key that is not a name");
   if (const std::string twice = repeated_key(state->root, ""); !twice.empty())
     throw Error(ErrorContext{source, twice, "", "each key once in a mapping"}, "the key is given twice");
   if (state->root.IsNull()) state->root = YAML::Node(YAML::NodeType::Map);
@@ -133,6 +160,8 @@ void Config::apply_override(const std::string& assignment) {
   } catch (const YAML::Exception& e) {
     throw Error(ErrorContext{"--set", key, value_text, "a YAML value"}, "malformed value: " + e.msg);
   }
+  if (non_scalar_key(value, key))
+    throw Error(ErrorContext{"--set", key, value_text, "plain names as keys"}, "a mapping key that is not a name");
   // Walk (and create) the mapping path. yaml-cpp nodes have reference semantics, so reset() is
   // used to move the cursor without assigning through it.
   YAML::Node cursor;

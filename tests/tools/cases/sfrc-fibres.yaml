@@ -128,3 +128,12 @@
   exit: 1
   stderr: [box_size, "layout: single"]
   absent: ["{tmp}/f.h5"]
+
+# Found by tests/fuzz/fuzz_config: a mapping key that is itself a mapping (YAML's `? {...}`)
+# ended in yaml-cpp's exception (terminate) when an error looked for a typo among the keys.
+- name: fibres_key_that_is_a_mapping
+  files: {f.yaml: "seed: 1\n? {a: 1}\n: 2\n"}
+  run: sfrc-fibres f.yaml -o f.h5
+  exit: 1
+  stderr: [f.yaml, "line 2", a mapping key that is not a name]
+  absent: ["{tmp}/f.h5"]
