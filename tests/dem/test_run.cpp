@@ -25,6 +25,13 @@ material: {E_mu: 10 GPa, r_mu: 0.5, density: 1000 kg/m^3}
 tensile: {axis: x, strain: 1e-4}
 )";
 
+// kTensile with the volumetric beam term (beam.hpp).
+const char* kVolumetricTensile = R"(
+scene: tensile
+material: {E_mu: 10 GPa, r_mu: 0.5, density: 1000 kg/m^3, volumetric: -0.5}
+tensile: {axis: x, strain: 1e-4}
+)";
+
 std::string with(const std::string& base, const std::string& extra) { return base + extra; }
 }  // namespace
 
@@ -72,11 +79,7 @@ TEST(RunTensile, ExplicitAndQuasiStaticAgreeWithLinearStatic) {
 // by the factor), the quasi-static Newton matrix the same, the explicit solver its two passes.
 TEST(RunTensile, VolumetricTermGivesTheSameModuliOnEverySolver) {
   const std::string pk = packing_file(1500, 1);
-  const std::string base = R"(
-scene: tensile
-material: {E_mu: 10 GPa, r_mu: 0.5, density: 1000 kg/m^3, volumetric: -0.5}
-tensile: {axis: x, strain: 1e-4}
-)";
+  const std::string base = kVolumetricTensile;
   const Json plain = run(with(kTensile, "solver: linear-static\n"), {pk}, temp_path("vol_plain.h5"));
   const Json d = run(with(base, "solver: linear-static\nlinear: {solver: direct}\n"), {pk}, temp_path("vol_d.h5"));
   const Json a = run(with(base, "solver: linear-static\nlinear: {solver: amg, tolerance: 1e-10}\n"), {pk}, temp_path("vol_a.h5"));
@@ -94,10 +97,8 @@ tensile: {axis: x, strain: 1e-4}
   // At a strain of 1e-7 the co-rotational Newton solution is the linear one to 1e-6 (its
   // residual is then at the rounding of L - L0, ~1e-8 of the reactions).
   const std::string tiny = base + "solver: quasi-static\nquasi_static: {increments: 1, tolerance: 1e-7}\n";
-  const std::string tiny_strain = "tensile: {axis: x, strain: 1e-7}\n";
-  auto replace_strain = [&](std::string text) {
-    return text.replace(text.find("tensile: {axis: x, strain: 1e-4}\n"), 33, tiny_strain);
-  };
+  const std::string usual_strain = "strain: 1e-4", tiny_strain = "strain: 1e-7";
+  auto replace_strain = [&](std::string text) { return text.replace(text.find(usual_strain), usual_strain.size(), tiny_strain); };
   const Json qs_tiny = run(replace_strain(tiny), {pk}, temp_path("vol_qt.h5"));
   const Json lin_tiny = run(replace_strain(base + "solver: linear-static\nlinear: {solver: direct}\n"), {pk}, temp_path("vol_lt.h5"));
   EXPECT_NEAR(number(qs_tiny, "tensile", "E"), number(lin_tiny, "tensile", "E"), 1e-6 * E);
@@ -115,11 +116,7 @@ tensile: {axis: x, strain: 1e-4}
 
 TEST(RunTensile, VolumetricTermKeepsTheUndampedEnergyBalanceAndTheTimeStep) {
   const std::string pk = packing_file(1000, 2);
-  const std::string volumetric = R"(
-scene: tensile
-material: {E_mu: 10 GPa, r_mu: 0.5, density: 1000 kg/m^3, volumetric: -0.5}
-tensile: {axis: x, strain: 1e-4}
-)";
+  const std::string volumetric = kVolumetricTensile;
   const std::string explicit_run = "solver: explicit\nloading: {periods: 3}\nexplicit: {beta: 0}\n";
   const Json plain = run(with(kTensile, explicit_run), {pk}, temp_path("drift_plain.h5"));
   const Json with_term = run(with(volumetric, explicit_run), {pk}, temp_path("drift_vol.h5"));

@@ -262,14 +262,15 @@ void write_calibration(const std::string& path, const CalibrationResult& r, cons
   g.set_attribute("P_meaning", "r_mu = sum_k P[k] nu_M^k (eq. 5)");
   g.set_attribute("S_meaning", "E_M / E_mu = r_mu^2 sum_k S[k] r_mu^k; E_mu = Q(r_mu) E_M with Q = 1 / (r^2 S) (eq. 6)");
   const std::size_t axes = r.points.empty() ? 0 : r.points[0].nu.size();
-  std::vector<double> nu_axes, E_axes;
-  for (const auto& p : r.points) {
-    if (p.b != 0.0) continue;
-    nu_axes.insert(nu_axes.end(), p.nu.begin(), p.nu.end());
-    E_axes.insert(E_axes.end(), p.E_over_E_mu.begin(), p.E_over_E_mu.end());
-  }
-  g.write("nu_M_per_axis", nu_axes, {k, axes}, "1");
-  g.write("E_M_over_E_mu_per_axis", E_axes, {k, axes}, "1");
+  // The grid points' per-axis values in grid order, [points][axes]: those of b = 0 or all.
+  auto per_axis = [&](bool b_zero_only, std::vector<double> GridPoint::*values) {
+    std::vector<double> out;
+    for (const auto& p : r.points)
+      if (!b_zero_only || p.b == 0.0) out.insert(out.end(), (p.*values).begin(), (p.*values).end());
+    return out;
+  };
+  g.write("nu_M_per_axis", per_axis(true, &GridPoint::nu), {k, axes}, "1");
+  g.write("E_M_over_E_mu_per_axis", per_axis(true, &GridPoint::E_over_E_mu), {k, axes}, "1");
   if (t.volumetric) {
     const auto& v = *t.volumetric;
     const std::size_t nb = v.b.size();
@@ -280,13 +281,8 @@ void write_calibration(const std::string& path, const CalibrationResult& r, cons
     const std::size_t rows = static_cast<std::size_t>(v.degree_r + 1), cols = static_cast<std::size_t>(v.degree_b + 1);
     vg.write("N", v.N, {rows, cols}, "1");
     vg.write("T", v.T, {rows, cols}, "1");
-    std::vector<double> nu_b_axes, E_b_axes;
-    for (const auto& p : r.points) {
-      nu_b_axes.insert(nu_b_axes.end(), p.nu.begin(), p.nu.end());
-      E_b_axes.insert(E_b_axes.end(), p.E_over_E_mu.begin(), p.E_over_E_mu.end());
-    }
-    vg.write("nu_M_per_axis", nu_b_axes, {k, nb, axes}, "1");
-    vg.write("E_M_over_E_mu_per_axis", E_b_axes, {k, nb, axes}, "1");
+    vg.write("nu_M_per_axis", per_axis(false, &GridPoint::nu), {k, nb, axes}, "1");
+    vg.write("E_M_over_E_mu_per_axis", per_axis(false, &GridPoint::E_over_E_mu), {k, nb, axes}, "1");
     vg.set_attribute("degree_r", static_cast<std::int64_t>(v.degree_r));
     vg.set_attribute("degree_b", static_cast<std::int64_t>(v.degree_b));
     vg.set_attribute("fit_error_nu", v.fit_error_nu);

@@ -84,7 +84,7 @@ void BeamBonds::refresh_weights(std::size_t particles) const {
   std::vector<double> weight(particles, 0.0);
   for (std::size_t b = 0; b < L0_.size(); ++b) {
     if (!alive_[b]) continue;
-    const double c = 0.5 * (volumetric_[b] * L0_[b]) * L0_[b];  // c_b = kv L0 / 2
+    const double c = 0.5 * kv(b) * L0_[b];  // c_b = kv L0 / 2
     weight[ij_[2 * b]] += c;
     weight[ij_[2 * b + 1]] += c;
   }
@@ -428,9 +428,8 @@ void BeamBonds::breakable_loop(const Particles& p, double* f, double* m, BondEne
           const Q4 c = load4(&c_[4 * b]);
           BeamResult r;
           if (a.volumetric) {
-            const double kv = volumetric_[b] * L0_[b];
-            r = beam_evaluate<true>(xi, xj, qi, qj, di, dj, c, L0_[b], k_[b], volumetric_[b], 0.5 * kv * (a.mean[i] + a.mean[j]));
-            r.e_axial += volumetric_energy(r.length, L0_[b], kv, a.mean[i], a.mean[j]);
+            r = beam_evaluate<true>(xi, xj, qi, qj, di, dj, c, L0_[b], k_[b], volumetric_[b], 0.5 * kv(b) * (a.mean[i] + a.mean[j]));
+            r.e_axial += volumetric_energy(r.length, L0_[b], kv(b), a.mean[i], a.mean[j]);
           } else {
             r = beam_evaluate(xi, xj, qi, qj, di, dj, c, L0_[b], k_[b]);
           }
@@ -590,7 +589,7 @@ std::vector<BondArray> BeamBonds::outputs(const Particles& p) const {
     strain.values[b] = r.axial_force / (k_[b].kn * L0_[b]);
     if (volumetric())
       normal.values[b] = beam_evaluate<true>(xi, xj, qi, qj, di, dj, load4(&c_[4 * b]), L0_[b], k_[b], volumetric_[b],
-                                             0.5 * (volumetric_[b] * L0_[b]) * (mean_strain_[i] + mean_strain_[j]))
+                                             0.5 * kv(b) * (mean_strain_[i] + mean_strain_[j]))
                              .axial_force;
   }
   return {normal, moment, strain, state};
@@ -653,7 +652,7 @@ StrainAveraging BeamBonds::strain_averaging(const Particles& p) const {
     if (!alive_[b]) continue;
     const V3 d = load3(&p.x[3 * ij_[2 * b + 1]]) - load3(&p.x[3 * ij_[2 * b]]);
     // t_i = sum c_b d eps_b, d eps_b = n . (u_j - u_i) / L0: w_b = c_b / L0 = kv / 2
-    store3(&s.weighted_chord[3 * b], (0.5 * (volumetric_[b] * L0_[b]) / norm(d)) * d);
+    store3(&s.weighted_chord[3 * b], (0.5 * kv(b) / norm(d)) * d);
   }
   s.particle_scale.resize(p.size());
   for (std::size_t k = 0; k < p.size(); ++k) s.particle_scale[k] = -inverse_weight_[k];

@@ -4,7 +4,8 @@ namespace sfrc::dem {
 
 void StrainAveraging::add_product(const double* x, double* y) const {
   const std::size_t bonds = pairs.size() / 2, n = particle_scale.size();
-  std::vector<double> t(n, 0.0);  // t_i = sum_b w_b n_b . (u_j - u_i)
+  std::vector<double>& t = particle_sum;  // t_i = sum_b w_b n_b . (u_j - u_i)
+  t.assign(n, 0.0);
   for (std::size_t b = 0; b < bonds; ++b) {
     const std::uint32_t i = pairs[2 * b], j = pairs[2 * b + 1];
     const double* wn = &weighted_chord[3 * b];

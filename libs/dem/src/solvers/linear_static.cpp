@@ -68,6 +68,7 @@ struct LinearSystem::Impl {
   // and the solve is then conjugate gradients on K + K_avg preconditioned by K's factor or
   // hierarchy (K_avg is a small part of the stiffness: a few iterations).
   std::vector<StrainAveraging> averaging;
+  mutable std::vector<double> averaging_in, averaging_out;  // [N] scratch of multiply()
 
   // y (unscaled, [N]) += K_avg x with the prescribed DOFs of x and y taken as given (x's
   // entries there are used, y's are not masked: the caller picks the rows it needs).
@@ -78,7 +79,10 @@ struct LinearSystem::Impl {
   void multiply(const double* y, double* out) const {
     K.multiply(y, out);
     if (averaging.empty()) return;
-    std::vector<double> x(N), w(N, 0.0);
+    std::vector<double>& x = averaging_in;
+    std::vector<double>& w = averaging_out;
+    x.resize(N);
+    w.assign(N, 0.0);
     for (std::size_t k = 0; k < N; ++k) x[k] = fixed[k] ? 0.0 : y[k] * scale[k];
     add_averaging(x.data(), w.data());
     for (std::size_t k = 0; k < N; ++k)

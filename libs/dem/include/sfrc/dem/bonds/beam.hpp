@@ -183,6 +183,7 @@ class BeamBonds final : public BondSet {
   // pass (call inside a parallel region or serially).
   void mean_strains(const Particles& p, const double* field, std::size_t width) const;
   void refresh_weights(std::size_t particles) const;  // inverse_weight_ from the intact bonds
+  double kv(std::size_t b) const { return volumetric_[b] * L0_[b]; }  // b kn L0, N
 
   std::vector<std::uint32_t> ij_;     // [m][2]
   std::vector<double> L0_;            // [m]

@@ -68,6 +68,7 @@ struct StrainAveraging {
   std::vector<std::uint32_t> pairs;         // [m][2]
   std::vector<double> weighted_chord;       // [m][3] w_b n_b (0 for a bond that does not take part)
   std::vector<double> particle_scale;       // [n] s_i
+  mutable std::vector<double> particle_sum;  // [n] scratch of add_product: t_i
   // y ([n][6]: forces then moments per particle) += K_avg x (x [n][6], translations used).
   void add_product(const double* x, double* y) const;
 };
