@@ -174,6 +174,9 @@ void bench_explicit_loop(std::size_t n, double seconds) {
               static_cast<unsigned long long>(steps), t, 1e9 * t / (static_cast<double>(steps) * static_cast<double>(m.bond_count())));
 }
 
+// The assembled AMG is run for comparison up to this size (its matrix alone is 2.7 kB per particle).
+constexpr std::size_t assembled_limit = 1000000;
+
 void bench_linear(const std::vector<std::size_t>& sizes, bool cantilever) {
   std::printf("| N | shape | bonds | method | iterations | residual | reaction balance | assemble s | setup s | solve s | total s "
               "| levels | matrix MiB | solver MiB | peak RSS MiB | result |\n"
@@ -188,6 +191,8 @@ void bench_linear(const std::vector<std::size_t>& sizes, bool cantilever) {
     Model m = build_model(sp, {kLaw, kLaw, kLaw}, {1000, 1000}, {}, &br);
     Boundary b;
     std::vector<double> loads(6 * m.size(), 0.0);
+    std::size_t model_bytes = Particles::bytes_per_particle() * m.size();
+    for (const auto& set : m.bonds) model_bytes += set->bytes();
     if (cantilever) {
       // Clamped at x = 0, a tip load along z spread over the far end's layer.
       Scene s;
@@ -210,12 +215,15 @@ void bench_linear(const std::vector<std::size_t>& sizes, bool cantilever) {
     }
     b.finalise();
     const std::vector<double> pres = b.displacements(1.0);
-    for (int method = 0; method < 3; ++method) {
-      if (method == 1 && n > 30000) continue;  // CHOLMOD with the reference BLAS: minutes and GBs beyond
-      if (method == 2 && n > 100000) continue;
+    // AMG matrix-free, AMG assembled, CHOLMOD, Jacobi.
+    for (int method = 0; method < 4; ++method) {
+      if (method == 1 && n > assembled_limit) continue;
+      if (method == 2 && n > 30000) continue;  // CHOLMOD with the reference BLAS: minutes and GBs beyond
+      if (method == 3 && n > 100000) continue;
       LinearSettings s;
-      s.method = method == 0 ? LinearSettings::Method::amg : method == 1 ? LinearSettings::Method::direct
-                                                                        : LinearSettings::Method::jacobi;
+      s.method = method <= 1 ? LinearSettings::Method::amg : method == 2 ? LinearSettings::Method::direct
+                                                                         : LinearSettings::Method::jacobi;
+      s.stiffness = method == 0 ? LinearSettings::Operator::matrix_free : LinearSettings::Operator::assembled;
       s.max_iterations = 20000;
       const double t0 = bench::now();
       const LinearSolution sol = solve_linear(m, b, pres, loads, s);
@@ -223,6 +231,17 @@ void bench_linear(const std::vector<std::size_t>& sizes, bool cantilever) {
       const LinearReport& r = sol.report;
       std::string levels;
       for (const auto& l : r.levels) levels += (levels.empty() ? "" : "/") + std::to_string(l.rows);
+      const double per = 1.0 / static_cast<double>(n);
+      std::fprintf(stderr,
+                   "bytes per particle: model %.0f, system %.0f, matrix %.0f, prolongators %.0f, coarse operators %.0f, "
+                   "smoothers %.0f, level vectors %.0f, coarsest factor %.0f; blocks per row by level:",
+                   static_cast<double>(model_bytes) * per, static_cast<double>(r.system_bytes) * per,
+                   static_cast<double>(r.matrix_bytes) * per, static_cast<double>(r.amg_bytes.prolongators) * per,
+                   static_cast<double>(r.amg_bytes.coarse_operators) * per, static_cast<double>(r.amg_bytes.smoothers) * per,
+                   static_cast<double>(r.amg_bytes.vectors) * per, static_cast<double>(r.amg_bytes.coarsest_factor) * per);
+      for (const auto& l : r.levels)
+        std::fprintf(stderr, " A %.1f P %.1f", double(l.blocks) / double(l.rows), double(l.prolongator_blocks) / double(l.rows));
+      std::fprintf(stderr, "\n");
       double result = 0;
       if (cantilever) {
         for (std::size_t i = 0; i < m.size(); ++i) result = std::max(result, sol.u[3 * i + 2]);
@@ -231,7 +250,7 @@ void bench_linear(const std::vector<std::size_t>& sizes, bool cantilever) {
           if (b.motions[b.constraints[k].motion].kind == Motion::Kind::displacement) result += sol.reactions[k];
       }
       std::printf("| %zu | %s | %zu | %s | %d | %.1e | %.1e | %.2f | %.2f | %.2f | %.2f | %s | %.0f | %.0f | %.0f | %s %.6e |\n",
-                  n, cantilever ? "arm 20:1:1" : "cube", br.bonds, r.method.c_str(), r.iterations, r.residual, r.balance,
+                  n, cantilever ? "arm 20:1:1" : "cube", br.bonds, (r.method + (method <= 1 ? " " + r.stiffness : "")).c_str(), r.iterations, r.residual, r.balance,
                   r.seconds_assemble, r.seconds_setup, r.seconds_solve, t1 - t0, levels.c_str(),
                   static_cast<double>(r.matrix_bytes) / 1048576.0, static_cast<double>(r.solver_bytes) / 1048576.0,
                   bench::peak_rss_mib(), cantilever ? "tip deflection m" : "force N", result);

@@ -1,4 +1,4 @@
-sfrc_add_test(test_dem LABEL unit SOURCES test_beam.cpp test_volumetric.cpp test_cohesive_law.cpp test_interface_links.cpp test_woodbury_system.cpp test_explicit.cpp test_extremes.cpp test_threads.cpp DEPS sfrc::dem OpenMP::OpenMP_CXX)
+sfrc_add_test(test_dem LABEL unit SOURCES test_beam.cpp test_linalg.cpp test_volumetric.cpp test_cohesive_law.cpp test_interface_links.cpp test_woodbury_system.cpp test_explicit.cpp test_extremes.cpp test_threads.cpp DEPS sfrc::dem OpenMP::OpenMP_CXX)
 # Scenes run end to end on small packings (seconds each).
 sfrc_add_test(test_dem_run LABEL validation SOURCES test_run.cpp test_delamination.cpp test_bending.cpp DEPS sfrc::dem)
 # The plugin mechanism: sfrc-dem's own main linked with a toy bond physics and a toy scene kind

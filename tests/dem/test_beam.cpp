@@ -230,9 +230,11 @@ namespace {
 struct ChainCase {
   LinearSettings::Method method;
   const char* name;
+  LinearSettings::Operator stiffness = LinearSettings::Operator::automatic;
 };
 
-LinearSolution clamped_chain(const Model& m, int dof, double value, LinearSettings::Method method) {
+LinearSolution clamped_chain(const Model& m, int dof, double value, LinearSettings::Method method,
+                             LinearSettings::Operator stiffness = LinearSettings::Operator::automatic) {
   Boundary bc;
   const auto fixed = bc.add_motion({});
   for (int d = 0; d < 6; ++d) bc.constrain(0, d, fixed, 0.0);
@@ -241,6 +243,7 @@ LinearSolution clamped_chain(const Model& m, int dof, double value, LinearSettin
   loads[6 * (m.size() - 1) + dof] = value;
   LinearSettings s;
   s.method = method;
+  s.stiffness = stiffness;
   s.tolerance = 1e-12;
   s.balance_tolerance = 1e-9;
   s.amg.coarse_size = 4;  // several levels even on a chain
@@ -260,12 +263,12 @@ TEST_P(BeamChain, MatchesEulerBernoulli) {
   const double P = 1e-3, M = 1e-6;
   auto check = [](double got, double want, const char* what) { EXPECT_NEAR(got, want, 1e-7 * std::fabs(want)) << what; };
   {  // axial: F L / (E A)
-    const auto s = clamped_chain(m, ux, P, GetParam().method);
+    const auto s = clamped_chain(m, ux, P, GetParam().method, GetParam().stiffness);
     check(s.u[3 * tip], P * L / (E * A), "axial");
     check(s.reactions[0], -P, "axial reaction");
   }
   {  // cantilever: tip deflection P L^3 / (3 E I), end rotation P L^2 / (2 E I)
-    const auto s = clamped_chain(m, uy, P, GetParam().method);
+    const auto s = clamped_chain(m, uy, P, GetParam().method, GetParam().stiffness);
     check(s.u[3 * tip + 1], P * L * L * L / (3 * E * I), "tip deflection");
     check(s.theta[3 * tip + 2], P * L * L / (2 * E * I), "end rotation");
     // Halfway: P x^2 (3 L - x) / (6 E I).
@@ -274,13 +277,13 @@ TEST_P(BeamChain, MatchesEulerBernoulli) {
     check(s.reactions[5], -P * L, "clamping moment");
   }
   {  // pure bending: end rotation M L / (E I), deflection M L^2 / (2 E I), uniform curvature
-    const auto s = clamped_chain(m, rz, M, GetParam().method);
+    const auto s = clamped_chain(m, rz, M, GetParam().method, GetParam().stiffness);
     check(s.theta[3 * tip + 2], M * L / (E * I), "end rotation");
     check(s.u[3 * tip + 1], M * L * L / (2 * E * I), "deflection");
     check(s.theta[3 * (n / 2) + 2], M * L / 2 / (E * I), "mid rotation");
   }
   {  // torsion: M L / (G J)
-    const auto s = clamped_chain(m, rx, M, GetParam().method);
+    const auto s = clamped_chain(m, rx, M, GetParam().method, GetParam().stiffness);
     check(s.theta[3 * tip], M * L / (G * J), "twist");
   }
 }
@@ -288,7 +291,11 @@ TEST_P(BeamChain, MatchesEulerBernoulli) {
 INSTANTIATE_TEST_SUITE_P(Solvers, BeamChain,
                          testing::Values(ChainCase{LinearSettings::Method::direct, "direct"},
                                          ChainCase{LinearSettings::Method::amg, "amg"},
-                                         ChainCase{LinearSettings::Method::jacobi, "jacobi"}),
+                                         ChainCase{LinearSettings::Method::amg, "amg_assembled",
+                                                   LinearSettings::Operator::assembled},
+                                         ChainCase{LinearSettings::Method::jacobi, "jacobi"},
+                                         ChainCase{LinearSettings::Method::jacobi, "jacobi_matrix_free",
+                                                   LinearSettings::Operator::matrix_free}),
                          [](const testing::TestParamInfo<ChainCase>& i) { return std::string(i.param.name); });
 
 TEST(BeamChain, LinearSolutionIsInEquilibriumInTheNonlinearModel) {

@@ -659,6 +659,11 @@ StrainAveraging BeamBonds::strain_averaging(const Particles& p) const {
   return s;
 }
 
+void BeamBonds::release_scratch() {
+  for (std::vector<double>* v : {&contributions_, &product_, &bond_energy_, &block_energy_, &bond_strain_, &mean_strain_})
+    std::vector<double>().swap(*v);
+}
+
 std::size_t BeamBonds::bytes() const {
   return ij_.size() * 4 + (L0_.size() + dir_.size() + c_.size() + stress_scale_.size() + strength_.size()) * 8 +
          k_.size() * sizeof(BeamStiffness) + kind_.size() + alive_.size() + gather_.bytes() +

@@ -44,11 +44,13 @@ CostEstimate run_cost(const Config& c, const InputSizes& inputs) {
 Json run_scene(const Scene& scene, const RunOptions& o) {
   const double t_start = now();
   const Inputs in = read_inputs(scene, o);
+  log::memory("inputs read");
   const Materials mat = resolve_materials(scene, in);
   BuildReport br;
   BuildOptions bo = scene.build;
   for (const auto& physics : scene.physics.physics) physics->configure_build(in.specimen, bo);
   Model model = build_model(in.specimen, mat.laws, mat.densities, bo, &br);
+  log::memory("model built");
   std::vector<std::pair<std::string, Json>> physics_json;
   for (std::size_t k = 0; k < scene.physics.names.size(); ++k) {
     Json j = scene.physics.physics[k]->add_bonds(PhysicsBuild{in.specimen, mat.laws, br, scene.source}, model);
@@ -104,6 +106,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
   RunContext c{scene, o, model, rs, rec, loading, work_folder(o.output), "", state_hash(o, in.files),
                want_effective ? 0 : scene.output.frames};
   c.checkpoint = (fs::path(c.work) / "checkpoint.h5").string();
+  log::memory("scene resolved");
   const double t_solve = now();
   SolveResult solved;
   try {
@@ -118,6 +121,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
   }
   Json& solver_json = solved.report;
   if (!solver_json.find("seconds")) solver_json["seconds"] = now() - t_solve;
+  solver_json["peak_resident_bytes"] = log::peak_resident_bytes();
   if (dynamic) {
     solver_json["fundamental_period"] = loading.T1;
     solver_json["loading_time"] = loading.duration;

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "sfrc/core/error.hpp"
+#include "sfrc/core/log.hpp"
 #include "sfrc/dem/linalg/cholesky.hpp"
 
 namespace sfrc::dem {
@@ -69,14 +70,88 @@ struct LinearSystem::Impl {
   // hierarchy (K_avg is a small part of the stiffness: a few iterations).
   std::vector<StrainAveraging> averaging;
   mutable std::vector<double> averaging_in, averaging_out;  // [N] scratch of multiply()
+  // Matrix-free: K is the bonds' own product at the model's configuration (the strain
+  // averaging included), nothing assembled.
+  const Model* model = nullptr;
+  mutable std::vector<double> split_u, split_theta, split_f, split_m;  // [n][3] scratch of the product
 
   // y (unscaled, [N]) += K_avg x with the prescribed DOFs of x and y taken as given (x's
   // entries there are used, y's are not masked: the caller picks the rows it needs).
   void add_averaging(const double* x, double* y) const {
     for (const auto& a : averaging) a.add_product(x, y);
   }
+
+  void release_bond_scratch() const {
+    for (const auto& set : model->bonds) set->release_scratch();
+    for (std::vector<double>* v : {&split_u, &split_theta, &split_f, &split_m}) std::vector<double>().swap(*v);
+  }
+  // w = K x (unscaled, no Dirichlet rows: every DOF of x used, every DOF of w computed).
+  void bond_product(const double* x, double* w) const {
+    split_u.resize(3 * n);
+    split_theta.resize(3 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < 3; ++d) {
+        split_u[3 * i + d] = x[6 * i + d];
+        split_theta[3 * i + d] = x[6 * i + 3 + d];
+      }
+    bond_product_of_split(w);
+  }
+  // The reactions (K u - f at each constraint, u = S y) for a solution y of the scaled system,
+  // from the split product alone (no vector of all the DOFs).
+  void bond_reactions(const double* y, const std::vector<Constraint>& cons, const std::vector<double>& f,
+                      std::vector<double>& out) const {
+    split_u.resize(3 * n);
+    split_theta.resize(3 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < 3; ++d) {
+        split_u[3 * i + d] = y[6 * i + d] * scale[6 * i + d];
+        split_theta[3 * i + d] = y[6 * i + 3 + d] * scale[6 * i + 3 + d];
+      }
+    split_f.assign(3 * n, 0.0);
+    split_m.assign(3 * n, 0.0);
+    for (const auto& set : model->bonds)
+      set->add_stiffness_product(model->particles, split_u.data(), split_theta.data(), -1.0, split_f.data(),
+                                 split_m.data());
+    for (std::size_t k = 0; k < cons.size(); ++k) {
+      const std::size_t i = cons[k].particle, d = cons[k].dof;
+      const double ku = d < 3 ? split_f[3 * i + d] : split_m[3 * i + d - 3];
+      out[k] = ku - (f.empty() ? 0.0 : f[6 * i + d]);
+    }
+  }
+  // w = K [split_u; split_theta], interleaved per particle.
+  void bond_product_of_split(double* w) const {
+    split_f.assign(3 * n, 0.0);
+    split_m.assign(3 * n, 0.0);
+    for (const auto& set : model->bonds)  // f += -scale K [u; theta] with scale -1
+      set->add_stiffness_product(model->particles, split_u.data(), split_theta.data(), -1.0, split_f.data(),
+                                 split_m.data());
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < 3; ++d) {
+        w[6 * i + d] = split_f[3 * i + d];
+        w[6 * i + 3 + d] = split_m[3 * i + d];
+      }
+  }
+  // The scaled system's product by the bonds: S K S y on the free DOFs, identity on the
+  // prescribed ones (the same operator as the assembled one's, without storing it).
+  void bond_scaled_product(const double* y, double* out) const {
+    split_u.resize(3 * n);
+    split_theta.resize(3 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < 3; ++d) {
+        const std::size_t ku = 6 * i + d, kr = ku + 3;
+        split_u[3 * i + d] = fixed[ku] ? 0.0 : y[ku] * scale[ku];
+        split_theta[3 * i + d] = fixed[kr] ? 0.0 : y[kr] * scale[kr];
+      }
+    bond_product_of_split(out);
+    for (std::size_t k = 0; k < N; ++k) out[k] = fixed[k] ? y[k] : scale[k] * out[k];
+  }
+
   // The scaled system's product A y = S (K + K_avg) S y, identity on the prescribed DOFs.
   void multiply(const double* y, double* out) const {
+    if (model) {
+      bond_scaled_product(y, out);
+      return;
+    }
     K.multiply(y, out);
     if (averaging.empty()) return;
     std::vector<double>& x = averaging_in;
@@ -87,6 +162,109 @@ struct LinearSystem::Impl {
     add_averaging(x.data(), w.data());
     for (std::size_t k = 0; k < N; ++k)
       if (!fixed[k]) out[k] += scale[k] * w[k];
+  }
+
+  // The near-null space: the six rigid-body modes about the centre, in the scaled unknowns
+  // (B' = S^-1 B), zero on the prescribed DOFs; active[i] = 0 where all six are prescribed.
+  std::vector<double> rigid_body_modes(const Particles& p, std::vector<std::uint8_t>& active) const {
+    std::vector<double> modes(36 * n, 0.0);
+    active.assign(n, 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      const V3 r = load3(&p.x[3 * i]) - centre;
+      double blk[36] = {0};
+      for (int c = 0; c < 3; ++c) blk[6 * c + c] = 1.0;  // translations
+      for (int c = 0; c < 3; ++c) {                       // rotations: u = e_c x r, theta = e_c
+        V3 e{0, 0, 0};
+        (&e.x)[c] = 1.0;
+        const V3 uu = cross(e, r);
+        blk[6 * 0 + 3 + c] = uu.x;
+        blk[6 * 1 + 3 + c] = uu.y;
+        blk[6 * 2 + 3 + c] = uu.z;
+        blk[6 * (3 + c) + 3 + c] = 1.0;
+      }
+      int nfixed = 0;
+      for (int row = 0; row < 6; ++row) {
+        const std::size_t k = 6 * i + row;
+        for (int c = 0; c < 6; ++c) modes[36 * i + 6 * row + c] = fixed[k] ? 0.0 : blk[6 * row + c] / scale[k];
+        nfixed += fixed[k];
+      }
+      if (nfixed == 6) active[i] = 0;
+    }
+    return modes;
+  }
+
+  // The matrix-free system: the diagonal blocks from the bonds' elements give the scaling and
+  // the smoother; the multigrid set-up reads the elements' off-diagonal blocks as a stream; the
+  // solves use the bonds' product. Nothing of the size of the matrix is stored.
+  void build_matrix_free(const Model& m_in, std::chrono::steady_clock::time_point t0) {
+    model = &m_in;
+    setup.stiffness = "matrix-free";
+    release_bond_scratch();  // the hierarchy is built beside the model
+    const Particles& p = m_in.particles;
+    std::vector<double> diagonal(36 * n, 0.0);
+    for (const auto& set : m_in.bonds)
+      set->for_each_element(p, [&](std::uint32_t i, std::uint32_t j, const double* k) {
+        for (int r = 0; r < 6; ++r)
+          for (int c = 0; c < 6; ++c) {
+            diagonal[36 * i + 6 * r + c] += k[12 * r + c];
+            diagonal[36 * j + 6 * r + c] += k[12 * (6 + r) + 6 + c];
+          }
+      });
+    scale.assign(N, 1.0);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int r = 0; r < 6; ++r) {
+        if (fixed[6 * i + r]) continue;
+        const double x = diagonal[36 * i + 7 * r];
+        if (!(x > 0))
+          throw Error(ErrorContext{"", "boundary", "particle " + std::to_string(p.id[i]) + " DOF " + dof_name(r),
+                                   "every particle bonded or held"},
+                      "a degree of freedom without stiffness: a particle without bonds must be held by the boundary");
+        scale[6 * i + r] = 1.0 / std::sqrt(x);
+      }
+    // S D S with the prescribed rows and columns as identity.
+    for (std::size_t i = 0; i < n; ++i)
+      for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c) {
+          double& d = diagonal[36 * i + 6 * r + c];
+          const std::size_t kr = 6 * i + r, kc = 6 * i + c;
+          d = (fixed[kr] || fixed[kc]) ? (r == c ? 1.0 : 0.0) : d * scale[kr] * scale[kc];
+        }
+    setup.seconds_assemble = seconds_since(t0);
+    setup.system_bytes = (scale.size() + 4 * 3 * n) * 8 + fixed.size();
+    log::memory("linear system: diagonal blocks and scaling");
+    const auto t1 = std::chrono::steady_clock::now();
+    if (method == LinearSettings::Method::jacobi) {
+      dinv.resize(36 * n);
+      for (std::size_t i = 0; i < n; ++i) mat6_spd_inverse(&diagonal[36 * i], &dinv[36 * i]);
+      setup.solver_bytes = dinv.size() * 8;
+      setup.seconds_setup = seconds_since(t1);
+      return;
+    }
+    AmgOperator op;
+    op.rows = n;
+    op.diagonal.assign(diagonal.begin(), diagonal.end());
+    std::vector<double>().swap(diagonal);
+    op.release_scratch = [this] { release_bond_scratch(); };
+    op.for_each_off_diagonal = [this](const BlockSink& sink) {
+      double block[36];
+      for (const auto& set : model->bonds)
+        set->for_each_element(model->particles, [&](std::uint32_t i, std::uint32_t j, const double* k) {
+          for (int r = 0; r < 6; ++r)
+            for (int c = 0; c < 6; ++c) {
+              const std::size_t kr = 6 * std::size_t(i) + r, kc = 6 * std::size_t(j) + c;
+              block[6 * r + c] = (fixed[kr] || fixed[kc]) ? 0.0 : k[12 * r + 6 + c] * scale[kr] * scale[kc];
+            }
+          sink(i, j, block);
+        });
+    };
+    op.product = [this](const double* y, double* out) { bond_scaled_product(y, out); };
+    std::vector<std::uint8_t> active;
+    std::vector<double> modes = rigid_body_modes(p, active);
+    amg = std::make_unique<Amg>(std::move(op), std::move(modes), active, settings.amg);
+    setup.levels = amg->levels();
+    setup.amg_bytes = amg->bytes_by_part();
+    setup.solver_bytes = amg->bytes();
+    setup.seconds_setup = seconds_since(t1);
   }
 };
 
@@ -104,7 +282,20 @@ LinearSystem::LinearSystem(const Model& model, const Boundary& boundary_in, cons
   m.settings = s;
   m.n = n;
   m.N = N;
-  m.particles.x = p.x;
+  for (std::size_t i = 0; i < n; ++i) m.centre += load3(&p.x[3 * i]);
+  if (n) m.centre = (1.0 / static_cast<double>(n)) * m.centre;
+  m.method = s.method;
+  if (m.method == LinearSettings::Method::automatic)
+    m.method = solves_directly(s, n) ? LinearSettings::Method::direct : LinearSettings::Method::amg;
+  m.setup.method = method_name(m.method);
+  m.fixed.assign(N, 0);
+  for (const auto& c : boundary.constraints) m.fixed[6 * c.particle + c.dof] = 1;
+  if (solves_matrix_free(s, n)) {
+    m.build_matrix_free(model, t0);
+    return;
+  }
+  m.setup.stiffness = "assembled";
+  m.particles.x = p.x;  // the balance of moments reads the configuration the system was built at
   m.particles.radius = p.radius;
   BlockMatrix K = assemble_stiffness(model);
   for (const auto& set : model.bonds)
@@ -113,8 +304,6 @@ LinearSystem::LinearSystem(const Model& model, const Boundary& boundary_in, cons
     throw Error(ErrorContext{"", "quasi_static.tangent", "true", "false with the volumetric term"},
                 "the volumetric term's solves are conjugate gradients, which need a positive definite matrix");
   m.setup.seconds_assemble = seconds_since(t0);
-  m.fixed.assign(N, 0);
-  for (const auto& c : boundary.constraints) m.fixed[6 * c.particle + c.dof] = 1;
   m.rows.reserve(boundary.constraints.size());
   for (const auto& c : boundary.constraints) {
     Impl::Row r{6 * std::size_t(c.particle) + c.dof, {}};
@@ -157,52 +346,27 @@ LinearSystem::LinearSystem(const Model& model, const Boundary& boundary_in, cons
   std::size_t row_entries = 0;
   for (const auto& r : m.rows) row_entries += r.entries.size();
   m.setup.matrix_bytes = K.bytes() + row_entries * 16;
-  for (std::size_t i = 0; i < n; ++i) m.centre += load3(&p.x[3 * i]);
-  if (n) m.centre = (1.0 / static_cast<double>(n)) * m.centre;
+  m.setup.system_bytes = (m.scale.size() + 4 * n) * 8 + m.fixed.size();
 
-  m.method = s.method;
-  if (m.method == LinearSettings::Method::automatic)
-    m.method = solves_directly(s, n) ? LinearSettings::Method::direct : LinearSettings::Method::amg;
-  m.setup.method = method_name(m.method);
+  m.K = std::move(K);  // the hierarchy refers to it
+  const BlockMatrix& Ks = m.K;
   const auto t1 = std::chrono::steady_clock::now();
   if (m.method == LinearSettings::Method::direct) {
-    m.chol = std::make_unique<SparseCholesky>(K, s.indefinite);
+    m.chol = std::make_unique<SparseCholesky>(Ks, s.indefinite);
     m.setup.solver_bytes = m.chol->factor_bytes();
   } else if (m.method == LinearSettings::Method::amg) {
-    // Near-null space: the six rigid-body modes, in the scaled unknowns (B' = S^-1 B).
-    std::vector<double> modes(36 * n, 0.0);
-    std::vector<std::uint8_t> active(n, 1);
-    for (std::size_t i = 0; i < n; ++i) {
-      const V3 r = load3(&p.x[3 * i]) - m.centre;
-      double blk[36] = {0};
-      for (int c = 0; c < 3; ++c) blk[6 * c + c] = 1.0;  // translations
-      for (int c = 0; c < 3; ++c) {                       // rotations: u = e_c x r, theta = e_c
-        V3 e{0, 0, 0};
-        (&e.x)[c] = 1.0;
-        const V3 uu = cross(e, r);
-        blk[6 * 0 + 3 + c] = uu.x;
-        blk[6 * 1 + 3 + c] = uu.y;
-        blk[6 * 2 + 3 + c] = uu.z;
-        blk[6 * (3 + c) + 3 + c] = 1.0;
-      }
-      int nfixed = 0;
-      for (int row = 0; row < 6; ++row) {
-        const std::size_t k = 6 * i + row;
-        for (int c = 0; c < 6; ++c) modes[36 * i + 6 * row + c] = fixed[k] ? 0.0 : blk[6 * row + c] / m.scale[k];
-        nfixed += fixed[k];
-      }
-      if (nfixed == 6) active[i] = 0;
-    }
-    m.amg = std::make_unique<Amg>(K, modes, active, s.amg);
+    std::vector<std::uint8_t> active;
+    const std::vector<double> modes = m.rigid_body_modes(p, active);
+    m.amg = std::make_unique<Amg>(Ks, modes, active, s.amg);
     m.setup.levels = m.amg->levels();
+    m.setup.amg_bytes = m.amg->bytes_by_part();
     m.setup.solver_bytes = m.amg->bytes();
   } else {
     m.dinv.resize(36 * n);
-    for (std::size_t i = 0; i < n; ++i) mat6_spd_inverse(K.block(K.find(i, i)), &m.dinv[36 * i]);
+    for (std::size_t i = 0; i < n; ++i) mat6_spd_inverse(Ks.block(Ks.find(i, i)), &m.dinv[36 * i]);
     m.setup.solver_bytes = m.dinv.size() * 8;
   }
   m.setup.seconds_setup = seconds_since(t1);
-  m.K = std::move(K);
 }
 
 LinearSystem::~LinearSystem() = default;
@@ -216,38 +380,48 @@ LinearSolution LinearSystem::solve(const std::vector<double>& prescribed, const 
   LinearSolution sol;
   LinearReport& rep = sol.report;
   rep = m.setup;
-  std::vector<double> up(N, 0.0);
-  for (std::size_t k = 0; k < cons.size(); ++k) up[6 * cons[k].particle + cons[k].dof] = prescribed[k];
-  std::vector<double> f(N, 0.0);
-  if (!loads.empty()) {
-    if (loads.size() != N) throw Error("LinearSystem::solve: loads must be [n][6]");
-    f = loads;
-  }
+  if (!loads.empty() && loads.size() != N) throw Error("LinearSystem::solve: loads must be [n][6]");
+  const std::vector<double>& f = loads;  // empty: no loads
   // b = S (f - K u_p) on the free DOFs, u_p on the prescribed ones; K u_p from the stored rows
-  // of the prescribed DOFs (K is symmetric).
-  std::vector<double> b = f;
-  for (std::size_t k = 0; k < cons.size(); ++k)
-    if (prescribed[k] != 0.0)
-      for (const auto& [dof, v] : m.rows[k].entries) b[dof] -= v * prescribed[k];
-  if (!m.averaging.empty()) {
-    std::vector<double> w(N, 0.0);
-    m.add_averaging(up.data(), w.data());
-    for (std::size_t k = 0; k < N; ++k) b[k] -= w[k];
+  // of the prescribed DOFs (K is symmetric), or by the bonds' product.
+  std::vector<double> b(N, 0.0);
+  {
+    std::vector<double> up(N, 0.0);
+    for (std::size_t k = 0; k < cons.size(); ++k) up[6 * cons[k].particle + cons[k].dof] = prescribed[k];
+    if (!f.empty()) b = f;
+    if (m.model) {
+      std::vector<double> w(N);
+      m.bond_product(up.data(), w.data());
+      for (std::size_t k = 0; k < N; ++k) b[k] -= w[k];
+    }
+    for (std::size_t k = 0; k < cons.size() && !m.model; ++k)
+      if (prescribed[k] != 0.0)
+        for (const auto& [dof, v] : m.rows[k].entries) b[dof] -= v * prescribed[k];
+    if (!m.averaging.empty()) {
+      std::vector<double> w(N, 0.0);
+      m.add_averaging(up.data(), w.data());
+      for (std::size_t k = 0; k < N; ++k) b[k] -= w[k];
+    }
+    for (std::size_t k = 0; k < N; ++k) b[k] = m.fixed[k] ? up[k] : b[k] * m.scale[k];
   }
-  for (std::size_t k = 0; k < N; ++k) b[k] = m.fixed[k] ? up[k] : b[k] * m.scale[k];
 
   // Reactions and their balance for a solution y of the scaled system.
-  std::vector<double> u(N);
+  std::vector<double> u;
   std::vector<double> coupled;  // K_avg u
   auto reactions = [&](const double* y, std::vector<double>& out) {
+    out.resize(cons.size());
+    if (m.model) {  // K u by the bonds, read at the prescribed DOFs
+      m.bond_reactions(y, cons, f, out);
+      return;
+    }
+    u.resize(N);
     for (std::size_t k = 0; k < N; ++k) u[k] = y[k] * m.scale[k];
     if (!m.averaging.empty()) {
       coupled.assign(N, 0.0);
       m.add_averaging(u.data(), coupled.data());
     }
-    out.resize(m.rows.size());
     for (std::size_t k = 0; k < m.rows.size(); ++k) {
-      double s2 = -f[m.rows[k].dof];
+      double s2 = f.empty() ? 0.0 : -f[m.rows[k].dof];
       for (const auto& [dof, v] : m.rows[k].entries) s2 += v * u[dof];
       if (!coupled.empty()) s2 += coupled[m.rows[k].dof];
       out[k] = s2;
@@ -256,7 +430,7 @@ LinearSolution LinearSystem::solve(const std::vector<double>& prescribed, const 
   std::vector<double> react;
   auto balance = [&](const double* y) {
     reactions(y, react);
-    return reaction_balance(m.particles, m.boundary, react, f);
+    return reaction_balance(m.model ? m.model->particles : m.particles, m.boundary, react, f);
   };
 
   std::vector<double> y(N, 0.0);
@@ -304,6 +478,7 @@ LinearSolution LinearSystem::solve(const std::vector<double>& prescribed, const 
                                             y.data(), precondition, tolerance, s.max_iterations, balance,
                                             s.balance_tolerance, 1);
     rep.seconds_solve = seconds_since(t2);
+    log::memory("linear system: solved");
     rep.iterations = cg.iterations;
     rep.residual = cg.residual;
     rep.balance = cg.balance;
@@ -435,6 +610,18 @@ void apply_increment(Model& model, const std::vector<double>& u, const std::vect
   }
 }
 
+bool solves_matrix_free(const LinearSettings& linear, std::size_t particles) {
+  if (linear.indefinite || solves_directly(linear, particles)) return false;
+  using Method = LinearSettings::Method;
+  const bool multigrid = linear.method == Method::amg || linear.method == Method::automatic;
+  switch (linear.stiffness) {
+    case LinearSettings::Operator::assembled: return false;
+    case LinearSettings::Operator::matrix_free: return true;
+    case LinearSettings::Operator::automatic: return multigrid;
+  }
+  return false;
+}
+
 bool solves_directly(const LinearSettings& linear, std::size_t particles) {
   return linear.method == LinearSettings::Method::direct ||
          (linear.method == LinearSettings::Method::automatic && particles <= linear.direct_limit);
@@ -452,11 +639,16 @@ LinearSettings read_linear_settings(const Config& scene) {
     ls.balance_tolerance = x->number("balance_tolerance", 1e-6, Range::open(0.0, 1.0));
     ls.max_iterations = static_cast<int>(x->integer("max_iterations", 1000, Range::closed(1, 1e7)));
     ls.direct_limit = static_cast<std::size_t>(x->integer("direct_limit", 2000, Range::closed(0, 1e12)));
+    const std::string k = x->choice("stiffness", "auto", {"auto", "assembled", "matrix_free"});
+    ls.stiffness = k == "assembled"     ? LinearSettings::Operator::assembled
+                   : k == "matrix_free" ? LinearSettings::Operator::matrix_free
+                                        : LinearSettings::Operator::automatic;
     if (const auto a = x->optional_section("amg")) {
       ls.amg.strength = a->number("strength", 0.0, Range::closed(0.0, 1.0));
       ls.amg.pre_smooth = static_cast<int>(a->integer("pre_smooth", 2, Range::closed(0, 20)));
       ls.amg.post_smooth = static_cast<int>(a->integer("post_smooth", 2, Range::closed(0, 20)));
       ls.amg.coarse_size = static_cast<std::size_t>(a->integer("coarse_size", 1500, Range::closed(1, 1e9)));
+      ls.amg.implicit_prolongator = a->choice("prolongator", "stored", {"stored", "implicit"}) == "implicit";
     }
   }
   return ls;

@@ -101,6 +101,9 @@ double line_search(int halvings, double s0, bool cycling, double start_residual,
 QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const QuasiStaticSettings& s,
                                      const LinearSettings& linear)
     : model_(model), boundary_(std::move(boundary)), settings_(s), linear_(linear) {
+  // The Newton matrices are built with a floor on the softening links' stiffness
+  // (LinkMatrixScope) that the bonds' own product does not see: they are assembled.
+  linear_.stiffness = LinearSettings::Operator::assembled;
   boundary_.finalise();
   if (boundary_.levers.size() > 1)
     throw Error(ErrorContext{"", "solver", "quasi-static", "a scene with at most one lever, or solver: explicit"},

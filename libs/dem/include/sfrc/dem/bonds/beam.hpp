@@ -154,6 +154,7 @@ class BeamBonds final : public BondSet {
   void add_frequency_bounds(const Particles& p, double* lt, double* lr) const override;
   void for_each_element(const Particles& p, const ElementSink& sink) const override;
   std::vector<BondArray> outputs(const Particles& p) const override;
+  void release_scratch() override;
   void save(io::Group& g) const override;
   void load(const io::Group& g) override;
   std::size_t bytes() const override;

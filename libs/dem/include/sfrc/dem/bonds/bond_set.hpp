@@ -107,6 +107,9 @@ class BondSet {
   // configuration; none for most laws.
   virtual bool has_strain_averaging() const { return false; }
   virtual StrainAveraging strain_averaging(const Particles&) const { return {}; }
+  // Frees the scratch the force and product passes keep between calls (the next pass sizes it
+  // again): a linear solve that holds a multigrid hierarchy beside the model calls it.
+  virtual void release_scratch() {}
   // Called after an accepted step or increment (damage laws update their history here).
   virtual void commit(const Particles&) {}
   // Energy dissipated by damage so far (J; committed steps only).

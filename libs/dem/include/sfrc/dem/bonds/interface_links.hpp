@@ -68,6 +68,7 @@ class InterfaceLinks final : public BondSet {
   void commit(const Particles& p) override;
   double dissipated() const override { return dissipated_total_; }
   std::vector<BondArray> outputs(const Particles& p) const override;
+  void release_scratch() override { std::vector<double>().swap(contributions_); }
   void save(io::Group& g) const override;
   void load(const io::Group& g) override;
   std::size_t bytes() const override;

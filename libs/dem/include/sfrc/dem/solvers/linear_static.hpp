@@ -20,6 +20,12 @@ namespace sfrc::dem {
 struct LinearSettings {
   enum class Method { automatic, direct, amg, jacobi };
   Method method = Method::automatic;
+  // How the solve reads the stiffness: assembled into a block matrix, or matrix-free (the bonds'
+  // own product, no fine-level matrix: multigrid only; automatic: matrix-free whenever the
+  // method is multigrid). A matrix-free system reads the model at every solve: the model must
+  // not change while the system is used.
+  enum class Operator { automatic, assembled, matrix_free };
+  Operator stiffness = Operator::automatic;
   std::size_t direct_limit = 2000;   // automatic: direct up to this many particles (AMG is faster beyond)
   double tolerance = 1e-8;           // ||r|| / ||b|| (diagonally scaled system)
   double balance_tolerance = 1e-6;   // |sum of reactions and loads| / their scale, forces and moments
@@ -29,15 +35,20 @@ struct LinearSettings {
   bool indefinite = false;  // direct: LDL' (symmetric indefinite, e.g. a softening tangent) instead of Cholesky
 };
 const char* method_name(LinearSettings::Method m);
+// Whether a system built with these settings for this many particles is matrix-free.
+bool solves_matrix_free(const LinearSettings& linear, std::size_t particles);
 
 struct LinearReport {
   std::string method;
+  std::string stiffness;  // "assembled" or "matrix-free"
   int iterations = 0;
   double residual = 0;  // final relative residual (direct: of the solution)
   double balance = 0;   // final reaction balance
   bool converged = false;
   double seconds_assemble = 0, seconds_setup = 0, seconds_solve = 0;
   std::size_t matrix_bytes = 0, solver_bytes = 0;
+  std::size_t system_bytes = 0;  // the system's own vectors: scaling, masks, product scratch
+  AmgBytes amg_bytes;            // the multigrid hierarchy by part (solver_bytes is its total)
   std::vector<AmgLevelInfo> levels;
   std::vector<double> history;
 };

@@ -1,0 +1,156 @@
+// The multigrid hierarchy's storage and the matrix-free linear system: the half-precision
+// blocks apply as the matrices they store, and a matrix-free solve is the assembled one's and
+// the factor's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "dem_test_util.hpp"
+#include "sfrc/core/rng.hpp"
+#include "sfrc/dem/linalg/float_blocks.hpp"
+#include "sfrc/dem/solvers/linear_static.hpp"
+
+using namespace sfrc;
+using namespace sfrc::dem;
+using namespace sfrc::dem::test;
+
+namespace {
+
+constexpr double kR = 0.5e-3;
+
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) s += a[k] * b[k];
+  return s;
+}
+
+std::vector<double> random_vector(std::size_t size, Rng& rng) {
+  std::vector<double> v(size);
+  for (double& x : v) x = rng.uniform(-1, 1);
+  return v;
+}
+
+void fill_random(std::vector<float>& v, Rng& rng) {
+  for (float& x : v) x = static_cast<float>(rng.uniform(-1, 1));
+}
+
+double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) m = std::max(m, std::fabs(a[k] - b[k]));
+  return m;
+}
+
+}  // namespace
+
+TEST(SymmetricBlockMatrix, ProductIsTheProductOfBothTriangles) {
+  Rng rng(11);
+  SymmetricBlockMatrix s;
+  s.rows = 5;
+  s.diagonal.resize(36 * s.rows);
+  fill_random(s.diagonal, rng);
+  for (std::size_t i = 0; i < s.rows; ++i)  // symmetric diagonal blocks
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < r; ++c) s.diagonal[36 * i + 6 * r + c] = s.diagonal[36 * i + 6 * c + r];
+  s.ptr = {0, 2, 3, 4, 4, 4};
+  s.col = {1, 4, 3, 4};  // (0,1) (0,4) (1,3) (2,4)
+  s.val.resize(36 * s.col.size());
+  fill_random(s.val, rng);
+  const BlockMatrix full = s.full();
+  for (std::size_t i = 0; i < s.rows; ++i)
+    for (std::size_t k = full.ptr[i]; k < full.ptr[i + 1]; ++k) {
+      const std::size_t j = full.col[k], t = full.find(j, i);
+      ASSERT_NE(t, std::numeric_limits<std::size_t>::max());
+      for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c) EXPECT_EQ(full.block(k)[6 * r + c], full.block(t)[6 * c + r]);
+    }
+  const std::vector<double> x = random_vector(6 * s.rows, rng);
+  std::vector<double> y(6 * s.rows), want(6 * s.rows);
+  s.multiply(x.data(), y.data());
+  full.multiply(x.data(), want.data());
+  EXPECT_LT(max_difference(y, want), 1e-13);
+  EXPECT_EQ(full.blocks(), s.rows + 2 * s.blocks());
+}
+
+TEST(FloatBlockMatrix, RestrictionIsTheTransposeOfTheProlongation) {
+  Rng rng(12);
+  FloatBlockMatrix p;
+  p.rows = 7;
+  p.cols = 3;
+  p.ptr = {0, 1, 3, 4, 4, 6, 7, 9};
+  p.col = {0, 0, 2, 1, 1, 2, 0, 0, 1};
+  p.val.resize(36 * p.col.size());
+  fill_random(p.val, rng);
+  const std::vector<double> coarse = random_vector(6 * p.cols, rng), fine = random_vector(6 * p.rows, rng);
+  std::vector<double> prolonged(6 * p.rows, 0.0), restricted(6 * p.cols);
+  p.multiply_add(coarse.data(), prolonged.data());
+  p.transpose_multiply(fine.data(), restricted.data());
+  EXPECT_NEAR(dot(fine, prolonged), dot(restricted, coarse), 1e-13 * std::sqrt(dot(fine, fine) * dot(coarse, coarse)));
+}
+
+namespace {
+
+struct SolveCase {
+  double volumetric;  // b of the volumetric term (0: off)
+  const char* name;
+};
+
+LinearSolution solve_pulled_lattice(const Model& m, LinearSettings::Method method, LinearSettings::Operator stiffness,
+                                    bool implicit_prolongator = false) {
+  Boundary b = pull(m, 1e-6, 1.0, 0.6 * kR);
+  b.finalise();
+  std::vector<double> loads(6 * m.size(), 0.0);
+  loads[6 * (m.size() / 2) + ux] = 1e-2;  // a point force and a moment inside
+  loads[6 * (m.size() / 3) + ry] = 1e-6;
+  LinearSettings s;
+  s.method = method;
+  s.stiffness = stiffness;
+  s.tolerance = 1e-12;
+  s.balance_tolerance = 1e-9;
+  s.max_iterations = 20000;
+  s.amg.coarse_size = 20;  // three levels on 480 particles
+  s.amg.implicit_prolongator = implicit_prolongator;
+  return solve_linear(m, b, b.displacements(1.0), loads, s);
+}
+
+}  // namespace
+
+class MatrixFreeSystem : public testing::TestWithParam<SolveCase> {};
+
+TEST_P(MatrixFreeSystem, SolvesAsTheAssembledSystemAndTheFactor) {
+  BeamLaw law{10e9, 0.5, 0.3};
+  law.volumetric = GetParam().volumetric;
+  Model m = lattice(10, 8, 6, kR, law, 0.2, 3, true, 1000, 0.2);
+  Rng rng(5);  // a configuration away from the reference one: chords turned
+  for (double& x : m.particles.x) x += 2e-3 * kR * rng.uniform(-1, 1);
+  using Method = LinearSettings::Method;
+  using Operator = LinearSettings::Operator;
+  const LinearSolution direct = solve_pulled_lattice(m, Method::direct, Operator::assembled);
+  const LinearSolution assembled = solve_pulled_lattice(m, Method::amg, Operator::assembled);
+  const LinearSolution free = solve_pulled_lattice(m, Method::amg, Operator::matrix_free);
+  const LinearSolution jacobi = solve_pulled_lattice(m, Method::jacobi, Operator::matrix_free);
+  const LinearSolution implicit = solve_pulled_lattice(m, Method::amg, Operator::matrix_free, true);
+  EXPECT_EQ(free.report.stiffness, "matrix-free");
+  EXPECT_EQ(assembled.report.stiffness, "assembled");
+  EXPECT_GE(free.report.levels.size(), 3u);
+  const double u = max_abs(direct.u), theta = max_abs(direct.theta), reaction = max_abs(direct.reactions);
+  for (const LinearSolution* s : {&assembled, &free, &jacobi, &implicit}) {
+    EXPECT_LT(max_difference(s->u, direct.u), 1e-6 * u) << s->report.method << " " << s->report.stiffness;
+    EXPECT_LT(max_difference(s->theta, direct.theta), 1e-6 * theta) << s->report.method << " " << s->report.stiffness;
+    EXPECT_LT(max_difference(s->reactions, direct.reactions), 1e-6 * reaction) << s->report.method;
+  }
+  // The same hierarchy, from the stream of elements instead of the matrix (with the term, the
+  // bonds' product is the whole operator: no more iterations than the assembled elements plus
+  // the averaging product).
+  if (GetParam().volumetric == 0.0) EXPECT_NEAR(free.report.iterations, assembled.report.iterations, 1);
+  else EXPECT_LE(free.report.iterations, assembled.report.iterations);
+  // The implicit prolongator is the stored one up to its single-precision rounding.
+  EXPECT_NEAR(implicit.report.iterations, free.report.iterations, 1);
+  EXPECT_LT(implicit.report.amg_bytes.prolongators, free.report.amg_bytes.prolongators / 2);
+  EXPECT_EQ(free.report.matrix_bytes, 0u);
+  EXPECT_LT(free.report.solver_bytes, assembled.report.matrix_bytes);
+}
+
+INSTANTIATE_TEST_SUITE_P(Beams, MatrixFreeSystem,
+                         testing::Values(SolveCase{0.0, "plain"}, SolveCase{-0.6, "volumetric_term"}),
+                         [](const testing::TestParamInfo<SolveCase>& i) { return std::string(i.param.name); });
