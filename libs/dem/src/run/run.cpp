@@ -36,7 +36,18 @@ CostEstimate run_cost(const Config& c, const InputSizes& inputs) {
   if (solver == "quasi-static" && qs && qs->has("control") && qs->string("control") != "displacement")
     return {2.5e-5 * n * n, 14.5e3 * n};
   const double increments = solver == "quasi-static" && qs ? cost_number(*qs, "increments", 5.0) : 5.0;
-  return {6.5e-5 * n * (solver == "quasi-static" ? 3 * increments : 1.0), 14.5e3 * n};
+  if (solver == "quasi-static") return {6.5e-5 * n * 3 * increments, 14.5e3 * n};
+  // Linear-static, measured on the 10^6-particle PA6/GF30 REV (docs/benchmarks.md): the
+  // matrix-free multigrid peaks at 3.1 kB per particle, 2.7 kB with the implicit prolongator,
+  // in 1.1e-4 s and 1.3e-4 s per particle; the assembled matrix at 14.5 kB.
+  std::string stiffness = "auto", prolongator = "stored";
+  if (const auto linear = c.optional_section("linear")) {
+    if (linear->has("stiffness")) stiffness = linear->string("stiffness");
+    if (const auto amg = linear->optional_section("amg"); amg && amg->has("prolongator"))
+      prolongator = amg->string("prolongator");
+  }
+  if (stiffness == "assembled") return {6.5e-5 * n, 14.5e3 * n};
+  return prolongator == "implicit" ? CostEstimate{1.3e-4 * n, 2.7e3 * n} : CostEstimate{1.1e-4 * n, 3.1e3 * n};
 }
 
 // Inputs -> model (the beams, then each bond physics' sets) -> loading -> the scene on the model
