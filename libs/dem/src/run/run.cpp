@@ -39,14 +39,19 @@ CostEstimate run_cost(const Config& c, const InputSizes& inputs) {
   if (solver == "quasi-static") return {6.5e-5 * n * 3 * increments, 14.5e3 * n};
   // Linear-static, measured on the 10^6-particle PA6/GF30 REV (docs/benchmarks.md): the
   // matrix-free multigrid peaks at 3.1 kB per particle, 2.7 kB with the implicit prolongator,
-  // in 1.1e-4 s and 1.3e-4 s per particle; the assembled matrix at 14.5 kB.
-  std::string stiffness = "auto", prolongator = "stored";
+  // in 1.1e-4 s and 1.3e-4 s per particle; the assembled matrix (and the direct solver of
+  // small models) at 14.5 kB.
+  std::string stiffness = "auto", prolongator = "stored", method = "auto";
+  double direct_limit = 2000;
   if (const auto linear = c.optional_section("linear")) {
     if (linear->has("stiffness")) stiffness = linear->string("stiffness");
+    if (linear->has("solver")) method = linear->string("solver");
+    direct_limit = cost_number(*linear, "direct_limit", direct_limit);
     if (const auto amg = linear->optional_section("amg"); amg && amg->has("prolongator"))
       prolongator = amg->string("prolongator");
   }
-  if (stiffness == "assembled") return {6.5e-5 * n, 14.5e3 * n};
+  const bool direct = method == "direct" || (method == "auto" && n <= direct_limit);
+  if (stiffness == "assembled" || direct || method == "jacobi") return {6.5e-5 * n, 14.5e3 * n};
   return prolongator == "implicit" ? CostEstimate{1.3e-4 * n, 2.7e3 * n} : CostEstimate{1.1e-4 * n, 3.1e3 * n};
 }
 
