@@ -179,7 +179,7 @@ constexpr std::size_t assembled_limit = 1000000;
 
 void bench_linear(const std::vector<std::size_t>& sizes, bool cantilever) {
   std::printf("| N | shape | bonds | method | iterations | residual | reaction balance | assemble s | setup s | solve s | total s "
-              "| levels | matrix MiB | solver MiB | peak RSS MiB | result |\n"
+              "| levels | matrix MiB | solver MiB | peak RSS MiB (B/particle) | result |\n"
               "|---:|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---|\n");
   for (std::size_t n : sizes) {
     // Cube, or a 20 x 1 x 1 arm of the same particle size.
@@ -215,15 +215,19 @@ void bench_linear(const std::vector<std::size_t>& sizes, bool cantilever) {
     }
     b.finalise();
     const std::vector<double> pres = b.displacements(1.0);
-    // AMG matrix-free, AMG assembled, CHOLMOD, Jacobi.
-    for (int method = 0; method < 4; ++method) {
-      if (method == 1 && n > assembled_limit) continue;
-      if (method == 2 && n > 30000) continue;  // CHOLMOD with the reference BLAS: minutes and GBs beyond
-      if (method == 3 && n > 100000) continue;
+    // AMG matrix-free (stored and implicit finest prolongator), AMG assembled, CHOLMOD, Jacobi.
+    enum Variant { free_stored, free_implicit, assembled, direct, jacobi };
+    for (int variant = free_stored; variant <= jacobi; ++variant) {
+      if (variant == assembled && n > assembled_limit) continue;
+      if (variant == direct && n > 30000) continue;  // CHOLMOD with the reference BLAS: minutes and GBs beyond
+      if (variant == jacobi && n > 100000) continue;
       LinearSettings s;
-      s.method = method <= 1 ? LinearSettings::Method::amg : method == 2 ? LinearSettings::Method::direct
-                                                                         : LinearSettings::Method::jacobi;
-      s.stiffness = method == 0 ? LinearSettings::Operator::matrix_free : LinearSettings::Operator::assembled;
+      s.method = variant <= assembled ? LinearSettings::Method::amg
+                 : variant == direct  ? LinearSettings::Method::direct
+                                      : LinearSettings::Method::jacobi;
+      s.stiffness = variant <= free_implicit ? LinearSettings::Operator::matrix_free : LinearSettings::Operator::assembled;
+      s.amg.implicit_prolongator = variant == free_implicit;
+      bench::reset_peak_rss();
       s.max_iterations = 20000;
       const double t0 = bench::now();
       const LinearSolution sol = solve_linear(m, b, pres, loads, s);
@@ -249,11 +253,12 @@ void bench_linear(const std::vector<std::size_t>& sizes, bool cantilever) {
         for (std::size_t k = 0; k < b.constraints.size(); ++k)
           if (b.motions[b.constraints[k].motion].kind == Motion::Kind::displacement) result += sol.reactions[k];
       }
-      std::printf("| %zu | %s | %zu | %s | %d | %.1e | %.1e | %.2f | %.2f | %.2f | %.2f | %s | %.0f | %.0f | %.0f | %s %.6e |\n",
-                  n, cantilever ? "arm 20:1:1" : "cube", br.bonds, (r.method + (method <= 1 ? " " + r.stiffness : "")).c_str(), r.iterations, r.residual, r.balance,
+      const double peak = bench::phase_peak_rss_mib();
+      std::printf("| %zu | %s | %zu | %s | %d | %.1e | %.1e | %.2f | %.2f | %.2f | %.2f | %s | %.0f | %.0f | %.0f (%.0f) | %s %.6e |\n",
+                  n, cantilever ? "arm 20:1:1" : "cube", br.bonds, (r.method + (variant <= assembled ? " " + r.stiffness : "") + (variant == free_implicit ? ", implicit P" : "")).c_str(), r.iterations, r.residual, r.balance,
                   r.seconds_assemble, r.seconds_setup, r.seconds_solve, t1 - t0, levels.c_str(),
                   static_cast<double>(r.matrix_bytes) / 1048576.0, static_cast<double>(r.solver_bytes) / 1048576.0,
-                  bench::peak_rss_mib(), cantilever ? "tip deflection m" : "force N", result);
+                  peak, peak * 1048576.0 / static_cast<double>(n), cantilever ? "tip deflection m" : "force N", result);
       std::fflush(stdout);
     }
   }

@@ -8,16 +8,17 @@
 # E11 and nu12 against the number of particles, and in the Table 2 layout beside FFT on the same
 # fibres, Mori-Tanaka, Tandon-Weng and the paper.
 #   sfrc-run pipelines/elastic-rev.yaml                        (reduced: up to 180,000 particles, 96^3 voxels)
-#   sfrc-run pipelines/elastic-rev.yaml --set particles=[8000000] --set table_particles=8000000 --set voxels=500 --dry-run
+#   sfrc-run pipelines/elastic-rev.yaml --set particles=[8000000] --set table_particles=8000000 --set voxels=500 \
+#     --set steps.dem.with.linear.amg.prolongator=implicit --set steps.dem_table.with.linear.amg.prolongator=implicit
+#                                                              (the paper's size: about 50 min here, 20.6 GB peak)
 # Measured (docs/validation.md): the reduced default takes about 3 min on 2 cores (the
-# calibration over b 111 s), sfrc-dem peaks at 2.4 GiB (180,000 particles); 540,000 particles
-# take 116 s in sfrc-dem and 7.3 GiB (measured without the term; 14.5 kB per particle). The
-# paper's 8 million particles: about 115 GB for the linear-static multigrid, which does not fit
-# in the 23 GB here; the explicit solver's state is about 7 GB, at 2.0-2.5 million
-# particle-steps per second (docs/benchmarks.md) 0.9-1.1 h per 1000 steps.
+# calibration over b 111 s). The linear-static solve is matrix-free (the bonds' own product, a
+# single-precision multigrid hierarchy): 3.1 kB per particle, 2.7 kB with the implicit
+# prolongator. The paper's 8 million particles ran here in 27 min of sfrc-dem (121 iterations)
+# at 20.6 GB peak; packing 6 min, FFT 500^3 11 min.
 name: elastic-rev
 description: E11 and nu12 of the PA6/GF30 REV by DEM (calibrated beams) against N, FFT and mean-field, with Table 2
-cost: "reduced default: about 3 min on 2 cores (sfrc-dem peak 2.4 GiB); paper size (8e6 particles): ~115 GB for the linear-static solve, does not fit here"
+cost: "reduced default: about 3 min on 2 cores; paper size (8e6 particles, implicit prolongator): sfrc-dem 27 min and 20.6 GB peak, the whole pipeline about 50 min"
 parameters:
   seed: 1
   particles: [20000, 60000, 180000]

@@ -21,6 +21,21 @@ double frobenius(const double* b) {
   return std::sqrt(s);
 }
 
+// c = a b and c = a^T b for dense 6 x 6 blocks (the Galerkin product's: no zero test, so the
+// compiler vectorises along the rows of b).
+inline void dense_multiply(const double* __restrict a, const double* __restrict b, double* __restrict c) {
+  for (int r = 0; r < 6; ++r)
+    for (int j = 0; j < 6; ++j)
+      c[6 * r + j] = a[6 * r] * b[j] + a[6 * r + 1] * b[6 + j] + a[6 * r + 2] * b[12 + j] + a[6 * r + 3] * b[18 + j] +
+                     a[6 * r + 4] * b[24 + j] + a[6 * r + 5] * b[30 + j];
+}
+inline void dense_transpose_multiply(const double* __restrict a, const double* __restrict b, double* __restrict c) {
+  for (int r = 0; r < 6; ++r)
+    for (int j = 0; j < 6; ++j)
+      c[6 * r + j] = a[r] * b[j] + a[6 + r] * b[6 + j] + a[12 + r] * b[12 + j] + a[18 + r] * b[18 + j] +
+                     a[24 + r] * b[24 + j] + a[30 + r] * b[30 + j];
+}
+
 void widen(const float* a, double* out) {
   for (int k = 0; k < 36; ++k) out[k] = a[k];
 }
@@ -364,8 +379,7 @@ SymmetricBlockMatrix galerkin(const AmgOperator& a, const Connections& g, const 
       for (std::size_t l = 0; l < cj; ++l) {
         const std::size_t J = p.col[p.ptr[j] + l];
         if (!both && I > J) continue;
-        std::fill(block, block + 36, 0.0);
-        mat6_transpose_multiply_add(&pi[36 * k], &tj[36 * l], block);
+        dense_transpose_multiply(&pi[36 * k], &tj[36 * l], block);
         if (I == J) {
           add_narrowed(block, &c.diagonal[36 * I]);
           if (both) add_narrowed_transpose(block, &c.diagonal[36 * I]);
@@ -383,7 +397,7 @@ SymmetricBlockMatrix galerkin(const AmgOperator& a, const Connections& g, const 
     tj.resize(36 * ci);
     double d[36];
     widen(&a.diagonal[36 * i], d);
-    for (std::size_t l = 0; l < ci; ++l) mat6_multiply(d, &pi[36 * l], &tj[36 * l]);
+    for (std::size_t l = 0; l < ci; ++l) dense_multiply(d, &pi[36 * l], &tj[36 * l]);
     scatter(i, i, ci, ci, false);
   }
   a.for_each_off_diagonal([&](std::uint32_t i, std::uint32_t j, const double* aij) {
@@ -391,7 +405,7 @@ SymmetricBlockMatrix galerkin(const AmgOperator& a, const Connections& g, const 
     const std::size_t cj = widen_row(j, pj);
     if (ci == 0 || cj == 0) return;
     tj.resize(36 * cj);
-    for (std::size_t l = 0; l < cj; ++l) mat6_multiply(aij, &pj[36 * l], &tj[36 * l]);
+    for (std::size_t l = 0; l < cj; ++l) dense_multiply(aij, &pj[36 * l], &tj[36 * l]);
     scatter(i, j, ci, cj, true);
   });
   // Modes dropped from an aggregate leave zero rows: make them identity.
@@ -641,7 +655,8 @@ CgReport conjugate_gradients(const std::function<void(const double*, double*)>& 
                              const double* b, double* x,
                              const std::function<void(const double*, double*)>& preconditioner, double tolerance,
                              int max_iterations, const std::function<double(const double*)>& balance,
-                             double balance_tolerance, int check_every) {
+                             double balance_tolerance, int check_every,
+                             const std::function<void(int, double)>& on_iteration) {
   CgReport rep;
   std::vector<double> r(n), z(n), p(n), q(n);
   double nb = 0;
@@ -673,6 +688,7 @@ CgReport conjugate_gradients(const std::function<void(const double*, double*)>& 
     rep.iterations = it;
     rep.residual = std::sqrt(rr) / nb;
     rep.history.push_back(rep.residual);
+    if (on_iteration) on_iteration(it, rep.residual);
     if (rep.residual <= tolerance && (it % check_every == 0 || it == max_iterations)) {
       if (!balance) {
         rep.converged = true;

@@ -10,10 +10,14 @@
 
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/log.hpp"
+#include "sfrc/core/progress.hpp"
 #include "sfrc/dem/linalg/cholesky.hpp"
 
 namespace sfrc::dem {
 namespace {
+// Solves of this many particles and more show their progress (they take tens of seconds).
+constexpr std::size_t kProgressParticles = 100000;
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -474,9 +478,21 @@ LinearSolution LinearSystem::solve(const std::vector<double>& prescribed, const 
     // the direct solver would.
     constexpr double kFactorPreconditionedTolerance = 1e-12;
     const double tolerance = m.chol ? std::min(s.tolerance, kFactorPreconditionedTolerance) : s.tolerance;
+    // Large solves report progress as orders of magnitude of the residual gained (the
+    // convergence is about geometric, so the rate gives the time left).
+    std::unique_ptr<Progress> progress;
+    if (n >= kProgressParticles)
+      progress = std::make_unique<Progress>(fmt::format("linear-static solve ({}-CG)", rep.method),
+                                            std::log10(1.0 / tolerance));
+    auto report_iteration = [&](int iteration, double residual) {
+      if (progress)
+        progress->update(std::max(0.0, std::log10(1.0 / std::max(residual, tolerance))),
+                         fmt::format("iteration {}, residual {:.2e}", iteration, residual));
+    };
     const CgReport cg = conjugate_gradients([&m](const double* in, double* out) { m.multiply(in, out); }, N, b.data(),
                                             y.data(), precondition, tolerance, s.max_iterations, balance,
-                                            s.balance_tolerance, 1);
+                                            s.balance_tolerance, 1, report_iteration);
+    if (progress) progress->finish(fmt::format("{} iterations", cg.iterations));
     rep.seconds_solve = seconds_since(t2);
     log::memory("linear system: solved");
     rep.iterations = cg.iterations;

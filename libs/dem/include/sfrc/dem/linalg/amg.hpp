@@ -119,12 +119,14 @@ struct CgReport {
   bool converged = false;
   std::vector<double> history;  // relative residual per iteration
 };
-// The same with the operator as a product y = A x on `size` unknowns.
+// The same with the operator as a product y = A x on `size` unknowns; `on_iteration` (optional)
+// hears each iteration's number and relative residual (progress of long solves).
 CgReport conjugate_gradients(const std::function<void(const double*, double*)>& product, std::size_t size,
                              const double* b, double* x,
                              const std::function<void(const double*, double*)>& preconditioner, double tolerance,
                              int max_iterations, const std::function<double(const double*)>& balance = {},
-                             double balance_tolerance = 0, int check_every = 1);
+                             double balance_tolerance = 0, int check_every = 1,
+                             const std::function<void(int, double)>& on_iteration = {});
 CgReport conjugate_gradients(const BlockMatrix& a, const double* b, double* x,
                              const std::function<void(const double*, double*)>& preconditioner, double tolerance,
                              int max_iterations, const std::function<double(const double*)>& balance = {},
