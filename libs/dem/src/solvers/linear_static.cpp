@@ -111,24 +111,24 @@ struct LinearSystem::Impl {
         split_u[3 * i + d] = y[6 * i + d] * scale[6 * i + d];
         split_theta[3 * i + d] = y[6 * i + 3 + d] * scale[6 * i + 3 + d];
       }
-    split_f.assign(3 * n, 0.0);
-    split_m.assign(3 * n, 0.0);
-    for (const auto& set : model->bonds)
-      set->add_stiffness_product(model->particles, split_u.data(), split_theta.data(), -1.0, split_f.data(),
-                                 split_m.data());
+    split_product();
     for (std::size_t k = 0; k < cons.size(); ++k) {
       const std::size_t i = cons[k].particle, d = cons[k].dof;
       const double ku = d < 3 ? split_f[3 * i + d] : split_m[3 * i + d - 3];
       out[k] = ku - (f.empty() ? 0.0 : f[6 * i + d]);
     }
   }
-  // w = K [split_u; split_theta], interleaved per particle.
-  void bond_product_of_split(double* w) const {
+  // [split_f; split_m] = K [split_u; split_theta].
+  void split_product() const {
     split_f.assign(3 * n, 0.0);
     split_m.assign(3 * n, 0.0);
     for (const auto& set : model->bonds)  // f += -scale K [u; theta] with scale -1
       set->add_stiffness_product(model->particles, split_u.data(), split_theta.data(), -1.0, split_f.data(),
                                  split_m.data());
+  }
+  // w = K [split_u; split_theta], interleaved per particle.
+  void bond_product_of_split(double* w) const {
+    split_product();
     for (std::size_t i = 0; i < n; ++i)
       for (int d = 0; d < 3; ++d) {
         w[6 * i + d] = split_f[3 * i + d];
