@@ -6,9 +6,9 @@
 #include <limits>
 
 #include "sfrc/core/error.hpp"
+#include "sfrc/core/log.hpp"
 #include "sfrc/core/rng.hpp"
 #include "sfrc/dem/linalg/cholesky.hpp"
-#include "sfrc/core/log.hpp"
 
 namespace sfrc::dem {
 namespace {
@@ -92,7 +92,6 @@ struct Connections {
   std::vector<std::uint32_t> col;
   std::vector<float> norm;
   std::vector<double> diagonal_norm;
-  std::size_t bytes() const { return ptr.size() * 8 + col.size() * 8 + diagonal_norm.size() * 8; }
 };
 
 Connections connections(const AmgOperator& a) {
@@ -503,7 +502,10 @@ Amg::Amg(AmgOperator fine, std::vector<double> modes, const std::vector<std::uin
     lev.omega = 4.0 / (3.0 * rho);
     if (op.release_scratch) op.release_scratch();
     log::memory("multigrid: level smoother");
-    if (l > 0) lev.x.assign(6 * n, 0.0), lev.b.assign(6 * n, 0.0);  // the finest level uses the caller's
+    if (l > 0) {  // the finest level cycles on the caller's vectors
+      lev.x.assign(6 * n, 0.0);
+      lev.b.assign(6 * n, 0.0);
+    }
     lev.r.assign(6 * n, 0.0);
     info_.push_back({n, 0, 0, lev.omega});
     bool last = n <= s.coarse_size || l + 1 >= s.max_levels;
@@ -515,7 +517,7 @@ Amg::Amg(AmgOperator fine, std::vector<double> modes, const std::vector<std::uin
       info_.back().blocks = n + g.col.size();
       agg = aggregate(g, act, s.strength, &na);
       if (na == 0 || na * 10 > n * 9) last = true;  // coarsening stalled
-    log::memory("multigrid: aggregates");
+      log::memory("multigrid: aggregates");
     }
     if (last) {
       const BlockMatrix full = l == 0 ? assemble(op) : lev.A.full();
