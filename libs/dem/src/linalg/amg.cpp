@@ -21,7 +21,7 @@ double frobenius(const double* b) {
   return std::sqrt(s);
 }
 
-// c = a b and c = a^T b for dense 6 x 6 blocks (the Galerkin product's: no zero test, so the
+// c = a b and c = a^T b for dense 6 x 6 blocks (the set-up's products: no zero test, so the
 // compiler vectorises along the rows of b).
 inline void dense_multiply(const double* __restrict a, const double* __restrict b, double* __restrict c) {
   for (int r = 0; r < 6; ++r)
@@ -289,16 +289,15 @@ FloatBlockMatrix smoothed_prolongator(const AmgOperator& a, const Connections& g
   for (std::size_t i = 0; i < n; ++i)
     if (agg[i] >= 0) {
       widen(&a.diagonal[36 * i], d);
-      mat6_multiply(d, tentative_block(i, tb), t);
+      dense_multiply(d, tentative_block(i, tb), t);
       add_narrowed(t, &p.val[36 * find_in_row(p.ptr, p.col, i, std::size_t(agg[i]))]);
     }
   a.for_each_off_diagonal([&](std::uint32_t i, std::uint32_t j, const double* block) {
     if (agg[j] >= 0 && agg[i] >= 0) {
       double pj[36], pi[36];
-      mat6_multiply(block, tentative_block(j, pj), t);
+      dense_multiply(block, tentative_block(j, pj), t);
       add_narrowed(t, &p.val[36 * find_in_row(p.ptr, p.col, i, std::size_t(agg[j]))]);
-      std::fill(t, t + 36, 0.0);
-      mat6_transpose_multiply_add(block, tentative_block(i, pi), t);
+      dense_transpose_multiply(block, tentative_block(i, pi), t);
       add_narrowed(t, &p.val[36 * find_in_row(p.ptr, p.col, j, std::size_t(agg[i]))]);
     }
   });
@@ -307,7 +306,7 @@ FloatBlockMatrix smoothed_prolongator(const AmgOperator& a, const Connections& g
     widen(&dinv[36 * i], d);
     for (std::size_t k = p.ptr[i]; k < p.ptr[i + 1]; ++k) {
       widen(&p.val[36 * k], apt);
-      mat6_multiply(d, apt, t);
+      dense_multiply(d, apt, t);
       if (p.col[k] == agg[i]) {
         tentative_block(i, tb2);
         for (int e = 0; e < 36; ++e) p.val[36 * k + e] = static_cast<float>(tb2[e] - omega * t[e]);
