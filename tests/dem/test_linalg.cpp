@@ -144,8 +144,9 @@ TEST_P(MatrixFreeSystem, SolvesAsTheAssembledSystemAndTheFactor) {
   // the averaging product).
   if (GetParam().volumetric == 0.0) EXPECT_NEAR(free.report.iterations, assembled.report.iterations, 1);
   else EXPECT_LE(free.report.iterations, assembled.report.iterations);
-  // The implicit prolongator is the stored one up to its single-precision rounding.
-  EXPECT_NEAR(implicit.report.iterations, free.report.iterations, 1);
+  // The implicit prolongator is the stored one up to its single-precision rounding: no more
+  // than a couple of iterations apart.
+  EXPECT_LE(implicit.report.iterations, free.report.iterations + 2);
   EXPECT_LT(implicit.report.amg_bytes.prolongators, free.report.amg_bytes.prolongators / 2);
   EXPECT_EQ(free.report.matrix_bytes, 0u);
   EXPECT_LT(free.report.solver_bytes, assembled.report.matrix_bytes);

@@ -60,7 +60,9 @@ void apply_block_diagonal(const std::vector<float>& dinv, std::size_t rows, cons
   }
 }
 
-// Spectral radius of D^-1 A by power iteration (deterministic start).
+// Spectral radius of D^-1 A by power iteration (deterministic start). It only sets the smoother's
+// weight 4 / (3 rho), which stays stable for an estimate above 2/3 of rho: a few iterations do.
+constexpr int kPowerIterations = 10;
 double jacobi_spectral_radius(const std::function<void(const double*, double*)>& product, std::size_t rows,
                               const std::vector<float>& dinv) {
   const std::size_t n = 6 * rows;
@@ -68,7 +70,7 @@ double jacobi_spectral_radius(const std::function<void(const double*, double*)>&
   Rng rng(7);
   for (double& v : x) v = rng.uniform(-1, 1);
   double rho = 1;
-  for (int it = 0; it < 20; ++it) {
+  for (int it = 0; it < kPowerIterations; ++it) {
     product(x.data(), y.data());
     std::fill(z.begin(), z.end(), 0.0);
     apply_block_diagonal(dinv, rows, y.data(), z.data(), 1.0);
