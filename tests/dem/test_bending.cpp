@@ -128,7 +128,10 @@ TEST(Bending, SupportsCarryTheLoadAndTheSlopeMeetsTimoshenkoBeamTheory) {
 
 TEST(Bending, HalfBeamOnItsSymmetryPlaneMatchesTheWholeBeam) {
   const std::string half = temp_path("bending_half.h5"), whole = temp_path("bending_whole.h5");
-  const std::string scene = std::string("scene: bending\nsolver: linear-static\n") + kBeams;
+  // The whole beam is solved by multigrid: its reactions balance the load to the balance
+  // tolerance asked for, tighter than the check below.
+  const std::string scene =
+      std::string("scene: bending\nsolver: linear-static\nlinear: {balance_tolerance: 1e-10}\n") + kBeams;
   run(scene + "bending: {displacement: 0.01 mm}\n", {beam_packing()}, half);
   run(scene + "bending: {displacement: 0.01 mm, symmetry: false}\n", {whole_beam()}, whole);
   const BendingRun h = read_bending(half), w = read_bending(whole);
