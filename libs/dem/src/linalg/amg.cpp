@@ -251,15 +251,6 @@ void tentative(const std::vector<std::int64_t>& agg, std::size_t na, const std::
   }
 }
 
-std::size_t find_in_row(const std::vector<std::size_t>& ptr, const std::vector<std::uint32_t>& col, std::size_t i,
-                        std::size_t j) {
-  const auto b = col.begin() + static_cast<std::ptrdiff_t>(ptr[i]);
-  const auto e = col.begin() + static_cast<std::ptrdiff_t>(ptr[i + 1]);
-  const auto it = std::lower_bound(b, e, static_cast<std::uint32_t>(j));
-  if (it == e || *it != j) return kAbsent;
-  return static_cast<std::size_t>(it - col.begin());
-}
-
 // P = (I - omega D^-1 A) Pt. Row i of A Pt reaches the aggregates of i and of its neighbours;
 // its blocks are accumulated from the operator's stream (in single precision: a few terms each).
 FloatBlockMatrix smoothed_prolongator(const AmgOperator& a, const Connections& g, const std::vector<std::int64_t>& agg,

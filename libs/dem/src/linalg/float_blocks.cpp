@@ -1,7 +1,6 @@
 #include "sfrc/dem/linalg/float_blocks.hpp"
 
 #include <algorithm>
-#include <limits>
 
 namespace sfrc::dem {
 namespace {
@@ -41,13 +40,7 @@ void FloatBlockMatrix::transpose_multiply(const double* x, double* y) const {
       block_transpose_multiply_add(&val[36 * k], x + 6 * i, y + 6 * std::size_t(col[k]));
 }
 
-std::size_t SymmetricBlockMatrix::find(std::size_t i, std::size_t j) const {
-  const auto b = col.begin() + static_cast<std::ptrdiff_t>(ptr[i]);
-  const auto e = col.begin() + static_cast<std::ptrdiff_t>(ptr[i + 1]);
-  const auto it = std::lower_bound(b, e, static_cast<std::uint32_t>(j));
-  if (it == e || *it != j) return std::numeric_limits<std::size_t>::max();
-  return static_cast<std::size_t>(it - col.begin());
-}
+std::size_t SymmetricBlockMatrix::find(std::size_t i, std::size_t j) const { return find_in_row(ptr, col, i, j); }
 
 void SymmetricBlockMatrix::multiply(const double* x, double* y) const {
   std::fill(y, y + 6 * rows, 0.0);

@@ -7,13 +7,16 @@
 
 namespace sfrc::dem {
 
-std::size_t BlockMatrix::find(std::size_t i, std::size_t j) const {
+std::size_t find_in_row(const std::vector<std::size_t>& ptr, const std::vector<std::uint32_t>& col, std::size_t i,
+                        std::size_t j) {
   const auto b = col.begin() + static_cast<std::ptrdiff_t>(ptr[i]);
   const auto e = col.begin() + static_cast<std::ptrdiff_t>(ptr[i + 1]);
   const auto it = std::lower_bound(b, e, static_cast<std::uint32_t>(j));
   if (it == e || *it != j) return std::numeric_limits<std::size_t>::max();
   return static_cast<std::size_t>(it - col.begin());
 }
+
+std::size_t BlockMatrix::find(std::size_t i, std::size_t j) const { return find_in_row(ptr, col, i, j); }
 
 void BlockMatrix::multiply(const double* x, double* y) const {
   std::fill(y, y + 6 * rows, 0.0);

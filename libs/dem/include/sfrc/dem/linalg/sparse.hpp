@@ -26,6 +26,11 @@ struct BlockMatrix {
   std::size_t bytes() const { return ptr.size() * sizeof(std::size_t) + col.size() * 4 + val.size() * 8; }
 };
 
+// Index of the block in column j of row i of a block-row pattern (columns sorted within a row),
+// or SIZE_MAX when absent.
+std::size_t find_in_row(const std::vector<std::size_t>& ptr, const std::vector<std::uint32_t>& col, std::size_t i,
+                        std::size_t j);
+
 // The transpose (blocks transposed too).
 BlockMatrix transpose(const BlockMatrix& a);
 // C = A B.
