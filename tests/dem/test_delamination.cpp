@@ -9,6 +9,8 @@
 #include <array>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "dem_run_util.hpp"
 #include "sfrc/io/h5.hpp"
 #include "sfrc/io/schema.hpp"
@@ -108,6 +110,9 @@ std::string qs_specimen() { return packed_box("dcb_qs_specimen", {12e-3, 2e-3, 2
 
 std::string qs_scene(const std::string& solver) { return dcb_scene("4 mm", "0.4 mm", solver); }
 
+// To the first growth of the crack only (an opening of 0.25 mm): the comparisons of settings.
+std::string short_scene(const std::string& solver) { return dcb_scene("4 mm", "0.25 mm", solver); }
+
 std::string quasi_static(const std::string& settings) {
   return "solver: quasi-static\nlinear: {solver: direct}\nquasi_static: " + settings;
 }
@@ -169,9 +174,11 @@ TEST(Delamination, CrackTipControlFollowsPropagationWhereDisplacementControlStal
 // A quasi-static run interrupted between increments (twice) and resumed gives the same bits as
 // the uninterrupted run: the series, the links' damage and the final state (the path following
 // starts every increment from a fresh Newton matrix, so the checkpoint holds all it needs).
-TEST(Delamination, QuasiStaticResumeGivesTheSameBitsAsAnUninterruptedRun) {
-  const std::string yaml = dcb_scene("4 mm", "0.25 mm", quasi_static("{control: dissipation, increments: 10, max_iterations: 60}"));
-  const std::string full = temp_path("dcb_qs_resume_full.h5"), part = temp_path("dcb_qs_resume_part.h5");
+namespace {
+
+void expect_resume_gives_the_same_bits(const std::string& settings, const std::string& name) {
+  const std::string yaml = dcb_scene("4 mm", "0.25 mm", quasi_static(settings));
+  const std::string full = temp_path(name + "_full.h5"), part = temp_path(name + "_part.h5");
   const Json jf = run(yaml, {qs_specimen()}, full);
   std::filesystem::remove(part);
   for (const std::uint64_t after : {4u, 3u}) {
@@ -198,6 +205,84 @@ TEST(Delamination, QuasiStaticResumeGivesTheSameBitsAsAnUninterruptedRun) {
   EXPECT_EQ(number(jf, "solver_report", "resumed_after_increment"), 0.0);
   EXPECT_EQ(number(jp, "solver_report", "newton_iterations"), number(jf, "solver_report", "newton_iterations"));
   EXPECT_EQ(number(jp, "solver_report", "factorisations"), number(jf, "solver_report", "factorisations"));
+}
+
+}  // namespace
+
+TEST(Delamination, QuasiStaticResumeGivesTheSameBitsAsAnUninterruptedRun) {
+  expect_resume_gives_the_same_bits("{control: dissipation, increments: 10, max_iterations: 60}", "dcb_qs_resume");
+}
+
+// The preconditioned Newton matrix keeps K0 across increments, and a resumed run starts from a
+// fresh one: it follows the uninterrupted run's path to the solver's tolerance (the same
+// increments and crack; displacements and forces to 1e-5, the path constraint being met to 1e-4
+// of its step), not bit for bit.
+TEST(Delamination, PreconditionedQuasiStaticResumeFollowsTheUninterruptedPathToTheTolerance) {
+  const std::string yaml = dcb_scene(
+      "4 mm", "0.25 mm", quasi_static("{control: dissipation, increments: 10, max_iterations: 60, matrix: preconditioned}"));
+  const std::string full = temp_path("dcb_qs_pre_resume_full.h5"), part = temp_path("dcb_qs_pre_resume_part.h5");
+  const Json jf = run(yaml, {qs_specimen()}, full);
+  std::filesystem::remove(part);
+  EXPECT_THROW(run(yaml, {qs_specimen()}, part, false, 4), Error);
+  const Json jp = run(yaml, {qs_specimen()}, part, true);
+  EXPECT_EQ(number(jp, "solver_report", "resumed_after_increment"), 4.0);
+  const DcbRun a = read_dcb(full), b = read_dcb(part);
+  ASSERT_EQ(a.F.size(), b.F.size());
+  double peak = 0;
+  for (double f : a.F) peak = std::max(peak, std::fabs(f));
+  for (std::size_t k = 0; k < a.F.size(); ++k) {
+    EXPECT_NEAR(b.d[k], a.d[k], 1e-5 * a.d.back()) << k;
+    EXPECT_NEAR(b.F[k], a.F[k], 1e-5 * peak) << k;
+    EXPECT_EQ(b.a[k], a.a[k]) << k;
+  }
+}
+
+// dissipation_area sizes the dissipation step as G_c times a crack area: with the area of four
+// links (every link of a set has the set's tributary area) it is the step of dissipation_step: 4
+// and follows the same path.
+TEST(Delamination, DissipationStepAsACrackAreaIsTheStepOfAsManyLinkEnergies) {
+  const std::string settings = "{control: dissipation, increments: 10, max_iterations: 60, ";
+  const std::string by_links = temp_path("dcb_qs_step_links.h5"), by_area = temp_path("dcb_qs_step_area.h5");
+  const Json j = run(short_scene(quasi_static(settings + "dissipation_step: 4}")), {qs_specimen()}, by_links);
+  const double link_area = j.find("interface_links")->find("area")->number();
+  const Json ja = run(short_scene(quasi_static(settings + fmt::format("dissipation_area: {:.17g}}}", 4 * link_area))),
+                      {qs_specimen()}, by_area);
+  EXPECT_EQ(ja.find("solver_report")->find("increments")->items().size(),
+            j.find("solver_report")->find("increments")->items().size());
+  const DcbRun a = read_dcb(by_links), b = read_dcb(by_area);
+  ASSERT_EQ(a.F.size(), b.F.size());
+  ASSERT_GT(a.a.back(), a.a0 + 0.5e-3);
+  for (std::size_t k = 0; k < a.F.size(); ++k) {
+    EXPECT_NEAR(b.F[k], a.F[k], 1e-6 * std::fabs(a.F[k]) + 1e-9) << k;
+    EXPECT_EQ(b.a[k], a.a[k]) << k;
+  }
+}
+
+// matrix: preconditioned solves each Newton step with the exact Newton matrix (GMRES on the
+// bonds' product) preconditioned by a K0 kept across increments: the direct solver's factor with
+// the links' low-rank update, or the multigrid hierarchy. Both follow the path of the updated
+// matrix (the same equilibria at the tolerance: force, crack length and dissipated energy at
+// the end), with fewer factorisations than it.
+TEST(Delamination, PreconditionedNewtonMatrixFollowsTheUpdatedMatrixPathWithFewerFactorisations) {
+  const std::string settings = "{control: dissipation, increments: 10, max_iterations: 60, matrix: ";
+  auto follow = [&](const std::string& matrix, const std::string& linear, const std::string& name) {
+    const std::string out = temp_path(name);
+    const Json j = run(short_scene("solver: quasi-static\nlinear: {solver: " + linear + "}\nquasi_static: " + settings + matrix + "}"),
+                       {qs_specimen()}, out);
+    return std::make_pair(read_dcb(out), number(j, "solver_report", "factorisations"));
+  };
+  const auto [updated, updated_factorisations] = follow("updated", "direct", "dcb_qs_updated.h5");
+  const auto [direct, direct_factorisations] = follow("preconditioned", "direct", "dcb_qs_preconditioned.h5");
+  const auto [multigrid, hierarchies] = follow("preconditioned", "amg", "dcb_qs_preconditioned_amg.h5");
+  ASSERT_GT(updated.a.back(), updated.a0 + 0.5e-3);  // the crack has grown by a link or two
+  for (const DcbRun* r : {&direct, &multigrid}) {
+    EXPECT_NEAR(r->d.back(), updated.d.back(), 1e-12);
+    EXPECT_NEAR(r->F.back(), updated.F.back(), 1e-3 * updated.F.back());
+    EXPECT_NEAR(r->a.back(), updated.a.back(), 1e-9);
+    EXPECT_NEAR(r->diss.back(), updated.diss.back(), 1e-3 * updated.diss.back());
+  }
+  EXPECT_LT(direct_factorisations, updated_factorisations);
+  EXPECT_LT(hierarchies, updated_factorisations);
 }
 
 // The MMB with its lever, quasi-static: the lever a rank-one correction of each solve, contact in

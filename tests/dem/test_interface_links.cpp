@@ -264,6 +264,58 @@ TEST(InterfaceLinks, TangentInSofteningIsTheDerivativeOfTheForces) {
   EXPECT_NEAR(links->effective_opening_change(m.particles, 0, u.data(), th.data()), 1e-9, 1e-15);
 }
 
+// The Newton matrix of the quasi-static solver (LinkMatrixScope: the tangent of a softening link,
+// the floor of a broken one) is applied by the stiffness product as the element matrix has it,
+// so that GMRES on the product solves with the matrix K0 preconditions; outside the scope both
+// are the secant again.
+TEST(InterfaceLinks, NewtonMatrixProductIsTheElementMatrixInAndOutOfItsScope) {
+  auto element = [](const Model& m) {
+    std::vector<double> k144(144, 0.0);
+    m.bonds[0]->for_each_element(m.particles, [&](std::uint32_t, std::uint32_t, const double* k) { k144.assign(k, k + 144); });
+    return k144;
+  };
+  auto expect_product_is = [](const Model& m, const std::vector<double>& k144) {
+    double scale = 0;
+    for (double v : k144) scale = std::max(scale, std::fabs(v));
+    ASSERT_GT(scale, 0.0);
+    for (int col = 0; col < 12; ++col) {
+      std::vector<double> u(6, 0.0), th(6, 0.0), f(6, 0.0), mo(6, 0.0);
+      const std::size_t i = col < 6 ? 0 : 1;
+      (col % 6 < 3 ? u : th)[3 * i + col % 3] = 1.0;
+      m.bonds[0]->add_stiffness_product(m.particles, u.data(), th.data(), -1.0, f.data(), mo.data());  // += K x
+      for (int row = 0; row < 12; ++row) {
+        const double prod = (row % 6) < 3 ? f[3 * (row / 6) + row % 3] : mo[3 * (row / 6) + row % 3];
+        EXPECT_NEAR(prod, k144[12 * row + col], 1e-12 * scale) << "row " << row << " col " << col;
+      }
+    }
+  };
+  Model m = pair_model(false);
+  auto* links = dynamic_cast<InterfaceLinks*>(m.bonds[0].get());
+  std::vector<InterfaceLinks*> sets{links};
+  displace(m, 1, {0, 0, 7e-7}, {1e-4, 0, 0});
+  forces(m);
+  m.commit();
+  displace(m, 1, {2e-8, 0, 1e-7}, {0, 0, 0});  // softening on: the tangent differs from the secant
+  forces(m);
+  const std::vector<double> secant = element(m);
+  {
+    const LinkMatrixScope scope(sets, true, 1e-9);
+    const std::vector<double> tangent = element(m);
+    EXPECT_LT(tangent[12 * 8 + 8], 0.0);  // the softening tangent
+    expect_product_is(m, tangent);
+  }
+  expect_product_is(m, secant);
+  displace(m, 1, {0, 0, 3e-6}, {0, 0, 0});  // past failure: no stiffness but the matrix floor
+  forces(m);
+  m.commit();
+  forces(m);
+  EXPECT_EQ(links->damage(0), 1.0);
+  const LinkMatrixScope scope(sets, false, 1e-9);
+  const std::vector<double> floor = element(m);
+  EXPECT_NEAR(floor[12 * 8 + 8], 1e-9 * 1e15 * test_law().cohesive.area, 1e-12 * 1e15 * test_law().cohesive.area);
+  expect_product_is(m, floor);
+}
+
 // Dissipation control's constraint (quasi_static.control: dissipation): the energy a trial
 // opening would dissipate, and its linearisation, against finite differences on one softening
 // link in mode I and in mixed mode; none while the link unloads or has not reached its onset.

@@ -1,14 +1,17 @@
 // The multigrid hierarchy's storage and the matrix-free linear system: the half-precision
 // blocks apply as the matrices they store, and a matrix-free solve is the assembled one's and
-// the factor's.
+// the factor's. GMRES on indefinite and unsymmetric systems.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "dem_test_util.hpp"
 #include "sfrc/core/rng.hpp"
 #include "sfrc/dem/linalg/float_blocks.hpp"
+#include "sfrc/dem/linalg/gmres.hpp"
 #include "sfrc/dem/solvers/linear_static.hpp"
 
 using namespace sfrc;
@@ -155,3 +158,94 @@ TEST_P(MatrixFreeSystem, SolvesAsTheAssembledSystemAndTheFactor) {
 INSTANTIATE_TEST_SUITE_P(Beams, MatrixFreeSystem,
                          testing::Values(SolveCase{0.0, "plain"}, SolveCase{-0.6, "volumetric_term"}),
                          [](const testing::TestParamInfo<SolveCase>& i) { return std::string(i.param.name); });
+
+namespace {
+
+// A = Q diag(eigenvalues) Q with the Householder reflection Q = I - 2 v v^T / |v|^2 (orthogonal
+// and symmetric), dense row-major.
+std::vector<double> reflected_diagonal(const std::vector<double>& eigenvalues, const std::vector<double>& v) {
+  const std::size_t n = eigenvalues.size();
+  const double vv = dot(v, v);
+  std::vector<double> q(n * n), a(n * n, 0.0);
+  for (std::size_t r = 0; r < n; ++r)
+    for (std::size_t c = 0; c < n; ++c) q[r * n + c] = (r == c ? 1.0 : 0.0) - 2 * v[r] * v[c] / vv;
+  for (std::size_t r = 0; r < n; ++r)
+    for (std::size_t c = 0; c < n; ++c)
+      for (std::size_t k = 0; k < n; ++k) a[r * n + c] += q[r * n + k] * eigenvalues[k] * q[c * n + k];
+  return a;
+}
+
+std::function<void(const double*, double*)> dense_product(const std::vector<double>& a, std::size_t n) {
+  return [&a, n](const double* x, double* y) {
+    for (std::size_t r = 0; r < n; ++r) {
+      double s = 0;
+      for (std::size_t c = 0; c < n; ++c) s += a[r * n + c] * x[c];
+      y[r] = s;
+    }
+  };
+}
+
+}  // namespace
+
+// Without restarts GMRES ends in at most n iterations on any regular system (the Krylov space
+// is then the whole space), here a symmetric indefinite one (the softening tangent's kind), and
+// a preconditioner that is the inverse ends it in one.
+TEST(Gmres, SolvesAnIndefiniteSystemInAtMostItsSizeAndInOneWithTheInverse) {
+  Rng rng(7);
+  const std::size_t n = 12;
+  std::vector<double> eigenvalues(n);
+  for (std::size_t k = 0; k < n; ++k) eigenvalues[k] = (k % 3 == 0 ? -1.0 : 1.0) * (1.0 + static_cast<double>(k));
+  const std::vector<double> v = random_vector(n, rng), exact = random_vector(n, rng);
+  const std::vector<double> a = reflected_diagonal(eigenvalues, v);
+  std::vector<double> inverse_eigenvalues(n);
+  for (std::size_t k = 0; k < n; ++k) inverse_eigenvalues[k] = 1.0 / eigenvalues[k];
+  const std::vector<double> a_inverse = reflected_diagonal(inverse_eigenvalues, v);
+  std::vector<double> b(n);
+  dense_product(a, n)(exact.data(), b.data());
+  GmresSettings settings;
+  settings.tolerance = 1e-12;
+  settings.restart = static_cast<int>(n);
+  settings.max_iterations = static_cast<int>(n);
+  std::vector<double> x(n, 0.0);
+  const auto identity = [n](const double* in, double* out) { std::copy(in, in + n, out); };
+  const GmresReport plain = gmres(dense_product(a, n), identity, n, b.data(), x.data(), settings);
+  EXPECT_TRUE(plain.converged);
+  EXPECT_LE(plain.iterations, static_cast<int>(n));
+  EXPECT_LT(max_difference(x, exact), 1e-10);
+  std::fill(x.begin(), x.end(), 0.0);
+  const GmresReport preconditioned = gmres(dense_product(a, n), dense_product(a_inverse, n), n, b.data(), x.data(), settings);
+  EXPECT_TRUE(preconditioned.converged);
+  EXPECT_EQ(preconditioned.iterations, 1);
+  EXPECT_LT(max_difference(x, exact), 1e-10);
+}
+
+// Restarted, on an unsymmetric diagonally dominant system with the Jacobi preconditioner: the
+// residual it reports is the true one, below the tolerance, and a start at the solution takes
+// no iteration.
+TEST(Gmres, RestartedSolveReportsItsTrueResidualAndStopsAtOnceOnTheSolution) {
+  Rng rng(11);
+  const std::size_t n = 40;
+  std::vector<double> a(n * n);
+  for (std::size_t r = 0; r < n; ++r)
+    for (std::size_t c = 0; c < n; ++c) a[r * n + c] = r == c ? 4.0 + static_cast<double>(r % 5) : rng.uniform(-0.1, 0.1);
+  const std::vector<double> b = random_vector(n, rng);
+  GmresSettings settings;
+  settings.tolerance = 1e-9;
+  settings.restart = 5;
+  settings.max_iterations = 200;
+  const auto jacobi = [&a, n](const double* in, double* out) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = in[k] / a[k * n + k];
+  };
+  std::vector<double> x(n, 0.0), ax(n);
+  const GmresReport report = gmres(dense_product(a, n), jacobi, n, b.data(), x.data(), settings);
+  ASSERT_TRUE(report.converged);
+  EXPECT_GT(report.iterations, settings.restart);  // it restarted
+  dense_product(a, n)(x.data(), ax.data());
+  double rr = 0;
+  for (std::size_t k = 0; k < n; ++k) rr += (b[k] - ax[k]) * (b[k] - ax[k]);
+  EXPECT_NEAR(report.residual, std::sqrt(rr / dot(b, b)), 1e-15);
+  EXPECT_LE(report.residual, settings.tolerance);
+  const GmresReport again = gmres(dense_product(a, n), jacobi, n, b.data(), x.data(), settings);
+  EXPECT_TRUE(again.converged);
+  EXPECT_EQ(again.iterations, 0);
+}

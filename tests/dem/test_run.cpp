@@ -141,7 +141,8 @@ TEST(RunTensile, CrackTipControlWithoutInterfaceLinksIsRefused) {
     }
   }
   for (const std::string setting :
-       {"tip_step: 0", "dissipation_step: -1", "matrix: cholesky", "max_updated_links: 0", "line_search: -1", "line_search: 31"}) {
+       {"tip_step: 0", "dissipation_step: -1", "dissipation_area: 2 m^2", "dissipation_area: 1 mm", "matrix: cholesky",
+        "max_updated_links: 0", "refresh_iterations: 0", "forcing: 1", "line_search: -1", "line_search: 31"}) {
     try {
       scene_from(with(kTensile, "solver: quasi-static\nquasi_static: {control: dissipation, " + setting + "}\n"));
       ADD_FAILURE() << setting << " accepted";

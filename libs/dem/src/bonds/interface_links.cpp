@@ -219,22 +219,37 @@ void InterfaceLinks::add_stiffness_product(const Particles& p, const double* u, 
   const std::size_t nl = size();
   contributions_.resize(kContributionStride * nl);
   double* out_all = contributions_.data();
+  const bool newton_matrix = tangent_ || floor_ > 0;
 #pragma omp parallel if (nl > kParallelBonds)
   {
 #pragma omp for schedule(static)
     for (std::size_t b = 0; b < nl; ++b) {
       double* out = out_all + kContributionStride * b;
       std::fill(out, out + kContributionStride, 0.0);
+      const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
+      V3 fj;
+      if (newton_matrix) {
+        // The Newton matrix's link (tangent, floor): k of link_matrix, the matrix for_each_element gives.
+        double kl[9];
+        V3 hi, hj;
+        if (!link_matrix(p, b, kl, hi, hj)) continue;
+        const V3 du = load3(&u[3 * j]) - load3(&u[3 * i]) + cross(hi, load3(&theta[3 * i])) + cross(hj, load3(&theta[3 * j]));
+        fj = (-scale) * V3{kl[0] * du.x + kl[1] * du.y + kl[2] * du.z, kl[3] * du.x + kl[4] * du.y + kl[5] * du.z,
+                           kl[6] * du.x + kl[7] * du.y + kl[8] * du.z};
+        store3(out, fj);
+        store3(out + 3, cross(-1.0 * hi, fj));
+        store3(out + 6, cross(-1.0 * hj, fj));
+        continue;
+      }
       double kn = 0, ks = 0;
       secant(b, openings(p, b).un, kn, ks);
       if (kn == 0 && ks == 0) continue;
-      const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
       const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
       const V3 hi = lever(p, i, d0), hj = lever(p, j, d0);
       const V3 du = load3(&u[3 * j]) - load3(&u[3 * i]) + cross(hi, load3(&theta[3 * i])) + cross(hj, load3(&theta[3 * j]));
       const V3 n = normal(b);
       const double dn = dot(du, n);
-      const V3 fj = (-scale) * ((kn * dn) * n + ks * (du - dn * n));
+      fj = (-scale) * ((kn * dn) * n + ks * (du - dn * n));
       store3(out, fj);
       store3(out + 3, cross(-1.0 * hi, fj));
       store3(out + 6, cross(-1.0 * hj, fj));

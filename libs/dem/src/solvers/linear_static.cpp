@@ -376,6 +376,28 @@ LinearSystem::LinearSystem(const Model& model, const Boundary& boundary_in, cons
 LinearSystem::~LinearSystem() = default;
 const LinearReport& LinearSystem::setup_report() const { return impl_->setup; }
 
+void LinearSystem::precondition(const double* r, double* z) const {
+  const Impl& m = *impl_;
+  const std::size_t N = m.N;
+  std::vector<double> rs(N), zs(N, 0.0);
+  for (std::size_t k = 0; k < N; ++k) rs[k] = m.fixed[k] ? 0.0 : m.scale[k] * r[k];
+  if (m.chol) {
+    m.chol->solve(rs.data(), zs.data());
+  } else if (m.amg) {
+    m.amg->apply(rs.data(), zs.data());
+  } else {
+    for (std::size_t i = 0; i < m.n; ++i) {
+      const double* d = &m.dinv[36 * i];
+      for (int a = 0; a < 6; ++a) {
+        double t = 0;
+        for (int c = 0; c < 6; ++c) t += d[6 * a + c] * rs[6 * i + c];
+        zs[6 * i + a] = t;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < N; ++k) z[k] = m.fixed[k] ? 0.0 : m.scale[k] * zs[k];
+}
+
 LinearSolution LinearSystem::solve(const std::vector<double>& prescribed, const std::vector<double>& loads) const {
   const Impl& m = *impl_;
   const std::size_t n = m.n, N = m.N;

@@ -12,6 +12,7 @@
 #include "sfrc/dem/bonds/interface_links.hpp"
 #include "sfrc/dem/model/state.hpp"
 #include "sfrc/io/h5.hpp"
+#include "sfrc/dem/linalg/gmres.hpp"
 #include "sfrc/dem/solvers/woodbury_system.hpp"
 
 namespace sfrc::dem {
@@ -21,6 +22,9 @@ namespace {
 // Newton matrices: broken links keep this fraction of their stiffness (a particle held only by
 // them stays regular; the forces do not see it).
 constexpr double kMatrixFloor = 1e-9;
+
+// matrix: preconditioned: Krylov vectors GMRES keeps between restarts.
+constexpr int kGmresRestart = 40;
 
 // The convergence measures of an iterate: the out-of-balance force of the free DOFs (r, with
 // the prescribed rows zeroed) over the scale of the reactions and loads, and their balance.
@@ -135,7 +139,20 @@ QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const Quas
       if (mo.kind == Motion::Kind::velocity)
         throw Error(ErrorContext{"", "quasi_static.control", name, "displacement, or prescribed displacements"},
                     name + " control scales prescribed displacements, and a motion is an imposed velocity");
-    if (s.matrix_updates && solves_directly(linear_, model_.size())) updated_ = std::make_unique<WoodburySystem>(boundary_, linear_, links_);
+    if (s.matrix != QuasiStaticSettings::Matrix::factorised && solves_directly(linear_, model_.size()))
+      updated_ = std::make_unique<WoodburySystem>(boundary_, linear_, links_);
+    if (s.matrix == QuasiStaticSettings::Matrix::preconditioned) {
+      // S = diag(K)^-1/2 of the initial stiffness: the units of the Krylov norms.
+      krylov_scale_.assign(6 * model_.size(), 0.0);
+      for (const auto& set : model_.bonds)
+        set->for_each_element(model_.particles, [&](std::uint32_t i, std::uint32_t j, const double* k) {
+          for (int d = 0; d < 6; ++d) {
+            krylov_scale_[6 * i + d] += k[13 * d];
+            krylov_scale_[6 * j + d] += k[13 * (6 + d)];
+          }
+        });
+      for (double& v : krylov_scale_) v = v > 0 ? 1.0 / std::sqrt(v) : 1.0;
+    }
   }
 }
 
@@ -371,7 +388,14 @@ QuasiStaticSolver::PathConstraint QuasiStaticSolver::choose_constraint(const Lin
     double energy = 0, count = 0;
     for (const InterfaceLinks* set : links_)
       for (std::size_t b = 0; b < set->size(); ++b) energy += set->link_energy(b), count += 1;
-    pc.step = scale * settings_.dissipation_step * energy / std::max(count, 1.0);
+    if (settings_.dissipation_area > 0) {
+      // G_c times a crack area: the same step at any resolution (link energies shrink with d^2).
+      double toughness = 0;
+      for (const InterfaceLinks* set : links_) toughness = std::max(toughness, set->toughness());
+      pc.step = scale * settings_.dissipation_area * toughness;
+    } else {
+      pc.step = scale * settings_.dissipation_step * energy / std::max(count, 1.0);
+    }
     pc.slope = constraint_change_along(pc, unit);
     return pc;
   }
@@ -406,8 +430,21 @@ double QuasiStaticSolver::constraint_change_along(const PathConstraint& pc, cons
 
 void QuasiStaticSolver::prepare_newton_matrix(IncrementReport& rep, bool with_tangent, bool fresh,
                                               std::unique_ptr<LinearSystem>& system) {
+  const bool preconditioned = !krylov_scale_.empty();
+  if (preconditioned) {
+    // K0 is only the preconditioner: it is kept until the solves slow down.
+    fresh = refresh_due_;
+    refresh_due_ = false;
+    if (fresh) first_krylov_iterations_ = -1;
+  }
   if (!updated_) {
-    system = newton_matrix(rep, with_tangent);
+    if (!preconditioned) {
+      system = newton_matrix(rep, with_tangent);
+      return;
+    }
+    if (fresh || !preconditioner_) rebuild_preconditioner();
+    newton_tangent_ = with_tangent;
+    ++(with_tangent ? rep.tangent_matrices : rep.secant_matrices);
     return;
   }
   if (fresh || !updated_->ready()) updated_->refactor(model_, kMatrixFloor);
@@ -422,12 +459,131 @@ void QuasiStaticSolver::prepare_newton_matrix(IncrementReport& rep, bool with_ta
   const bool ok = with_tangent && update(true);
   spdlog::trace("lambda = {:.6g}: updated matrix, {} links changed, {} column solves, {} factorisations so far", lambda_,
                 updated_->changed(), updated_->column_solves(), updated_->factorisations());
+  newton_tangent_ = ok;
   if (ok) {
     ++rep.tangent_matrices;
     return;
   }
   if (!update(false)) throw Error("the updated secant matrix is singular");
   ++rep.secant_matrices;
+}
+
+void QuasiStaticSolver::newton_product(const double* x, double* y) {
+  const std::size_t n = model_.size();
+  product_u_.resize(3 * n);
+  product_theta_.resize(3 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) {
+      product_u_[3 * i + d] = x[6 * i + d];
+      product_theta_[3 * i + d] = x[6 * i + 3 + d];
+    }
+  product_f_.assign(3 * n, 0.0);
+  product_m_.assign(3 * n, 0.0);
+  {
+    const LinkMatrixScope scope(links_, newton_tangent_, kMatrixFloor);
+    for (const auto& set : model_.bonds)
+      set->add_stiffness_product(model_.particles, product_u_.data(), product_theta_.data(), -1.0, product_f_.data(),
+                                 product_m_.data());
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) {
+      y[6 * i + d] = product_f_[3 * i + d];
+      y[6 * i + 3 + d] = product_m_[3 * i + d];
+    }
+}
+
+void QuasiStaticSolver::precondition(const double* r, double* z) {
+  if (!updated_) {
+    preconditioner_->precondition(r, z);
+    return;
+  }
+  const std::size_t n = model_.size();
+  const std::vector<double> loads(r, r + 6 * n), none(boundary_.constraints.size(), 0.0);
+  const LinearSolution m = updated_->solve(none, loads);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) {
+      z[6 * i + d] = m.u[3 * i + d];
+      z[6 * i + 3 + d] = m.theta[3 * i + d];
+    }
+}
+
+LinearSolution QuasiStaticSolver::krylov_solve(const std::vector<double>& prescribed, const std::vector<double>& loads) {
+  const std::size_t n = model_.size(), size = 6 * n;
+  const std::vector<double>& S = krylov_scale_;
+  std::vector<std::uint8_t> held(size, 0);
+  std::vector<double> x(size, 0.0), w(size), rhs(size), full(size), forces(size);
+  for (std::size_t k = 0; k < boundary_.constraints.size(); ++k) {
+    const auto& c = boundary_.constraints[k];
+    held[6 * c.particle + c.dof] = 1;
+    x[6 * c.particle + c.dof] = prescribed[k];
+  }
+  // x = x_p + dx: the prescribed values x_p, and K dx = f - K x_p on the free DOFs (dx = 0 on
+  // the prescribed ones) by GMRES on S K S.
+  newton_product(x.data(), w.data());
+  for (std::size_t k = 0; k < size; ++k) rhs[k] = held[k] ? 0.0 : S[k] * ((loads.empty() ? 0.0 : loads[k]) - w[k]);
+  auto product = [&](const double* y, double* out) {
+    for (std::size_t k = 0; k < size; ++k) full[k] = held[k] ? 0.0 : S[k] * y[k];
+    newton_product(full.data(), out);
+    for (std::size_t k = 0; k < size; ++k) out[k] = held[k] ? y[k] : S[k] * out[k];
+  };
+  auto preconditioner = [&](const double* v, double* out) {
+    // (S K S)^-1 = S^-1 K^-1 S^-1, with M for K.
+    for (std::size_t k = 0; k < size; ++k) forces[k] = held[k] ? 0.0 : v[k] / S[k];
+    precondition(forces.data(), out);
+    for (std::size_t k = 0; k < size; ++k) out[k] = held[k] ? 0.0 : out[k] / S[k];
+  };
+  GmresSettings gs;
+  gs.tolerance = settings_.forcing;
+  gs.max_iterations = updated_ ? std::max(4 * settings_.refresh_iterations, 40) : linear_.max_iterations;
+  gs.restart = std::min(gs.max_iterations, kGmresRestart);
+  std::vector<double> dy(size, 0.0);
+  GmresReport report = gmres(product, preconditioner, size, rhs.data(), dy.data(), gs);
+  if (!report.converged) {
+    // K0 too far from the Newton matrix: built at the current iterate, and once more.
+    spdlog::debug("lambda = {:.6g}: GMRES stalled at {:.3g} after {} iterations; K0 rebuilt", lambda_, report.residual,
+                  report.iterations);
+    rebuild_preconditioner();
+    const int before = report.iterations;
+    std::fill(dy.begin(), dy.end(), 0.0);
+    report = gmres(product, preconditioner, size, rhs.data(), dy.data(), gs);
+    report.iterations += before;
+    if (!report.converged)
+      throw Error(fmt::format("GMRES on the Newton matrix did not converge in {} iterations (residual {:.3g} of the "
+                              "first)",
+                              report.iterations, report.residual));
+  }
+  LinearSolution sol;
+  sol.u.resize(3 * n);
+  sol.theta.resize(3 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) {
+      sol.u[3 * i + d] = x[6 * i + d] + S[6 * i + d] * dy[6 * i + d];
+      sol.theta[3 * i + d] = x[6 * i + 3 + d] + S[6 * i + 3 + d] * dy[6 * i + 3 + d];
+    }
+  sol.report.method = updated_ ? "gmres-updated-factor" : std::string("gmres-") + method_name(linear_.method);
+  sol.report.iterations = report.iterations;
+  sol.report.residual = report.residual;
+  sol.report.converged = true;
+  // K0 is built again at the next Newton matrix once a solve needs more than refresh_iterations,
+  // or twice the iterations of the first solve after it was built (multigrid needs tens).
+  if (first_krylov_iterations_ < 0) first_krylov_iterations_ = report.iterations;
+  if (report.iterations > std::max(settings_.refresh_iterations, 2 * first_krylov_iterations_)) refresh_due_ = true;
+  return sol;
+}
+
+void QuasiStaticSolver::rebuild_preconditioner() {
+  first_krylov_iterations_ = -1;
+  if (!updated_) {
+    const LinkMatrixScope scope(links_, false, kMatrixFloor);
+    preconditioner_ = std::make_unique<LinearSystem>(model_, boundary_, linear_);
+    ++factorisations_;
+    return;
+  }
+  updated_->refactor(model_, kMatrixFloor);
+  const auto ok = WoodburySystem::Status::ok;
+  if (updated_->update(model_, newton_tangent_, kMatrixFloor, settings_.max_updated_links) != ok &&
+      updated_->update(model_, false, kMatrixFloor, settings_.max_updated_links) != ok)
+    throw Error("the refactorised Newton matrix takes no update of its links");
 }
 
 void QuasiStaticSolver::add_external_work(const std::vector<double>& previous_reaction, const std::vector<double>& moved,
@@ -463,12 +619,16 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
   std::unique_ptr<LinearSystem> system;
   auto build = [&](bool with_tangent, bool fresh) { prepare_newton_matrix(rep, with_tangent, fresh, system); };
   const std::vector<double> zero(nc, 0.0);
+  auto solve_bonds = [&](const std::vector<double>& prescribed, const std::vector<double>& f) {
+    if (!krylov_scale_.empty()) return krylov_solve(prescribed, f);
+    return updated_ ? updated_->solve(prescribed, f) : system->solve(prescribed, f);
+  };
   auto solve = [&](const std::vector<double>& prescribed, const std::vector<double>& f) {
-    return lever_corrected(updated_ ? updated_->solve(prescribed, f) : system->solve(prescribed, f));
+    return lever_corrected(solve_bonds(prescribed, f));
   };
   auto rebuild = [&](bool with_tangent, bool fresh) {
     build(with_tangent, fresh);
-    if (lever_) lever_h_ = updated_ ? updated_->solve(zero, lever_g_) : system->solve(zero, lever_g_);
+    if (lever_) lever_h_ = solve_bonds(zero, lever_g_);
   };
   rebuild(tangent, true);  // K0 at the configuration the increment starts from
   // The unit solution (K b = f(end), prescribed increments = pattern) gives the tip opening per
@@ -541,7 +701,7 @@ IncrementReport QuasiStaticSolver::follow_once(double end, double scale, FollowS
       // factorised again at the current configuration when Newton slows down (the out-of-balance
       // force reduced by less than half; at most every third iteration): the beams have turned
       // since the increment started (large rotations: the ELS arms, the MMB's lifted arm).
-      refactor = updated_ || refactor_due(settings_.stiffness, it, rep.residual, previous_residual);
+      refactor = updated_ || !krylov_scale_.empty() || refactor_due(settings_.stiffness, it, rep.residual, previous_residual);
       fresh = updated_ && it > 2 && rep.residual > 0.5 * previous_residual && it - last_fresh >= 3;
       if (fresh) last_fresh = it;
       if (tangent && it > 2 && rep.residual > previous_residual && ++rises >= settings_.tangent_rises) {
@@ -651,14 +811,20 @@ QuasiStaticSettings read_quasi_static_settings(const Config& scene) {
                                                 : QuasiStaticSettings::Control::displacement;
     s.tip_step = q->number("tip_step", 0.25, Range::closed(1e-6, 10.0));
     s.dissipation_step = q->number("dissipation_step", 4.0, Range::closed(1e-6, 1e4));
+    s.dissipation_area = q->optional_quantity("dissipation_area", dim::area, Range::closed(1e-14, 1.0)).value_or(0.0);
     s.max_increments = static_cast<int>(q->integer("max_increments", 100000, Range::closed(1, 1e8)));
     s.cutbacks = static_cast<int>(q->integer("cutbacks", 6, Range::closed(0, 30)));
     s.tangent = q->choice("link_stiffness", "tangent", {"tangent", "secant"}) == "tangent";
     s.tangent_rises = static_cast<int>(q->integer("tangent_rises", 2, Range::closed(1, 10000)));
-    s.matrix_updates = q->choice("matrix", "updated", {"updated", "factorised"}) == "updated";
+    const std::string matrix = q->choice("matrix", "updated", {"updated", "factorised", "preconditioned"});
+    s.matrix = matrix == "updated"      ? QuasiStaticSettings::Matrix::updated
+               : matrix == "factorised" ? QuasiStaticSettings::Matrix::factorised
+                                        : QuasiStaticSettings::Matrix::preconditioned;
     s.max_updated_links =
         static_cast<std::size_t>(q->integer("max_updated_links", 100, Range::closed(1, 100000)));
     s.line_search = static_cast<int>(q->integer("line_search", 4, Range::closed(0, 30)));
+    s.refresh_iterations = static_cast<int>(q->integer("refresh_iterations", 8, Range::closed(1, 1000)));
+    s.forcing = q->number("forcing", 1e-8, Range::closed(1e-14, 0.5));
   }
   return s;
 }

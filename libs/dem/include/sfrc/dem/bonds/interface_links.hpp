@@ -100,7 +100,8 @@ class InterfaceLinks final : public BondSet {
   // the whole softening branch w (Ume - Uce) = A G_c). Brittle links (Ume = Uce) are left out.
   double trial_dissipation() const;
   double dissipation_change(const Particles& p, const double* u, const double* theta) const;
-  double link_energy(std::size_t b) const { return link(b).area * std::min(law_.cohesive.GIc, law_.cohesive.GIIc); }
+  double link_energy(std::size_t b) const { return link(b).area * toughness(); }
+  double toughness() const { return std::min(law_.cohesive.GIc, law_.cohesive.GIIc); }  // the lesser G_c, J/m^2
   // Element stiffness of the links whose damage grows at the last force evaluation: the
   // secant (1 - D) K (default), or the tangent (1 - D) K - sym(K0 u (dD/du)^T), dD/dUe =
   // Ume Uce / (Ue^2 (Ume - Uce)) from eq. 28 at a fixed mode mix (negative in softening: the

@@ -80,6 +80,10 @@ class LinearSystem {
   // displacements then rotations). With the direct solver one multi-column solve.
   std::vector<double> solve_held(const std::vector<double>& loads, std::size_t columns) const;
   const LinearReport& setup_report() const;
+  // z ~= K^-1 r once, as a preconditioner of another solver ([n][6] both, the prescribed DOFs
+  // held: zero in z): the factor's solve (direct) or one V-cycle (multigrid); the volumetric
+  // term's coupling is left out.
+  void precondition(const double* r, double* z) const;
 
  private:
   struct Impl;

@@ -41,6 +41,9 @@ struct QuasiStaticSettings {
   enum class Control { displacement, crack_tip, dissipation } control = Control::displacement;
   double tip_step = 0.25;        // crack-tip: growth of the tip link's Ue per increment / its Ume
   double dissipation_step = 4;   // dissipation: energy per increment / the mean link's A G_c (docs/validation.md)
+  // dissipation: the energy per increment as G_c times this crack area (m^2) instead, so that the
+  // number of increments does not grow with the resolution (0: dissipation_step).
+  double dissipation_area = 0;
   int max_increments = 100000;   // crack-tip: increments before giving up
   int cutbacks = 6;              // crack-tip: halvings of the step after a failed increment
   // crack-tip (link_stiffness): the interface links' part of the Newton matrix, the tangent of
@@ -48,12 +51,22 @@ struct QuasiStaticSettings {
   // secant (1 - D) K, used anyway when the tangent cannot be factorised or Newton cycles on it.
   bool tangent = true;
   int tangent_rises = 2;  // rises of the out-of-balance force after which an increment goes on with the secant
-  // crack-tip, direct solver: keep one factorised secant matrix K0 and add the links whose
-  // stiffness changed since as a low-rank (Woodbury) update, so that a Newton iteration costs a
-  // solve instead of a factorisation; K0 is refactorised once more than max_updated_links
-  // links have changed, and after a failed increment.
-  bool matrix_updates = true;
+  // Path following, direct solver: how a Newton iteration solves with its matrix.
+  // `factorised`: the matrix factorised afresh. `updated`: one factorised secant matrix K0 per
+  // increment and the links whose stiffness changed since as a low-rank (Woodbury) update, so
+  // that an iteration costs a solve (the beams stay as K0 had them: a modified Newton); K0 is
+  // refactorised past max_updated_links changed links and when Newton slows. `preconditioned`:
+  // the same updated K0 as the preconditioner of GMRES on the exact Newton matrix (the bonds'
+  // product at the current configuration), so that K0 may be kept across increments; it is
+  // refactorised past max_updated_links, and when a solve needs more than refresh_iterations.
+  enum class Matrix { factorised, updated, preconditioned } matrix = Matrix::updated;
   std::size_t max_updated_links = 100;
+  int refresh_iterations = 8;  // preconditioned: GMRES iterations of a solve after which K0 is refactorised
+  // preconditioned: GMRES stops at this fraction of the residual it starts from. Path following
+  // needs the steps nearly exact: its constraint's linearisation reads the solutions at the few
+  // softening links, and at 1e-3 (an inexact Newton step, Eisenstat & Walker 1996) the first
+  // softening increment of a DCB diverged (docs/validation.md).
+  double forcing = 1e-8;
   // Path following: backtracking line search. A Newton step that raises the out-of-balance force
   // is halved (from the iterate it started at) up to line_search times and the best fraction is
   // kept: it breaks the two-cycles of a piecewise-linear law (a link or a contact switching state
@@ -114,7 +127,8 @@ class QuasiStaticSolver {
   int column_solves() const;
   // Checkpoints between increments: the model state and the solver's (load factor, prescribed
   // values reached, reactions, external work, counters); load() continues to the same bits
-  // (every increment starts from a fresh Newton matrix).
+  // (every increment starts from a fresh Newton matrix), except under matrix: preconditioned,
+  // whose K0 a resumed run builds afresh: the same path to the solver's tolerance.
   void save(io::Group& g) const;
   void load(const io::Group& g);
 
@@ -169,7 +183,21 @@ class QuasiStaticSolver {
   std::vector<InterfaceLinks*> links_;
   std::vector<double> pattern_, unit_loads_;
   double lambda_ = 0;
-  std::unique_ptr<WoodburySystem> updated_;  // crack-tip with a direct solver and matrix_updates
+  std::unique_ptr<WoodburySystem> updated_;  // path following with a direct solver, matrix: updated or preconditioned
+  // matrix: preconditioned. K [u; theta] = f by GMRES on the bonds' product (the Newton
+  // matrix of the current iterate: its links' tangent or secant and floor), preconditioned by
+  // updated_, diagonally scaled by the initial stiffness (krylov_scale_, [n][6]) so that
+  // forces and moments weigh alike; refresh_due_ once a solve took more than refresh_iterations.
+  LinearSolution krylov_solve(const std::vector<double>& prescribed, const std::vector<double>& loads);
+  void newton_product(const double* x, double* y);  // y = K x, [n][6] both
+  void precondition(const double* r, double* z);    // z ~= K^-1 r by K0, [n][6] both
+  void rebuild_preconditioner();                    // K0 at the current iterate
+  std::unique_ptr<LinearSystem> preconditioner_;    // K0 when the solver is not direct (multigrid)
+  int first_krylov_iterations_ = -1;                // of the first solve with the current K0
+  std::vector<double> krylov_scale_;
+  std::vector<double> product_u_, product_theta_, product_f_, product_m_;  // [n][3] scratch of newton_product
+  bool newton_tangent_ = false;  // the Newton matrix has the links' tangent (else their secant)
+  bool refresh_due_ = false;
   int factorisations_ = 0;
   int factorisations_before_ = 0, column_solves_before_ = 0;  // counted before a resume
   std::optional<Lever> lever_;
