@@ -1,7 +1,9 @@
 """sfrc-post `delamination` plot: force and crack length against the reported displacement, the
 DEM runs in colour, the LEFM reference in black, one row of panels per test. Reads plot.json
-({"panels": [{"test", "x_label", "force_label", "reference": CSV, "runs": [names]}], "title"})
-and the CSV files it names (<run>-curve.csv per run)."""
+({"panels": [{"test", "x_label", "force_label", "reference": CSV, "runs": [names]}], "title",
+optionally "trade": [{"name", "wall_seconds", error figures}]}) and the CSV files it names
+(<run>-curve.csv per run). With "trade" (two runs or more with wall times) it also draws
+trade.png: each run's errors against its wall time, the speed/accuracy trade."""
 import csv
 import json
 
@@ -45,3 +47,24 @@ if args.get("title"):
     fig.suptitle(args["title"])
 fig.tight_layout()
 fig.savefig("delamination.png", dpi=120)
+
+trade = args.get("trade")
+if trade:
+    trade = sorted(trade, key=lambda p: p["wall_seconds"])
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    t = [p["wall_seconds"] for p in trade]
+    for key, label, marker in (("force_rms", "RMS F / F_peak", "o"), ("crack_length_rms", "RMS a / a0", "s"),
+                               ("peak_force_error", "|peak F error|", "^"), ("growth_onset_error", "|growth onset error|", "v")):
+        ax.plot(t, [100 * abs(p[key]) if p[key] is not None else float("nan") for p in trade], marker=marker, label=label)
+    for p in trade:
+        ax.annotate(p["name"], (p["wall_seconds"], 100 * abs(p["force_rms"])), fontsize=7, xytext=(3, 3),
+                    textcoords="offset points")
+    ax.set_xscale("log")
+    ax.set_xlabel("wall time of the run (s)")
+    ax.set_ylabel("error against the reference (%)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    if args.get("title"):
+        ax.set_title(args["title"] + ": error against time", fontsize=9)
+    fig.tight_layout()
+    fig.savefig("trade.png", dpi=120)

@@ -61,6 +61,8 @@ struct FileOptions {
   std::string omit_attribute;    // an attribute left out
   bool specimen = true;          // write /delamination
   std::vector<std::pair<std::string, std::string>> text_attributes;  // e.g. law
+  double wall_seconds = -1;      // /@wall_seconds and /@particle_count when >= 0
+  std::int64_t particles = 0;
 };
 
 // A run file whose records are the points of `curve` (what an ideal DEM would record).
@@ -69,6 +71,10 @@ std::string run_file(const fs::path& dir, const std::string& name, const std::st
   const std::string path = (dir / name).string();
   io::OutputFile out(path);
   io::write_header(out.file(), "run", {"test", "", "", ""});
+  if (o.wall_seconds >= 0) {
+    out.file().set_attribute("wall_seconds", o.wall_seconds);
+    out.file().set_attribute("particle_count", o.particles);
+  }
   if (o.specimen) {
     io::Group g = out.file().create_group("delamination");
     g.set_attribute("test", test);
@@ -169,6 +175,35 @@ TEST(DelaminationReport, ScaledForceShowsAsTheScale) {
   EXPECT_LT(rms, 0.11);
   EXPECT_NEAR(rms, std::sqrt(sum / n), 1e-4);
   EXPECT_LT(figure(r, "dcb", "crack_length_rms"), 1e-3);  // the crack is where it was
+}
+
+// The runs' particles and wall times go into the tables, and with two runs or more the plot's
+// arguments get the errors against the time (trade.png); a run file without them reports none.
+TEST(DelaminationReport, WallTimesGiveTheErrorAgainstTheTime) {
+  const auto dir = fresh("trade");
+  const DcbSpec s = corrected_dcb();
+  const DelaminationCurve exact = displacement_controlled(dcb_model(s), dem_grid());
+  FileOptions fast, slow, untimed;
+  fast.force_scale = 1.2, fast.wall_seconds = 12.5, fast.particles = 5000;
+  slow.force_scale = 1.05, slow.wall_seconds = 800, slow.particles = 40000;
+  const std::vector<std::string> files{run_file(dir, "fast.h5", "DCB", dcb_attributes(), exact, fast),
+                                       run_file(dir, "slow.h5", "DCB", dcb_attributes(), exact, slow),
+                                       run_file(dir, "untimed.h5", "DCB", dcb_attributes(), exact, untimed)};
+  const auto out = fresh("trade_out");
+  const ReportResult r = report("report: delamination\n", files, out);
+  EXPECT_EQ(figure(r, "fast", "wall_seconds"), 12.5);
+  EXPECT_EQ(figure(r, "slow", "particles"), 40000.0);
+  EXPECT_TRUE(std::isnan(figure(r, "untimed", "wall_seconds")));
+  const std::string csv = slurp(out / "errors.csv");
+  EXPECT_NE(csv.find("particles,wall_seconds\n"), std::string::npos);
+  EXPECT_NE(csv.find(",5000,12.5\n"), std::string::npos);
+  const Json args = Json::parse(slurp(out / "plot.json"));
+  ASSERT_TRUE(args.find("trade"));
+  const auto& points = args.find("trade")->items();
+  ASSERT_EQ(points.size(), 2u);  // the untimed run is left out
+  EXPECT_NEAR(points[0].find("peak_force_error")->number(), 0.2, 1e-3);
+  EXPECT_NEAR(points[1].find("peak_force_error")->number(), 0.05, 1e-3);
+  EXPECT_EQ(points[1].find("wall_seconds")->number(), 800.0);
 }
 
 TEST(DelaminationReport, MissingSeriesOrSpecimenIsNamed) {

@@ -96,13 +96,16 @@ Table curve_table(const DelaminationSeries& s) {
 std::vector<std::string> error_header() {
   std::vector<std::string> h{"name", "file", "test"};
   for (const auto& [k, v] : error_fields(DelaminationErrors{})) h.push_back(k);
+  h.push_back("particles");
+  h.push_back("wall_seconds");
   return h;
 }
 
-std::vector<std::string> error_row(const std::string& name, const std::string& file, const std::string& test,
-                                   const DelaminationErrors& e) {
-  std::vector<std::string> row{name, file, test};
+std::vector<std::string> error_row(const std::string& name, const DelaminationRun& run, const DelaminationErrors& e) {
+  std::vector<std::string> row{name, run.file, run.specimen.test};
   for (const auto& [k, v] : error_fields(e)) row.push_back(csv_number(v));
+  row.push_back(csv_number(run.particles));
+  row.push_back(csv_number(run.wall_seconds));
   return row;
 }
 
@@ -110,10 +113,11 @@ std::vector<std::string> error_row(const std::string& name, const std::string& f
 Table summary_table() {
   return Table({"run", "test", "peak F DEM (N)", "peak F LEFM (N)", "peak F", "onset d DEM (mm)",
                 "onset d LEFM (mm)", "onset d", "growth onset d", "RMS F / F_peak", "RMS a / a0", "n",
-                "W vs U + D", "D vs G_c A"});
+                "W vs U + D", "D vs G_c A", "particles", "wall (s)"});
 }
 
-std::vector<std::string> summary_row(const std::string& name, const std::string& test, const DelaminationErrors& e) {
+std::vector<std::string> summary_row(const std::string& name, const DelaminationRun& run, const DelaminationErrors& e) {
+  const std::string& test = run.specimen.test;
   return {name,
           test,
           fixed(e.peak_force, 2),
@@ -127,7 +131,9 @@ std::vector<std::string> summary_row(const std::string& name, const std::string&
           percent(e.crack_length_rms, 2, false),
           std::to_string(e.propagation_points),
           percent(e.energy_balance_error),
-          percent(e.fracture_energy_error)};
+          percent(e.fracture_energy_error),
+          std::isfinite(run.particles) ? std::to_string(static_cast<long long>(run.particles)) : "",
+          std::isfinite(run.wall_seconds) ? fixed(run.wall_seconds, 1) : ""};
 }
 
 }  // namespace
@@ -139,6 +145,8 @@ DelaminationRun read_delamination_run(const std::string& path) {
   namespace attr = io::run_schema::delamination;
   DelaminationRun run;
   run.file = path;
+  if (f.has_attribute("particle_count")) run.particles = static_cast<double>(f.attribute_integer("particle_count", 0, 1e15));
+  if (f.has_attribute("wall_seconds")) run.wall_seconds = f.attribute_number("wall_seconds");
   if (!f.exists(attr::group))
     throw Error(ErrorContext{path, "/delamination", "", "a run of sfrc-dem's delamination scene (DCB, ELS or MMB)"},
                 "missing group: this run is not a delamination test (the group holds the specimen's attributes)");
@@ -365,6 +373,7 @@ ReportResult delamination_report(const ReportSpec& spec, const std::vector<std::
   CurveOptions options;
   options.propagation_points = spec.reference_points;
   Table errors(error_header()), people = summary_table();
+  Json trade = Json::array();  // error against wall time, the runs that have both
   // Plot panels: one row per distinct reference (same test and specimen), its runs in it.
   struct Panel {
     std::string test, reference_csv, reference_file;
@@ -394,14 +403,26 @@ ReportResult delamination_report(const ReportSpec& spec, const std::vector<std::
     const std::string reference_csv = delamination_table(ref).csv();
     write_report_file(folder, name + "-reference.csv", reference_csv, r);
     Table one(error_header());
-    one.add_row(error_row(name, inputs[i], test, e));
+    one.add_row(error_row(name, run, e));
     write_report_file(folder, name + "-errors.csv", one.csv(), r);
-    errors.add_row(error_row(name, inputs[i], test, e));
-    people.add_row(summary_row(name, test, e));
+    errors.add_row(error_row(name, run, e));
+    people.add_row(summary_row(name, run, e));
     Json j = Json::object();
     j["file"] = inputs[i];
     j["test"] = test;
     for (const auto& [k, v] : error_fields(e)) j[k] = v;
+    j["particles"] = run.particles;
+    j["wall_seconds"] = run.wall_seconds;
+    if (std::isfinite(run.wall_seconds) && std::isfinite(e.force_rms)) {
+      Json point = Json::object();
+      point["name"] = name;
+      point["wall_seconds"] = run.wall_seconds;
+      point["peak_force_error"] = e.peak_force_error;
+      point["growth_onset_error"] = e.growth_onset_error;
+      point["force_rms"] = e.force_rms;
+      point["crack_length_rms"] = e.crack_length_rms;
+      trade.push_back(point);
+    }
     r.summary["runs"][name] = j;
     if (!std::isfinite(e.force_rms))
       r.warnings.push_back(name + ": the run does not reach the reference's propagation branch (no RMS figures)");
@@ -441,6 +462,8 @@ ReportResult delamination_report(const ReportSpec& spec, const std::vector<std::
   Json args = Json::object();
   args["panels"] = panel_args;
   args["title"] = spec.title;
+  // Two runs or more with wall times: their errors against the time too (trade.png).
+  if (trade.items().size() >= 2) args["trade"] = trade;
   add_plot(folder, "delamination", args, "delamination.png", r);
   return r;
 }

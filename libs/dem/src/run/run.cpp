@@ -165,6 +165,7 @@ Json run_scene(const Scene& scene, const RunOptions& o) {
   f.set_attribute("solver", solver_name(scene.solver));
   f.set_attribute("particle_count", static_cast<std::int64_t>(model.size()));
   f.set_attribute("bond_count", static_cast<std::int64_t>(model.bond_count()));
+  f.set_attribute("wall_seconds", now() - t_start);  // of this invocation (a resumed run: its last part)
   write_model_info(f, model, in.specimen);
   rs.setup->write_run(f);
   io::Group sg = f.create_group("series");

@@ -43,6 +43,9 @@ struct DelaminationRun {
   DelaminationSeries series;
   // Mean particle diameter, 2 mean(/model/particles/radius), when the file has it (else NaN).
   double particle_diameter = std::numeric_limits<double>::quiet_NaN();
+  // The run's particles and wall time (/@particle_count, /@wall_seconds; NaN when absent).
+  double particles = std::numeric_limits<double>::quiet_NaN();
+  double wall_seconds = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Reads a run file; errors name the file and the missing group, attribute or series.
