@@ -4,7 +4,7 @@
 # datasets and attributes are hashed (same-bits-checksums.yaml). `ignore` lists what legitimately
 # changes from run to run: provenance, paths, wall-clock times.
 ignore:
-  attributes: [created, creator, command_line, seconds, peak_memory_bytes, source, calibration_source]
+  attributes: [created, creator, command_line, seconds, wall_seconds, peak_memory_bytes, source, calibration_source]
   groups: [/provenance]
 files:
   tensile-linear.yaml: |

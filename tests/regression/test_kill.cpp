@@ -77,7 +77,7 @@ std::string slurp(const fs::path& p) {
 
 sfrc::test::Ignore ignore() {
   sfrc::test::Ignore i;
-  i.attributes = {"created", "creator", "command_line", "seconds", "peak_memory_bytes", "source", "calibration_source"};
+  i.attributes = {"created", "creator", "command_line", "seconds", "wall_seconds", "peak_memory_bytes", "source", "calibration_source"};
   i.groups = {"/provenance"};
   return i;
 }

@@ -16,6 +16,14 @@
     sh -c 'grep -q "dem *sfrc-dem" single.txt && grep -q "report *sfrc-post" multi.txt && grep -q "estimated" multi.txt'
   absent: ["{tmp}/w"]
 
+- name: run_dry_run_dcb_resolution_with_the_paper_size
+  # The dcb-resolution.yaml header's command: the paper's 400,000 particles zipped with their strength.
+  run: >-
+    sfrc-run {data}/../pipelines/dcb-resolution.yaml --dry-run --workdir w --set 'particles=[5000,400000]'
+    --set 'strength=[170 MPa,3160 MPa]' > plan.txt &&
+    grep -q "dem\[particles=400000 strength=3160 MPa\]" plan.txt && grep -q "estimated" plan.txt
+  absent: ["{tmp}/w"]
+
 - name: run_missing_pipeline
   run: sfrc-run nowhere.yaml
   exit: 1
