@@ -25,6 +25,12 @@ constexpr double kMatrixFloor = 1e-9;
 
 // matrix: preconditioned: Krylov vectors GMRES keeps between restarts.
 constexpr int kGmresRestart = 40;
+// matrix: preconditioned, multigrid: the least strength of connection its aggregation keeps.
+// Broken links keep the matrix floor, and aggregates across the crack would tie the rigid-body
+// modes of its two faces together: with every connection kept the 5,000-particle DCB's solves
+// went from 30 GMRES iterations to 250 as the crack grew, with this threshold they stayed near
+// 17 (docs/validation.md).
+constexpr double kCrackStrength = 0.01;
 
 // The convergence measures of an iterate: the out-of-balance force of the free DOFs (r, with
 // the prescribed rows zeroed) over the scale of the reactions and loads, and their balance.
@@ -574,8 +580,10 @@ LinearSolution QuasiStaticSolver::krylov_solve(const std::vector<double>& prescr
 void QuasiStaticSolver::rebuild_preconditioner() {
   first_krylov_iterations_ = -1;
   if (!updated_) {
+    LinearSettings settings = linear_;
+    settings.amg.strength = std::max(settings.amg.strength, kCrackStrength);
     const LinkMatrixScope scope(links_, false, kMatrixFloor);
-    preconditioner_ = std::make_unique<LinearSystem>(model_, boundary_, linear_);
+    preconditioner_ = std::make_unique<LinearSystem>(model_, boundary_, settings);
     ++factorisations_;
     return;
   }
