@@ -8,12 +8,12 @@
 # curve), the fastest solver at these sizes (docs/validation.md "DCB resolution study").
 # The reports give each run's errors against simple and corrected beam theory, its wall time,
 # and the error against the time (errors.md, delamination-trade.png).
-#   sfrc-run pipelines/dcb-resolution.yaml -j 2                  (about 40 min on 2 cores)
+#   sfrc-run pipelines/dcb-resolution.yaml -j 2                  (about 2.2 h on 2 cores, measured -j 1)
 #   sfrc-run pipelines/dcb-resolution.yaml --set 'particles=[5000,15000,40000,400000]' \
 #     --set 'strength=[170 MPa,354 MPa,680 MPa,3160 MPa]' --dry-run            (with the paper's size)
 name: dcb-resolution
 description: DCB by explicit DEM at 5.3 to 10.6 particles across the thickness, errors against beam theory and wall time
-cost: "about 40 min on 2 cores (the 40,000-particle run: about 30 min on one); the paper's 400,000: about 10x the 40,000's particle-steps x 2.2 (time step): about 11 h here (--dry-run)"
+cost: "measured: 5,000 particles 199 s, 15,000 742 s, 40,000 7,135 s, each on one core beside other work (docs/validation.md); the paper's 400,000: about 10x the 40,000's particle-steps x 2.2 (time step): about 40 h on one core (--dry-run)"
 parameters:
   particles: [5000, 15000, 40000]
   strength: [170 MPa, 354 MPa, 680 MPa]
