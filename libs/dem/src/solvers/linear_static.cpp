@@ -85,6 +85,25 @@ struct LinearSystem::Impl {
     for (const auto& a : averaging) a.add_product(x, y);
   }
 
+  // z = M^-1 r on the scaled system: the factor's solve, one V-cycle, or block Jacobi.
+  void apply_preconditioner(const double* r, double* z) const {
+    if (chol) {
+      chol->solve(r, z);
+      return;
+    }
+    if (amg) {
+      amg->apply(r, z);
+      return;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* d = &dinv[36 * i];
+      for (int a = 0; a < 6; ++a) {
+        double t = 0;
+        for (int c = 0; c < 6; ++c) t += d[6 * a + c] * r[6 * i + c];
+        z[6 * i + a] = t;
+      }
+    }
+  }
   void release_bond_scratch() const {
     for (const auto& set : model->bonds) set->release_scratch();
     for (std::vector<double>* v : {&split_u, &split_theta, &split_f, &split_m}) std::vector<double>().swap(*v);
@@ -381,20 +400,7 @@ void LinearSystem::precondition(const double* r, double* z) const {
   const std::size_t N = m.N;
   std::vector<double> rs(N), zs(N, 0.0);
   for (std::size_t k = 0; k < N; ++k) rs[k] = m.fixed[k] ? 0.0 : m.scale[k] * r[k];
-  if (m.chol) {
-    m.chol->solve(rs.data(), zs.data());
-  } else if (m.amg) {
-    m.amg->apply(rs.data(), zs.data());
-  } else {
-    for (std::size_t i = 0; i < m.n; ++i) {
-      const double* d = &m.dinv[36 * i];
-      for (int a = 0; a < 6; ++a) {
-        double t = 0;
-        for (int c = 0; c < 6; ++c) t += d[6 * a + c] * rs[6 * i + c];
-        zs[6 * i + a] = t;
-      }
-    }
-  }
+  m.apply_preconditioner(rs.data(), zs.data());
   for (std::size_t k = 0; k < N; ++k) z[k] = m.fixed[k] ? 0.0 : m.scale[k] * zs[k];
 }
 
@@ -477,24 +483,7 @@ LinearSolution LinearSystem::solve(const std::vector<double>& prescribed, const 
     rep.balance = balance(y.data());
     rep.converged = true;
   } else {
-    auto precondition = [&](const double* r, double* z) {
-      if (m.chol) {
-        m.chol->solve(r, z);
-        return;
-      }
-      if (m.amg) {
-        m.amg->apply(r, z);
-        return;
-      }
-      for (std::size_t i = 0; i < n; ++i) {
-        const double* d = &m.dinv[36 * i];
-        for (int a = 0; a < 6; ++a) {
-          double t = 0;
-          for (int c = 0; c < 6; ++c) t += d[6 * a + c] * r[6 * i + c];
-          z[6 * i + a] = t;
-        }
-      }
-    };
+    auto precondition = [&m](const double* r, double* z) { m.apply_preconditioner(r, z); };
     const LinearSettings& s = m.settings;
     // Preconditioned by the factor, the iterations converge in a handful: solve as tightly as
     // the direct solver would.
