@@ -9,6 +9,20 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+if(SFRC_MPI)
+  find_package(MPI COMPONENTS CXX)
+  find_library(FFTW3_MPI_LIBRARY NAMES fftw3_mpi)
+  if(NOT MPI_CXX_FOUND OR NOT FFTW3_MPI_LIBRARY)
+    message(FATAL_ERROR "SFRC_MPI=ON needs Open MPI and FFTW-MPI (apt-get install libopenmpi-dev openmpi-bin "
+                        "libfftw3-mpi-dev, as .ci/install-deps does), or configure with -DSFRC_MPI=OFF")
+  endif()
+  find_program(SFRC_MPIEXEC NAMES mpiexec mpirun REQUIRED)
+  # Tests under mpiexec: more processes than cores (2-core CI), as root (containers), without
+  # the single-copy transfers that containers forbid (ptrace), with passive OpenMP waits.
+  set(SFRC_MPIEXEC_FLAGS --oversubscribe)
+  set(SFRC_MPI_TEST_ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+      OMPI_MCA_btl_vader_single_copy_mechanism=none OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1)
+endif()
 if(SFRC_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -1,10 +1,17 @@
 // sfrc-fft: effective stiffness of a voxel grid by FFT homogenisation (Eyre-Milton by default;
 // paper sec. 3.4, Table 2). Writes a file of kind `effective` (model name "fft").
+// Under mpirun with several processes, the grid is distributed in FFTW-MPI z slabs; every
+// process reads the grid file, process 0 writes the output once every collective step is done.
 #include <sys/resource.h>
 
+#include <cstdio>
+#include <memory>
+
 #include "sfrc/app/tool.hpp"
+#include "sfrc/core/error.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/fft/output.hpp"
+#include "sfrc/fft/processes.hpp"
 #include "sfrc/io/h5.hpp"
 #include "sfrc/io/schema.hpp"
 #include "sfrc/micro/voxelise.hpp"
@@ -20,6 +27,13 @@ double peak_rss_bytes() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::unique_ptr<fft::MpiSession> mpi;
+  try {
+    mpi = std::make_unique<fft::MpiSession>(argc, argv);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "sfrc-fft: error: %s\n", e.what());
+    return 1;
+  }
   app::ToolInfo info;
   info.name = "sfrc-fft";
   info.estimate = fft::homogenisation_cost;
@@ -27,30 +41,42 @@ int main(int argc, char** argv) {
   info.summary = "FFT homogenisation (Eyre-Milton, basic, conjugate gradients) of a voxel grid";
   info.inputs_help = "GRID.h5 (kind grid)";
   info.min_inputs = info.max_inputs = 1;
-  return app::run_tool(argc, argv, info, [](app::Invocation& inv) {
+  if (mpi->active()) {
+    info.secondary_process = mpi->rank() != 0;
+    info.process_label = "rank " + std::to_string(mpi->rank()) + " of " + std::to_string(mpi->size());
+  }
+  const int code = app::run_tool(argc, argv, info, [&](app::Invocation& inv) {
     fft::FftSettings s = fft::read_fft_settings(inv.config);
     inv.config_complete();
+    s.solver.processes = &mpi->processes();
     micro::Grid grid = micro::read_grid(inv.inputs[0]);
     const fft::MaterialGrid mg = fft::material_grid(grid.cells, grid.spacing, std::move(grid.phase),
                                                     std::move(grid.fibre_fraction), s);
     const double per_voxel = fft::bytes_per_voxel(s.solver, !mg.fibre_fraction.empty());
-    spdlog::info("{} x {} x {} voxels, {} scheme, {} operator: about {:.0f} MiB ({:.0f} bytes per voxel)",
+    spdlog::info("{} x {} x {} voxels, {} scheme, {} operator: about {:.0f} MiB ({:.0f} bytes per voxel){}",
                  mg.shape.n[0], mg.shape.n[1], mg.shape.n[2], fft::kSchemeNames.name(s.solver.scheme),
                  fft::kGreenOperatorNames.name(s.solver.green),
-                 per_voxel * static_cast<double>(mg.shape.voxels()) / (1 << 20), per_voxel);
+                 per_voxel * static_cast<double>(mg.shape.voxels()) / (1 << 20), per_voxel,
+                 mpi->active() ? fmt::format(", over {} processes", mpi->size()) : std::string());
     const fft::Homogenisation h = fft::homogenise(mg, s.solver, s.load, s.axis);
     fft::require_converged(h, s, inv.config.source());
+    // The last collective step: after it, process 0 writes alone.
+    const fft::LocalFields fields = s.write_fields ? fft::solve_local_fields(mg, s) : fft::LocalFields{};
+    Json j = Json::object();
+    if (mpi->rank() != 0) return j;
 
     io::OutputFile out(inv.output);
     io::write_header(out.file(), "effective", {"sfrc-fft", inv.command_line, inv.config.dump(), ""});
     Json model = fft::write_effective_fft(out.file(), h, s, peak_rss_bytes());
-    if (s.write_fields) fft::write_local_fields(out.file(), mg, s);
+    if (s.write_fields) fft::write_local_fields(out.file(), mg, fields);
     out.commit();
     if (s.write_fields) fft::write_local_fields_xdmf(inv.output, mg);
     spdlog::info("wrote {}", inv.output);
-    Json j = Json::object();
     j["models"]["fft"] = model;
     j["output"] = inv.output;
     return j;
   });
+  // A process that failed alone would leave the others waiting in a collective step: end them all.
+  if (code != 0 && mpi->active()) mpi->abort(code);
+  return code;
 }

@@ -16,6 +16,7 @@
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/lock.hpp"
 #include "sfrc/core/log.hpp"
+#include "sfrc/core/progress.hpp"
 #include "sfrc/core/version.hpp"
 #include "sfrc/io/h5.hpp"
 #include "sfrc/io/schema.hpp"
@@ -175,6 +176,11 @@ int run_tool(int argc, char** argv, const ToolInfo& info, const ToolMain& main) 
     if (*flag_storage[i]) inv.flags.push_back(info.flags[i].first);
 
   log::init(quiet ? -1 : verbose);
+  if (info.secondary_process) {
+    spdlog::set_level(spdlog::level::err);
+    Progress::set_mode(Progress::Mode::silent);
+  }
+  const std::string who = info.process_label.empty() ? info.name : info.name + " (" + info.process_label + ")";
   for (int i = 0; i < argc; ++i) inv.command_line += (i ? " " : "") + quote(argv[i]);
 
   try {
@@ -198,12 +204,13 @@ int run_tool(int argc, char** argv, const ToolInfo& info, const ToolMain& main) 
       std::fprintf(stderr, "%s: error: an output file is required: -o OUTPUT (see --help)\n", info.name.c_str());
       return 2;
     }
-    if (info.needs_output && !inv.check_only && !info.output_is_folder) {
+    const bool owns_output = info.needs_output && !info.secondary_process;
+    if (owns_output && !inv.check_only && !info.output_is_folder) {
       check_output_file(inv.output, inv.inputs, inv.config_path);
     }
     // One process per output: a second one refuses instead of sharing its work folder.
     const std::filesystem::path parent = std::filesystem::path(inv.output).parent_path();
-    const bool locks = info.needs_output && !inv.check_only && !inv.output.empty() &&
+    const bool locks = owns_output && !inv.check_only && !inv.output.empty() &&
                        (parent.empty() || std::filesystem::is_directory(parent));
     const std::optional<FileLock> lock = locks ? FileLock::try_lock(lock_path_of(inv.output)) : std::nullopt;
     if (locks && !lock)
@@ -213,30 +220,30 @@ int run_tool(int argc, char** argv, const ToolInfo& info, const ToolMain& main) 
     try {
       summary = main(inv);
     } catch (const CheckedOnly&) {
-      if (estimate) {
+      if (estimate && !info.secondary_process) {
         const CostEstimate cost = info.estimate ? info.estimate(inv.config, sizes) : CostEstimate{};
         Json j = Json::object();
         j["seconds"] = cost.seconds;
         j["bytes"] = cost.bytes;
         std::cout << j.dump() << std::endl;
       }
-      std::fprintf(stderr, "%s: configuration ok\n", info.name.c_str());
+      if (!info.secondary_process) std::fprintf(stderr, "%s: configuration ok\n", info.name.c_str());
       return 0;
     }
     inv.config.check_unknown_keys();
-    if (inv.json) std::cout << summary.dump(2) << std::endl;
+    if (inv.json && !info.secondary_process) std::cout << summary.dump(2) << std::endl;
     return 0;
   } catch (const Error& e) {
     // An error about a configuration field that a library raised without knowing the file.
     const bool about_config = e.context().file.empty() && !e.context().field.empty();
     const Error full = about_config ? e.with_file(inv.config.source()) : e;
-    std::fprintf(stderr, "%s: error: %s\n", info.name.c_str(), full.what());
+    std::fprintf(stderr, "%s: error: %s\n", who.c_str(), full.what());
     return 1;
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "%s: error: out of memory (reduce the problem size)\n", info.name.c_str());
+    std::fprintf(stderr, "%s: error: out of memory (reduce the problem size)\n", who.c_str());
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: error: %s\n", info.name.c_str(), e.what());
+    std::fprintf(stderr, "%s: error: %s\n", who.c_str(), e.what());
     return 1;
   }
 }

@@ -33,7 +33,7 @@ TensorField& TensorField::operator=(TensorField&& o) noexcept {
 void TensorField::fill(const std::array<double, 6>& value) {
   for (int c = 0; c < kComponents; ++c) {
     double* p = component(c);
-    const std::size_t rows = shape_.n[1] * shape_.n[2], px = shape_.padded_x();
+    const std::size_t rows = shape_.n[1] * shape_.local_nz(), px = shape_.padded_x();
 #pragma omp parallel for schedule(static)
     for (std::size_t r = 0; r < rows; ++r) {
       std::fill(p + r * px, p + r * px + shape_.n[0], value[c]);

@@ -18,8 +18,9 @@ inline long signed_frequency(std::size_t k, std::size_t n) {
 }
 }  // namespace
 
-Projector::Projector(const GridShape& shape, const std::array<double, 3>& h, GreenOperator kind)
-    : shape_(shape), kind_(kind) {
+Projector::Projector(const GridShape& shape, const std::array<double, 3>& h, GreenOperator kind,
+                     const Processes& processes)
+    : shape_(shape), kind_(kind), processes_(&processes) {
   for (int a = 0; a < 3; ++a) {
     const std::size_t n = shape.n[a];
     const std::size_t count = a == 0 ? shape.complex_x() : n;
@@ -101,13 +102,13 @@ void Projector::combine_run(std::size_t ky, std::size_t kz, std::size_t kx0, std
 }
 
 void Projector::combine(TensorField& f, double scale, double a, double b) const {
-  const std::size_t nx = shape_.complex_x(), ny = shape_.n[1], nz = shape_.n[2];
+  const std::size_t nx = shape_.complex_x(), ny = shape_.n[1], local_nz = shape_.local_nz(), z0 = shape_.z_begin;
 #pragma omp parallel for schedule(static)
-  for (std::size_t kz = 0; kz < nz; ++kz)
+  for (std::size_t k = 0; k < local_nz; ++k)
     for (std::size_t ky = 0; ky < ny; ++ky) {
       double* x[6];
-      for (int c = 0; c < 6; ++c) x[c] = f.component(c) + 2 * (kz * ny + ky) * nx;
-      combine_run(ky, kz, 0, nx, x, scale * a, scale * b);
+      for (int c = 0; c < 6; ++c) x[c] = f.component(c) + 2 * (k * ny + ky) * nx;
+      combine_run(ky, z0 + k, 0, nx, x, scale * a, scale * b);
     }
 }
 
@@ -122,17 +123,21 @@ void Projector::combine_block(std::size_t ky, std::size_t kx0, std::size_t count
 
 double Projector::equilibrium_residual(TensorField& f) const {
   const std::size_t nx = shape_.complex_x(), ny = shape_.n[1], nz = shape_.n[2], nxr = shape_.n[0];
+  const std::size_t local_nz = shape_.local_nz(), z0 = shape_.z_begin;
   std::complex<double>* x[6];
   for (int c = 0; c < 6; ++c) x[c] = f.spectrum(c);
-  std::vector<double> plane(nz, 0.0);  // per-plane sums: the total does not depend on threads
+  // Per-plane sums of the whole grid (the total depends neither on threads nor on processes),
+  // then |sigma_hat(0)|^2 from the process that holds it.
+  std::vector<double> plane(nz + 1, 0.0);
 #pragma omp parallel for schedule(static)
-  for (std::size_t kz = 0; kz < nz; ++kz) {
+  for (std::size_t k = 0; k < local_nz; ++k) {
+    const std::size_t kz = z0 + k;
     double sum = 0;
     for (std::size_t ky = 0; ky < ny; ++ky)
       for (std::size_t kx = 0; kx < nx; ++kx) {
-        const std::size_t i = (kz * ny + ky) * nx + kx;
+        const std::size_t i = (k * ny + ky) * nx + kx;
         double n[3];
-        if (i == 0 || !direction(kx, ky, kz, n)) continue;
+        if ((kz == 0 && ky == 0 && kx == 0) || !direction(kx, ky, kz, n)) continue;
         const std::complex<double> t00 = x[0][i], t11 = x[1][i], t22 = x[2][i];
         const std::complex<double> t12 = x[3][i] * kInvSqrt2, t02 = x[4][i] * kInvSqrt2, t01 = x[5][i] * kInvSqrt2;
         const std::complex<double> v0 = t00 * n[0] + t01 * n[1] + t02 * n[2];
@@ -144,10 +149,12 @@ double Projector::equilibrium_residual(TensorField& f) const {
       }
     plane[kz] = sum;
   }
+  if (shape_.holds_zero_frequency())
+    for (int c = 0; c < 6; ++c) plane[nz] += std::norm(x[c][0]);
+  processes_->sum(plane.data(), plane.size());
   double total = 0;
-  for (double p : plane) total += p;
-  double mean2 = 0;
-  for (int c = 0; c < 6; ++c) mean2 += std::norm(x[c][0]);
+  for (std::size_t kz = 0; kz < nz; ++kz) total += plane[kz];
+  const double mean2 = plane[nz];
   if (!(mean2 > 0)) return total > 0 ? std::numeric_limits<double>::infinity() : 0.0;
   return std::sqrt(total / mean2);
 }

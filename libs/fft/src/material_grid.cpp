@@ -119,7 +119,11 @@ std::array<double, 2> stiffness_eigenvalue_range(const MaterialGrid& g) {
 }
 
 PointwiseMap::PointwiseMap(const MaterialGrid& g, const std::function<double(double)>& f)
-    : shape_(g.shape), phase_(g.phase.data()), full_(g.rule == CompositeRule::laminate) {
+    : PointwiseMap(g, f, g.shape, one_process()) {}
+
+PointwiseMap::PointwiseMap(const MaterialGrid& g, const std::function<double(double)>& f, const GridShape& slab,
+                           const Processes& processes)
+    : shape_(slab), processes_(&processes), phase_(g.phase.data()), full_(g.rule == CompositeRule::laminate) {
   for (const auto& m : g.phases) phase_map_.push_back({f(3 * m.bulk()), f(2 * m.mu())});
   if (g.fibre_fraction.empty()) return;
   if (g.phases.size() < 2) throw Error("composite voxels need two phases (matrix and fibre)");
@@ -130,7 +134,7 @@ PointwiseMap::PointwiseMap(const MaterialGrid& g, const std::function<double(dou
     auto wrap = [](long v, std::size_t n) { return static_cast<std::size_t>(((v % long(n)) + long(n)) % long(n)); };
     return g.fibre_fraction[(wrap(k, nz) * ny + wrap(j, ny)) * nx + wrap(i, nx)];
   };
-  for (std::size_t k = 0; k < nz; ++k)
+  for (std::size_t k = slab.z_begin; k < slab.z_begin + slab.local_nz(); ++k)  // this slab's composite voxels
     for (std::size_t j = 0; j < ny; ++j)
       for (std::size_t i = 0; i < nx; ++i) {
         const std::size_t v = (k * ny + j) * nx + i;
@@ -277,14 +281,15 @@ void PointwiseMap::plane(std::size_t k, const double* const x_plane[6], double* 
 template <bool Compare>
 void PointwiseMap::pass(const TensorField& in, TensorField& out, std::array<double, 6>* mean_in,
                         std::array<double, 6>* mean_out, double* change2, double* norm2) const {
-  const std::size_t ny = shape_.n[1], nz = shape_.n[2], px = shape_.padded_x();
+  const std::size_t ny = shape_.n[1], local_nz = shape_.local_nz(), z0 = shape_.z_begin, px = shape_.padded_x();
   const bool want_means = mean_in || mean_out || Compare;
-  std::vector<PlaneSums> plane_sums(nz, PlaneSums{});
+  // Sums per plane of the whole grid, each filled by the process that holds the plane.
+  std::vector<PlaneSums> plane_sums(shape_.n[2], PlaneSums{});
 #pragma omp parallel
   {
     std::vector<double> scratch(scratch_doubles());
 #pragma omp for schedule(static)
-    for (std::size_t k = 0; k < nz; ++k) {
+    for (std::size_t k = 0; k < local_nz; ++k) {
       const double* x[6];
       double* y[6];
       for (int c = 0; c < 6; ++c) {
@@ -293,12 +298,13 @@ void PointwiseMap::pass(const TensorField& in, TensorField& out, std::array<doub
       }
       // Compare: the previous iterate is `out` itself, read before it is overwritten row by row.
       if (want_means)
-        plane<Compare, true>(k, x, y, y, plane_sums[k], scratch.data());
+        plane<Compare, true>(z0 + k, x, y, y, plane_sums[z0 + k], scratch.data());
       else
-        plane<false, false>(k, x, y, nullptr, plane_sums[k], scratch.data());
+        plane<false, false>(z0 + k, x, y, nullptr, plane_sums[z0 + k], scratch.data());
     }
   }
   if (!want_means) return;
+  processes_->sum(plane_sums.front().data(), plane_sums.size() * plane_sums.front().size());
   const PlaneSums sum = total(plane_sums);
   if constexpr (Compare) {
     *change2 = sum[12];

@@ -15,11 +15,11 @@
 namespace sfrc::fft {
 namespace {
 
-// Local fields in C order [nz][ny][nx][6], float32, Mandel components.
+// Local fields in C order [nz][ny][nx][6] (this process's planes), float32, Mandel components.
 std::vector<float> unpad(const TensorField& f) {
   const auto& s = f.shape();
-  std::vector<float> out(6 * s.voxels());
-  for (std::size_t k = 0; k < s.n[2]; ++k)
+  std::vector<float> out(6 * s.n[0] * s.n[1] * s.local_nz());
+  for (std::size_t k = 0; k < s.local_nz(); ++k)
     for (std::size_t j = 0; j < s.n[1]; ++j)
       for (std::size_t i = 0; i < s.n[0]; ++i)
         for (int c = 0; c < 6; ++c)
@@ -108,10 +108,8 @@ Json write_effective_fft(io::File& file, const Homogenisation& h, const FftSetti
   return model;
 }
 
-void write_local_fields(io::File& file, const MaterialGrid& mg, const FftSettings& s) {
-  // Local fields of the first load case (Mandel components, float32).
-  SolverSettings one = s.solver;
-  Homogeniser solver(mg, one);
+LocalFields solve_local_fields(const MaterialGrid& mg, const FftSettings& s) {
+  Homogeniser solver(mg, s.solver);
   LoadCase load;
   if (s.load == LoadSet::uniaxial) {
     load.name = "uniaxial";
@@ -122,13 +120,22 @@ void write_local_fields(io::File& file, const MaterialGrid& mg, const FftSetting
     load.strain[0] = 1e-3;
   }
   solver.solve(load);
-  TensorField strain(mg.shape), stress(mg.shape);
+  TensorField strain(solver.slab()), stress(solver.slab());
   solver.local_fields(strain, stress);
+  const Processes& processes = s.solver.processes ? *s.solver.processes : one_process();
+  LocalFields out;
+  out.load_case = load.name;
+  processes.gather(unpad(strain), out.strain);
+  processes.gather(unpad(stress), out.stress);
+  return out;
+}
+
+void write_local_fields(io::File& file, const MaterialGrid& mg, const LocalFields& fields) {
   const io::Shape shape{mg.shape.n[2], mg.shape.n[1], mg.shape.n[0], 6};
   io::Group fg = file.create_group("fields");
-  fg.write("strain", unpad(strain), shape, "1");
-  fg.write("stress", unpad(stress), shape, "Pa");
-  fg.set_attribute("load_case", load.name);
+  fg.write("strain", fields.strain, shape, "1");
+  fg.write("stress", fields.stress, shape, "Pa");
+  fg.set_attribute("load_case", fields.load_case);
   fg.set_attribute("spacing", std::vector<double>(mg.spacing.begin(), mg.spacing.end()));
 }
 

@@ -22,14 +22,15 @@ double norm6(const std::array<double, 6>& a) {
   return std::sqrt(s);
 }
 
-// Sum over voxels of f(a_p, b_p) per z plane, then over planes in order (thread-independent).
+// Sum over voxels of f(a_p, b_p) per z plane, then over the whole grid's planes in order
+// (independent of the threads and of the processes).
 template <class F>
-double reduce(const TensorField& a, const TensorField& b, F f) {
+double reduce(const TensorField& a, const TensorField& b, const Processes& processes, F f) {
   const auto& s = a.shape();
-  const std::size_t nx = s.n[0], ny = s.n[1], nz = s.n[2], px = s.padded_x();
-  std::vector<double> plane(nz, 0.0);
+  const std::size_t nx = s.n[0], ny = s.n[1], local_nz = s.local_nz(), px = s.padded_x();
+  std::vector<double> plane(s.n[2], 0.0);
 #pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < nz; ++k) {
+  for (std::size_t k = 0; k < local_nz; ++k) {
     double sum = 0;
     for (int c = 0; c < 6; ++c) {
       const double* x = a.component(c);
@@ -39,8 +40,9 @@ double reduce(const TensorField& a, const TensorField& b, F f) {
         for (std::size_t i = 0; i < nx; ++i) sum += f(x[row + i], y[row + i]);
       }
     }
-    plane[k] = sum;
+    plane[s.z_begin + k] = sum;
   }
+  processes.sum(plane.data(), plane.size());
   double total = 0;
   for (double p : plane) total += p;
   return total;
@@ -56,7 +58,12 @@ void axpy(double alpha, const TensorField& x, TensorField& y) {
 }
 
 void set_mean(TensorField& spectrum, const std::array<double, 6>& mean) {
+  if (!spectrum.shape().holds_zero_frequency()) return;
   for (int c = 0; c < 6; ++c) spectrum.spectrum(c)[0] = mean[c];
+}
+
+const Processes& processes_of(const SolverSettings& s) {
+  return s.processes && s.processes->count() > 1 ? *s.processes : one_process();
 }
 
 void check_finite(double r, const std::string& what) {
@@ -68,8 +75,9 @@ void check_finite(double r, const std::string& what) {
 }  // namespace
 
 Homogeniser::Homogeniser(const MaterialGrid& grid, const SolverSettings& s)
-    : grid_(grid), settings_(s), range_(stiffness_eigenvalue_range(grid)),
-      projector_(grid.shape, grid.spacing, s.green) {
+    : grid_(grid), settings_(s), processes_(&processes_of(s)),
+      slab_(processes_->count() > 1 ? mpi_slab(grid.shape) : grid.shape), range_(stiffness_eigenvalue_range(grid)),
+      projector_(slab_, grid.spacing, s.green, *processes_) {
   // The pointwise and Fourier passes use as many OpenMP threads as FFTW (docs/benchmarks.md:
   // two threads give 1.8x on a quiet 2-core machine, nothing when a core is taken).
   omp_set_num_threads(std::max(1, s.threads));
@@ -82,21 +90,23 @@ Homogeniser::Homogeniser(const MaterialGrid& grid, const SolverSettings& s)
       // With pores the range starts at the smallest nonzero eigenvalue; the pore voxels then
       // have |Y| = 1 and the rate tends to 1 (CG is the better choice there).
       c0_ = s.reference > 0 ? s.reference : std::sqrt(lo * hi);
-      map_ = std::make_unique<PointwiseMap>(grid, [c0 = c0_](double c) { return (c - c0) / (c + c0); });
+      map_ = std::make_unique<PointwiseMap>(grid, [c0 = c0_](double c) { return (c - c0) / (c + c0); }, slab_, *processes_);
       break;
     case Scheme::basic:
       c0_ = s.reference > 0 ? s.reference : 0.5 * (lo + hi);
-      map_ = std::make_unique<PointwiseMap>(grid, [c0 = c0_](double c) { return c - c0; });
+      map_ = std::make_unique<PointwiseMap>(grid, [c0 = c0_](double c) { return c - c0; }, slab_, *processes_);
       break;
     case Scheme::conjugate_gradient:
       c0_ = 0.0;
-      map_ = std::make_unique<PointwiseMap>(grid, [](double c) { return c; });
+      map_ = std::make_unique<PointwiseMap>(grid, [](double c) { return c; }, slab_, *processes_);
       break;
   }
   const int count = s.scheme == Scheme::conjugate_gradient ? 4 : (s.single_field ? 1 : 2);
-  for (int i = 0; i < count; ++i) fields_.emplace_back(grid.shape);
-  engine_ = make_fftw_engine(grid.shape, fields_[0], s.planning, s.threads, s.wisdom_file);
-  if (s.fused_passes && s.scheme != Scheme::conjugate_gradient)
+  for (int i = 0; i < count; ++i) fields_.emplace_back(slab_);
+  const bool distributed = processes_->count() > 1;
+  engine_ = distributed ? make_fftw_mpi_engine(slab_, fields_[0], s.planning, s.threads, s.wisdom_file)
+                        : make_fftw_engine(grid.shape, fields_[0], s.planning, s.threads, s.wisdom_file);
+  if (s.fused_passes && s.scheme != Scheme::conjugate_gradient && !distributed)
     split_ = std::make_unique<SplitTransforms>(grid.shape, s.planning, s.threads, s.wisdom_file, s.lines_per_block);
 }
 
@@ -153,7 +163,7 @@ SolveResult Homogeniser::solve_polarisation(const LoadCase& load) {
   // Start from the uniform strain E: eps = E (basic) or q = (C + c0) E (EM, so that a
   // homogeneous grid is solved by the first iteration).
   A.fill(E);
-  if (em) PointwiseMap(grid_, [c0](double c) { return c + c0; }).apply(A, A, nullptr, nullptr);
+  if (em) PointwiseMap(grid_, [c0](double c) { return c + c0; }, slab_, *processes_).apply(A, A, nullptr, nullptr);
   const double rate = theoretical_rate();
   const int predicted = rate < 1 ? static_cast<int>(std::ceil(std::log(settings_.tolerance) / std::log(rate))) : 0;
   Progress progress("FFT " + load.name, std::min(settings_.max_iterations, std::max(predicted, 1)));
@@ -323,7 +333,7 @@ SolveResult Homogeniser::solve_cg(const LoadCase& load) {
   }
   x.fill(zero);
   std::copy(r.component(0), r.component(0) + n, p.component(0));
-  double rr = reduce(r, r, [](double a, double) { return a * a; });
+  double rr = reduce(r, r, *processes_, [](double a, double) { return a * a; });
   const double bnorm = std::sqrt(rr);
   const double rate = theoretical_rate();
   const int predicted = rate < 1 ? static_cast<int>(std::ceil(std::log(settings_.tolerance) / std::log(rate))) : 0;
@@ -336,7 +346,7 @@ SolveResult Homogeniser::solve_cg(const LoadCase& load) {
   for (int it = 1; !res.converged && it <= settings_.max_iterations; ++it) {
     map_->apply(p, Ap, nullptr, nullptr);
     project(Ap);
-    const double pAp = reduce(p, Ap, [](double a, double b) { return a * b; });
+    const double pAp = reduce(p, Ap, *processes_, [](double a, double b) { return a * b; });
     check_finite(pAp, load.name);
     if (!(pAp > 0)) {
       residual = std::sqrt(rr) / bnorm;
@@ -345,7 +355,7 @@ SolveResult Homogeniser::solve_cg(const LoadCase& load) {
     const double alpha = rr / pAp;
     axpy(alpha, p, x);
     axpy(-alpha, Ap, r);
-    const double rr_new = reduce(r, r, [](double a, double) { return a * a; });
+    const double rr_new = reduce(r, r, *processes_, [](double a, double) { return a * a; });
     residual = std::sqrt(rr_new) / bnorm;
     check_finite(residual, load.name);
     res.residuals.push_back(residual);

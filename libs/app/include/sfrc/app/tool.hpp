@@ -31,6 +31,10 @@ struct ToolInfo {
   CostModel estimate;
   std::string size_keys;
   std::vector<std::pair<std::string, std::string>> flags;  // extra boolean flags: name, help
+  // An MPI process other than rank 0 (process_label: "rank 1 of 2"): it writes no output, so -o
+  // is neither checked nor locked; it logs errors only, shows no progress and prints no --json.
+  bool secondary_process = false;
+  std::string process_label;  // in error messages when not empty
 };
 
 struct Invocation {

@@ -2,6 +2,8 @@
 // A symmetric-tensor field on an nx x ny x nz periodic grid: 6 Mandel components, each a
 // contiguous 3-d array [nz][ny][2 (nx/2 + 1)] (x fastest, padded for in-place real-to-complex
 // FFTs). The same memory seen in Fourier space holds [nz][ny][nx/2 + 1] complex numbers.
+// Distributed over MPI processes (FFTW-MPI slabs), a process holds the z planes
+// [z_begin, z_begin + local_nz()) of the grid, in the same layout.
 #include <array>
 #include <complex>
 #include <cstddef>
@@ -10,15 +12,24 @@
 namespace sfrc::fft {
 
 struct GridShape {
-  std::array<std::size_t, 3> n{1, 1, 1};  // nx, ny, nz
-  std::size_t voxels() const { return n[0] * n[1] * n[2]; }
+  static constexpr std::size_t kAllPlanes = static_cast<std::size_t>(-1);
+  std::array<std::size_t, 3> n{1, 1, 1};  // nx, ny, nz (of the whole grid)
+  std::size_t z_begin = 0;                // this process's first z plane
+  std::size_t z_count = kAllPlanes;       // and its number of planes (all of them: one process)
+  std::size_t min_component_doubles = 0;  // FFTW-MPI's local allocation (its transposes need more)
+  std::size_t voxels() const { return n[0] * n[1] * n[2]; }  // of the whole grid
+  std::size_t local_nz() const { return z_count < n[2] ? z_count : n[2]; }
+  bool holds_zero_frequency() const { return z_begin == 0 && local_nz() > 0; }
   std::size_t padded_x() const { return 2 * (n[0] / 2 + 1); }
   std::size_t complex_x() const { return n[0] / 2 + 1; }
-  std::size_t padded_size() const { return padded_x() * n[1] * n[2]; }  // doubles per component
+  std::size_t padded_size() const { return padded_x() * n[1] * local_nz(); }  // doubles per component
   // Distance between components: padded_size rounded up to 64 bytes, so that every component is
   // aligned like the first (FFTW's new-array execute needs the plan's alignment).
-  std::size_t component_stride() const { return (padded_size() + 7) / 8 * 8; }
-  std::size_t complex_size() const { return complex_x() * n[1] * n[2]; }
+  std::size_t component_stride() const {
+    const std::size_t doubles = padded_size() > min_component_doubles ? padded_size() : min_component_doubles;
+    return (doubles + 7) / 8 * 8;
+  }
+  std::size_t complex_size() const { return complex_x() * n[1] * local_nz(); }
 };
 
 class TensorField {

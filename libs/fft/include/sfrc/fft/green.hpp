@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sfrc/fft/field.hpp"
+#include "sfrc/fft/processes.hpp"
 
 namespace sfrc::fft {
 
@@ -21,12 +22,15 @@ enum class GreenOperator { continuous, willot };
 
 class Projector {
  public:
-  Projector(const GridShape& shape, const std::array<double, 3>& spacing, GreenOperator kind);
+  // `shape`: the whole grid, or this process's z slab of it (equilibrium_residual then sums
+  // over `processes`).
+  Projector(const GridShape& shape, const std::array<double, 3>& spacing, GreenOperator kind,
+            const Processes& processes = one_process());
 
   // On every nonzero frequency: x <- scale (a x + b P x). The zero frequency is left alone.
   void combine(TensorField& spectrum, double scale, double a, double b) const;
   // The same on a block of SplitTransforms' line pass (y frequency ky, x frequencies kx0 ..
-  // kx0 + count - 1, all z frequencies; block[c][kz count + j]).
+  // kx0 + count - 1, all z frequencies; block[c][kz count + j]). One process only.
   void combine_block(std::size_t ky, std::size_t kx0, std::size_t count, std::complex<double>* const block[6],
                      double scale, double a, double b) const;
 
@@ -45,6 +49,7 @@ class Projector {
                    double sb) const;
   GridShape shape_;
   GreenOperator kind_;
+  const Processes* processes_;
   std::array<std::vector<double>, 3> sine_, cosine_;  // per axis: xi (continuous) or sin/cos factors
 };
 

@@ -13,6 +13,7 @@
 
 #include "sfrc/core/elasticity.hpp"
 #include "sfrc/fft/field.hpp"
+#include "sfrc/fft/processes.hpp"
 
 namespace sfrc::fft {
 
@@ -39,6 +40,9 @@ std::array<double, 2> stiffness_eigenvalue_range(const MaterialGrid& grid);
 class PointwiseMap {
  public:
   PointwiseMap(const MaterialGrid& grid, const std::function<double(double)>& f);
+  // On the z slab `slab` of the grid (mpi_slab), its means summed over `processes`.
+  PointwiseMap(const MaterialGrid& grid, const std::function<double(double)>& f, const GridShape& slab,
+               const Processes& processes);
 
   // out = M in, voxel by voxel (in and out may be the same field). Adds the means of in and
   // out (6 components each) to the given arrays when not null.
@@ -50,7 +54,7 @@ class PointwiseMap {
   void apply_and_compare(const TensorField& in, TensorField& out, std::array<double, 6>* mean_in,
                          std::array<double, 6>* mean_out, double& change2, double& norm2) const;
 
-  // One z plane k (for SplitTransforms' plane pass): y = M x on rows of padded_x doubles
+  // One z plane k of the whole grid (for SplitTransforms' plane pass): y = M x on rows of padded_x doubles
   // (x[c], y[c]: plane k of component c; y may be x). Adds to `sums` the sums over the plane of
   // x (0-5) and M x (6-11) per component and, with prev (the previous iterate's plane), of
   // |x - prev|^2 (12) and |x|^2 (13). `scratch`: 9 nx doubles, the caller's (per thread).
@@ -71,7 +75,8 @@ class PointwiseMap {
   template <bool Compare>
   void pass(const TensorField& in, TensorField& out, std::array<double, 6>* mean_in, std::array<double, 6>* mean_out,
             double* change2, double* norm2) const;
-  GridShape shape_;
+  GridShape shape_;  // this process's slab
+  const Processes* processes_;
   const std::uint8_t* phase_;
   std::vector<std::array<double, 2>> phase_map_;   // (f(3K), f(2 mu)) per phase
   std::vector<std::uint64_t> composite_index_;     // sorted voxel indices (unpadded)

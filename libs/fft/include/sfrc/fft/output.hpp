@@ -3,6 +3,7 @@
 // effective stiffness, the solver's record per load case and, on request, the local fields of
 // the first load case; and the memory a homogenisation needs per voxel.
 #include <string>
+#include <vector>
 
 #include "sfrc/core/cost.hpp"
 #include "sfrc/core/json.hpp"
@@ -25,9 +26,15 @@ void require_converged(const Homogenisation& h, const FftSettings& s, const std:
 // and load set, the peak memory measured) with a group per load case; returns the --json model.
 Json write_effective_fft(io::File& file, const Homogenisation& h, const FftSettings& s, double peak_memory_bytes);
 
-// /fields: the local strain and stress of the first load case (a solve of its own; Mandel
-// components, float32, [nz][ny][nx][6]) and their XDMF companion beside `output`.
-void write_local_fields(io::File& file, const MaterialGrid& mg, const FftSettings& s);
+// The local strain and stress of the first load case (a solve of its own; Mandel components,
+// float32, [nz][ny][nx][6]), whole on process 0 (gathered from the slabs when distributed).
+struct LocalFields {
+  std::string load_case;
+  std::vector<float> strain, stress;
+};
+LocalFields solve_local_fields(const MaterialGrid& mg, const FftSettings& s);
+// /fields with them, and their XDMF companion beside `output`.
+void write_local_fields(io::File& file, const MaterialGrid& mg, const LocalFields& fields);
 void write_local_fields_xdmf(const std::string& output, const MaterialGrid& mg);
 
 // sfrc-fft's cost on a grid of inputs.voxels per edge: an iteration costs ~0.95 FFT pairs with

@@ -1,0 +1,172 @@
+// FFTW-MPI: the grid in z slabs over MPI_COMM_WORLD (FFTW manual, "Distributed-memory FFTW
+// with MPI"). Transforms keep the slab layout on output (no FFTW_MPI_TRANSPOSED_OUT): the
+// projection then walks the frequencies as the serial one does, for two more transposes per
+// transform pair.
+#include <fftw3-mpi.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <climits>
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+
+#include "sfrc/core/error.hpp"
+#include "sfrc/core/log.hpp"
+#include "sfrc/fft/processes.hpp"
+#include "fftw_planner.hpp"
+
+namespace sfrc::fft {
+
+namespace {
+
+class WorldProcesses final : public Processes {
+ public:
+  int rank() const override {
+    int r = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &r);
+    return r;
+  }
+  int count() const override {
+    int n = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &n);
+    return n;
+  }
+  void sum(double* values, std::size_t count) const override {
+    for (std::size_t first = 0; first < count; first += INT_MAX) {
+      const int chunk = static_cast<int>(std::min<std::size_t>(INT_MAX, count - first));
+      MPI_Allreduce(MPI_IN_PLACE, values + first, chunk, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    }
+  }
+  void gather(const std::vector<float>& local, std::vector<float>& all) const override {
+    const int ranks = count(), me = rank();
+    // Counts in floats fit an int per rank up to 2^31 floats (a 700^3 grid's six components
+    // over two ranks); larger slabs need more ranks.
+    if (local.size() > static_cast<std::size_t>(INT_MAX))
+      throw Error("gathering the local fields: a slab of more than 2^31 values; run on more processes");
+    const int mine = static_cast<int>(local.size());
+    std::vector<int> counts(ranks), offsets(ranks, 0);
+    MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+    std::size_t total = 0;
+    if (me == 0) {
+      for (int r = 0; r < ranks; ++r) {
+        if (total > static_cast<std::size_t>(INT_MAX))
+          throw Error("gathering the local fields: more than 2^31 values; write fields on a smaller grid");
+        offsets[r] = static_cast<int>(total);
+        total += static_cast<std::size_t>(counts[r]);
+      }
+      all.assign(total, 0.0f);
+    } else {
+      all.clear();
+    }
+    MPI_Gatherv(local.data(), mine, MPI_FLOAT, me == 0 ? all.data() : nullptr, counts.data(), offsets.data(), MPI_FLOAT,
+                0, MPI_COMM_WORLD);
+  }
+};
+
+void init_fftw_mpi() {
+  static const bool ready = [] {
+    fftw_init_threads();  // before fftw_mpi_init (FFTW manual, "Combining MPI and Threads")
+    fftw_mpi_init();
+    return true;
+  }();
+  (void)ready;
+}
+
+class FftwMpiEngine final : public FftEngine {
+ public:
+  FftwMpiEngine(const GridShape& s, TensorField& scratch, Planning planning, int threads, const std::string& wisdom) {
+    std::lock_guard<std::mutex> lock(detail::fftw_planner_mutex());
+    init_fftw_mpi();
+    fftw_plan_with_nthreads(std::max(1, threads));
+    const unsigned flags = planning == Planning::measure ? FFTW_MEASURE : FFTW_ESTIMATE;
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    const bool use_wisdom = planning == Planning::measure && !wisdom.empty();
+    if (use_wisdom) {
+      if (rank == 0) fftw_import_wisdom_from_filename(wisdom.c_str());
+      fftw_mpi_broadcast_wisdom(MPI_COMM_WORLD);
+    }
+    const auto nz = static_cast<ptrdiff_t>(s.n[2]), ny = static_cast<ptrdiff_t>(s.n[1]),
+               nx = static_cast<ptrdiff_t>(s.n[0]);
+    double* data = scratch.component(0);
+    auto* spectrum = reinterpret_cast<fftw_complex*>(data);
+    forward_ = fftw_mpi_plan_dft_r2c_3d(nz, ny, nx, data, spectrum, MPI_COMM_WORLD, flags);
+    backward_ = fftw_mpi_plan_dft_c2r_3d(nz, ny, nx, spectrum, data, MPI_COMM_WORLD, flags);
+    if (!forward_ || !backward_) throw Error("FFTW-MPI could not make a plan for this grid");
+    if (use_wisdom) {
+      fftw_mpi_gather_wisdom(MPI_COMM_WORLD);
+      if (rank == 0) {
+        std::error_code ec;
+        std::filesystem::create_directories(std::filesystem::path(wisdom).parent_path(), ec);
+        if (!fftw_export_wisdom_to_filename(wisdom.c_str())) spdlog::debug("could not save FFTW wisdom to {}", wisdom);
+      }
+    }
+  }
+  ~FftwMpiEngine() override {
+    std::lock_guard<std::mutex> lock(detail::fftw_planner_mutex());
+    fftw_destroy_plan(forward_);
+    fftw_destroy_plan(backward_);
+  }
+  void forward(TensorField& f) override {
+    for (int c = 0; c < TensorField::kComponents; ++c)
+      fftw_mpi_execute_dft_r2c(forward_, f.component(c), reinterpret_cast<fftw_complex*>(f.component(c)));
+  }
+  void backward(TensorField& f) override {
+    for (int c = 0; c < TensorField::kComponents; ++c)
+      fftw_mpi_execute_dft_c2r(backward_, reinterpret_cast<fftw_complex*>(f.component(c)), f.component(c));
+  }
+  std::string name() const override { return "fftw-mpi"; }
+
+ private:
+  fftw_plan forward_ = nullptr, backward_ = nullptr;
+};
+
+}  // namespace
+
+bool mpi_built() { return true; }
+
+MpiSession::MpiSession(int& argc, char**& argv) {
+  if (!launched_as_several_processes()) return;
+  int provided = 0;
+  // Only the main thread calls MPI; OpenMP and FFTW's threads work inside each process.
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  active_ = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  world_ = std::make_unique<WorldProcesses>();
+}
+
+MpiSession::~MpiSession() {
+  if (active_) MPI_Finalize();
+}
+
+void MpiSession::abort(int code) const {
+  if (active_) MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);
+}
+
+const Processes& MpiSession::processes() const { return active_ ? *world_ : one_process(); }
+
+GridShape mpi_slab(const GridShape& shape) {
+  {
+    std::lock_guard<std::mutex> lock(detail::fftw_planner_mutex());
+    init_fftw_mpi();
+  }
+  ptrdiff_t local_planes = 0, first_plane = 0;
+  const ptrdiff_t complex_count = fftw_mpi_local_size_3d(
+      static_cast<ptrdiff_t>(shape.n[2]), static_cast<ptrdiff_t>(shape.n[1]),
+      static_cast<ptrdiff_t>(shape.complex_x()), MPI_COMM_WORLD, &local_planes, &first_plane);
+  GridShape slab = shape;
+  slab.z_begin = static_cast<std::size_t>(first_plane);
+  slab.z_count = static_cast<std::size_t>(local_planes);
+  slab.min_component_doubles = std::max<std::size_t>(2 * static_cast<std::size_t>(complex_count), 8);
+  return slab;
+}
+
+std::unique_ptr<FftEngine> make_fftw_mpi_engine(const GridShape& slab, TensorField& scratch, Planning planning,
+                                                int threads, const std::string& wisdom_file) {
+  return std::make_unique<FftwMpiEngine>(slab, scratch, planning, threads, wisdom_file);
+}
+
+}  // namespace sfrc::fft
