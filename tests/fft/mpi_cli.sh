@@ -47,4 +47,31 @@ for rank in "rank 0 of 2" "rank 1 of 2"; do
 done
 [ "$(cat kept.h5)" = "an earlier result" ] || fail "the existing output was changed"
 ls ./*.tmp.* 2>/dev/null && fail "a temporary file was left behind"
+# A pipeline step with ranks: 2 runs under the launcher, and gives the one-process result.
+cat > pipeline.yaml <<YAML
+name: mpi
+steps:
+  fibres: {tool: sfrc-fibres}
+  grid: {tool: sfrc-voxelise, inputs: [fibres], with: {voxels: 13, composite: true}}
+  one: {tool: sfrc-fft, inputs: [grid], with: {matrix: pa6, fibre: e-glass, tolerance: 1e-10}}
+  two: {tool: sfrc-fft, inputs: [grid], ranks: 2, launcher: "${mpiexec[*]}",
+        with: {matrix: pa6, fibre: e-glass, tolerance: 1e-10}}
+YAML
+"$bin/sfrc-run" pipeline.yaml --dry-run --workdir runs > plan.txt
+grep -q "sfrc-fft x2 .* per process" plan.txt || fail "the plan does not show the step's processes: $(cat plan.txt)"
+"$bin/sfrc-run" pipeline.yaml --workdir runs -q
+# Both steps have the same configuration; their folders differ by the key, which has the ranks.
+two_log=$(grep -l "over 2 processes" runs/fft/*/log.txt | head -1)
+one_log=$(grep -L "over 2 processes" runs/fft/*/log.txt | head -1)
+one=${one_log%log.txt}fft.h5
+two=${two_log%log.txt}fft.h5
+[ -n "$one_log" ] && [ -n "$two_log" ] && [ -f "$one" ] && [ -f "$two" ] || fail "the pipeline's outputs are missing: $(find runs)"
+ONE=$one TWO=$two /usr/bin/python3 - <<'PY' || fail "the pipeline's one- and two-process steps disagree"
+import os, h5py, numpy as np
+with h5py.File(os.environ["ONE"]) as f, h5py.File(os.environ["TWO"]) as g:
+    a, b = f["effective/fft/C"][...], g["effective/fft/C"][...]
+d = np.abs(a - b).max() / np.abs(a).max()
+print(f"pipeline: relative difference {d:.2e}")
+assert d < 1e-10, d
+PY
 echo "mpi_cli: ok"

@@ -127,6 +127,11 @@ TEST(PipelinePlan, ErrorsNameTheFileAndTheField) {
       {"stepz: {}\n", "unknown key"},
       {"parameters: {s: [1]}\nsweep: {matrix: [t]}\nsteps: {a: {tool: sfrc-fibres}}\n", "unknown parameter"},
       {"steps: [1, 2\n", "malformed YAML"},
+      {"steps: {a: {tool: sfrc-fft, ranks: 0}}\n", "not a number of processes"},
+      {"steps: {a: {tool: sfrc-fft, ranks: 2.5}}\n", "not a number of processes"},
+      {"steps: {a: {tool: sfrc-fft, ranks: 100000}}\n", "[1, 65536]"},
+      {"steps: {a: {tool: sfrc-dem, ranks: 2}}\n", "sfrc-dem runs on one process"},
+      {"steps: {a: {tool: sfrc-fft, ranks: 2, launcher: \"\"}}\n", "not a launcher"},
   };
   int i = 0;
   for (const auto& c : cases) {
@@ -137,4 +142,28 @@ TEST(PipelinePlan, ErrorsNameTheFileAndTheField) {
   }
   EXPECT_NE(message_of([&] { load_plan((dir / "missing.yaml").string(), {}, version); }).find("no such file"),
             std::string::npos);
+}
+
+// A step with ranks runs under its launcher; the ranks enter its key (the FFTs' rounding depends
+// on the processes) and so its consumers' keys, while ranks: 1 is the step without them.
+TEST(PipelinePlan, DistributedStepsCarryTheirLauncherAndRanksInTheKey) {
+  const auto dir = fresh_dir("ranks");
+  const char* base = "steps:\n  fibres: {tool: sfrc-fibres}\n  grid: {tool: sfrc-voxelise, inputs: [fibres]}\n"
+                     "  post: {tool: sfrc-post, inputs: [fft], with: {report: convergence}}\n";
+  const Plan plain = load_plan(write(dir / "a.yaml", std::string(base) + "  fft: {tool: sfrc-fft, inputs: [grid]}\n"), {}, version);
+  const Plan one = load_plan(write(dir / "b.yaml", std::string(base) + "  fft: {tool: sfrc-fft, inputs: [grid], ranks: 1}\n"), {}, version);
+  const Plan four = load_plan(write(dir / "c.yaml", std::string(base) +
+                                                        "  fft: {tool: sfrc-fft, inputs: [grid], ranks: 4, launcher: srun --mpi=pmi2}\n"),
+                              {}, version);
+  EXPECT_EQ(job(plain, "fft").key, job(one, "fft").key);
+  EXPECT_EQ(job(plain, "fft").ranks, 1);
+  EXPECT_TRUE(job(plain, "fft").launcher.empty());
+  EXPECT_NE(job(plain, "fft").key, job(four, "fft").key);
+  EXPECT_NE(job(plain, "post").key, job(four, "post").key);
+  EXPECT_EQ(job(plain, "grid").key, job(four, "grid").key);
+  EXPECT_EQ(job(four, "fft").ranks, 4);
+  EXPECT_EQ(job(four, "fft").launcher, (std::vector<std::string>{"srun", "--mpi=pmi2"}));
+  const Plan default_launcher =
+      load_plan(write(dir / "d.yaml", std::string(base) + "  fft: {tool: sfrc-fft, inputs: [grid], ranks: 2}\n"), {}, version);
+  EXPECT_EQ(job(default_launcher, "fft").launcher, std::vector<std::string>{"mpirun"});
 }

@@ -35,8 +35,10 @@ void Invocation::config_complete() {
   config.check_unknown_keys();
   if (check_only) throw CheckedOnly{};
   if (!estimate) return;
-  const double budget = memory_budget();
-  const CostEstimate cost = estimate(config, input_sizes(inputs));
+  const double budget = memory_budget() / std::max(1, processes_on_this_machine);
+  InputSizes sizes = input_sizes(inputs);
+  sizes.processes = processes;
+  const CostEstimate cost = estimate(config, sizes);
   if (cost.bytes > budget) {
     char need[64], have[64];
     std::snprintf(need, sizeof need, "%.3g GB", cost.bytes / 1e9);
@@ -139,7 +141,7 @@ int run_tool(int argc, char** argv, const ToolInfo& info, const ToolMain& main) 
   std::vector<std::string> positional;
   std::vector<std::string> overrides;
   Invocation inv{Config::empty("(command line)"), "", {}, info.default_output, "", false, {}, false, info.estimate,
-                 info.size_keys};
+                 info.size_keys, info.processes, info.processes_on_this_machine};
   int verbose = 0;
   bool quiet = false;
   bool show_version = false;
@@ -157,6 +159,7 @@ int run_tool(int argc, char** argv, const ToolInfo& info, const ToolMain& main) 
   cli.add_flag("--estimate", estimate, "with --check: print the expected wall time and memory as JSON");
   cli.add_option("--input-particles", sizes.particles, "with --estimate: particles of the specimen input");
   cli.add_option("--input-voxels", sizes.voxels, "with --estimate: voxels per edge of the grid input");
+  cli.add_option("--processes", sizes.processes, "with --estimate: the processes of a distributed run");
   std::vector<std::unique_ptr<bool>> flag_storage;
   for (const auto& [name, help] : info.flags) {
     flag_storage.push_back(std::make_unique<bool>(false));

@@ -15,6 +15,11 @@
 namespace sfrc::fft {
 namespace {
 
+constexpr double kPhaseBytesPerVoxel = 1.0;  // the phase array every process holds whole
+// Speed-up over the processes of a distributed run, per process (docs/benchmarks.md, "FFT on
+// several processes").
+constexpr double kDistributedEfficiency = 0.8;
+
 // Local fields in C order [nz][ny][nx][6] (this process's planes), float32, Mandel components.
 std::vector<float> unpad(const TensorField& f) {
   const auto& s = f.shape();
@@ -156,6 +161,13 @@ CostEstimate homogenisation_cost(const Config& c, const InputSizes& inputs) {
   CostEstimate e;
   e.seconds = cases * (load == "uniaxial" ? 90 : 65) * per_iteration;
   e.bytes = voxels * (c.has("memory") && c.string("memory") == "one-field" ? 50.0 : 100.0);
+  // Distributed: each process holds its slab of the fields and the whole phase array; the
+  // transforms' all-to-all exchanges make the time fall slower than 1/P (docs/benchmarks.md).
+  const double processes = std::max(1.0, inputs.processes);
+  if (processes > 1) {
+    e.bytes = e.bytes / processes + voxels * kPhaseBytesPerVoxel;
+    e.seconds = e.seconds / (processes * kDistributedEfficiency);
+  }
   return e;
 }
 

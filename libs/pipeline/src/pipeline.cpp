@@ -102,8 +102,18 @@ struct Step {
   YAML::Node with;
   std::vector<std::string> inputs;
   bool gather = false;
+  int ranks = 1;
+  std::vector<std::string> launcher{"mpirun"};
   std::set<int> dims;  // sweep dimensions it depends on
 };
+
+// A launcher's command line, split on spaces ("mpiexec --oversubscribe").
+std::vector<std::string> split_words(const std::string& text) {
+  std::vector<std::string> words;
+  std::istringstream in(text);
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
 
 // The top-level keys of a pipeline.
 const std::set<std::string> kPipelineKeys{"name", "description", "parameters", "sweep", "steps", "cost"};
@@ -245,8 +255,8 @@ std::vector<Step> read_steps(const YAML::Node& doc, const std::string& path, std
     const std::string where = "steps." + s.name;
     for (const auto& f : n) {
       const std::string k = f.first.as<std::string>();
-      if (k != "tool" && k != "with" && k != "inputs" && k != "gather")
-        fail(path, where + "." + k, "", "unknown key", "tool, with, inputs, gather");
+      if (k != "tool" && k != "with" && k != "inputs" && k != "gather" && k != "ranks" && k != "launcher")
+        fail(path, where + "." + k, "", "unknown key", "tool, with, inputs, gather, ranks, launcher");
     }
     if (!n["tool"]) fail(path, where + ".tool", "", "missing tool");
     s.tool = n["tool"].as<std::string>();
@@ -263,6 +273,22 @@ std::vector<Step> read_steps(const YAML::Node& doc, const std::string& path, std
       if (!n["gather"].IsScalar() || !YAML::convert<bool>::decode(n["gather"], gather))
         fail(path, where + ".gather", emit(n["gather"]), "expected a boolean", "true or false");
       s.gather = gather;
+    }
+    if (n["ranks"]) {
+      const std::string text = emit(n["ranks"]);
+      long ranks = 0;
+      const bool whole = n["ranks"].IsScalar() && YAML::convert<long>::decode(n["ranks"], ranks);
+      if (!whole || ranks < 1 || ranks > kMaxRanks)
+        fail(path, where + ".ranks", text, "not a number of processes", "a whole number in [1, " + std::to_string(kMaxRanks) + "]");
+      if (ranks > 1 && !runs_distributed(s.tool))
+        fail(path, where + ".ranks", text, s.tool + " runs on one process (its distributed runs are not built)",
+             "1, or a tool that runs distributed: sfrc-fft");
+      s.ranks = static_cast<int>(ranks);
+    }
+    if (n["launcher"]) {
+      s.launcher = n["launcher"].IsScalar() ? split_words(n["launcher"].as<std::string>()) : std::vector<std::string>{};
+      if (s.launcher.empty())
+        fail(path, where + ".launcher", emit(n["launcher"]), "not a launcher", "a command such as mpirun, mpiexec or srun");
     }
     index[s.name] = steps.size();
     steps.push_back(s);
@@ -365,6 +391,8 @@ void expand_jobs(Plan& plan, const std::vector<Step>& steps, const std::vector<s
       job.step = s.name;
       job.tool = s.tool;
       job.gather = s.gather;
+      job.ranks = s.ranks;
+      if (s.ranks > 1) job.launcher = s.launcher;
       // yaml-cpp nodes alias on assignment: build the map from clones, never assign into it.
       std::map<std::string, YAML::Node> values;
       for (const auto& [name, v] : params) {
@@ -393,10 +421,12 @@ void expand_jobs(Plan& plan, const std::vector<Step>& steps, const std::vector<s
       }
       if (s.gather) config["members"] = members;
       job.config_yaml = YAML::Dump(config);
-      // Key: tool version, tool, configuration, inputs' keys.
+      // Key: tool version, tool, configuration, inputs' keys and, when distributed, the number
+      // of processes (the FFTs' rounding, and so the bits, depend on it).
       Sha256 h;
       h.update(tool_version(s.tool)).update("\n").update(s.tool).update("\n").update(job.config_yaml);
       for (std::size_t j : job.inputs) h.update("\n").update(plan.jobs[j].key);
+      if (s.ranks > 1) h.update("\nranks ").update(std::to_string(s.ranks));
       job.key = h.hex();
       jobs_of[i].push_back(plan.jobs.size());
       job_member.push_back(idx);
@@ -430,6 +460,8 @@ Plan read_plan(const std::string& path, const std::vector<std::string>& override
   return plan;
 }
 }  // namespace
+
+bool runs_distributed(const std::string& tool) { return tool == "sfrc-fft"; }
 
 Plan load_plan(const std::string& path, const std::vector<std::string>& overrides,
                const std::function<std::string(const std::string&)>& tool_version) {

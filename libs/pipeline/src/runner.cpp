@@ -65,11 +65,13 @@ struct Child {
 constexpr double kShortJobSeconds = 30;
 
 // The threads of a step: the cores shared among the long jobs that run at once (those running and
-// those ready to start, at most -j), unless the user set OMP_NUM_THREADS (docs/user-guide.md).
-std::string step_threads(std::size_t jobs_at_once) {
+// those ready to start, at most -j), and among a distributed step's processes, unless the user
+// set OMP_NUM_THREADS (docs/user-guide.md).
+std::string step_threads(std::size_t jobs_at_once, int ranks = 1) {
   if (const char* set = std::getenv("OMP_NUM_THREADS")) return set;
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
-  return std::to_string(std::max<std::size_t>(1, cores / std::max<std::size_t>(1, jobs_at_once)));
+  const std::size_t share = std::max<std::size_t>(1, jobs_at_once) * static_cast<std::size_t>(std::max(1, ranks));
+  return std::to_string(std::max<std::size_t>(1, cores / share));
 }
 
 pid_t spawn(const std::vector<std::string>& argv, const std::string& out, const std::string& err,
@@ -89,14 +91,21 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& out, const 
     std::vector<char*> args;
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
-    execv(args[0], args.data());
+    execvp(args[0], args.data());  // a launcher (mpirun) is found on PATH; tools by their path
     _exit(127);
   }
   return pid;
 }
 
 std::vector<std::string> command(const Plan& plan, const RunOptions& o, const Job& job, bool check) {
-  std::vector<std::string> argv{(fs::path(o.tools_dir) / job.tool).string(), "config.yaml"};
+  std::vector<std::string> argv;
+  if (job.ranks > 1 && !check) {  // LAUNCHER -n RANKS TOOL ...
+    argv = job.launcher;
+    argv.push_back("-n");
+    argv.push_back(std::to_string(job.ranks));
+  }
+  argv.push_back((fs::path(o.tools_dir) / job.tool).string());
+  argv.push_back("config.yaml");
   if (!check)
     for (std::size_t j : job.inputs) argv.push_back(fs::absolute(job_output(o, plan.jobs[j])).string());
   argv.push_back("-o");
@@ -187,7 +196,8 @@ Estimate estimate(const Plan& plan, const RunOptions& o, const Job& job) {
   const fs::path dir(made);
   const std::vector<std::string> argv{(fs::path(o.tools_dir) / job.tool).string(), "config.yaml", "--check", "--estimate",
                                       "--input-particles", std::to_string(input_particles(plan, job)),
-                                      "--input-voxels", std::to_string(input_voxels(plan, job))};
+                                      "--input-voxels", std::to_string(input_voxels(plan, job)),
+                                      "--processes", std::to_string(job.ranks)};
   std::string out;
   try {
     out = check_configuration(plan, job, argv, dir, "estimate");
@@ -221,8 +231,9 @@ std::string describe_plan(const Plan& plan, const RunOptions& o) {
     peak = std::max(peak, e.bytes);
     cached += done;
     char line[512];
-    std::snprintf(line, sizeof line, "  %-8s %-48s %-15s ~%9.1f s  ~%8.0f MiB\n", done ? "cached" : "to run",
-                  job.label().c_str(), job.tool.c_str(), e.seconds, e.bytes / 1048576.0);
+    const std::string tool = job.ranks > 1 ? job.tool + " x" + std::to_string(job.ranks) : job.tool;
+    std::snprintf(line, sizeof line, "  %-8s %-48s %-15s ~%9.1f s  ~%8.0f MiB%s\n", done ? "cached" : "to run",
+                  job.label().c_str(), tool.c_str(), e.seconds, e.bytes / 1048576.0, job.ranks > 1 ? " per process" : "");
     s << line;
   }
   char line[256];
@@ -311,7 +322,7 @@ RunReport run_plan(const Plan& plan, const RunOptions& o) {
       spdlog::debug("running {}", plan.jobs[i].label());
       const pid_t pid = spawn(command(plan, o, plan.jobs[i], false), (fs::path(st.folder) / "summary.json").string(),
                               (fs::path(st.folder) / "log.txt").string(), st.folder, plan.jobs[i].key,
-                              step_threads(jobs_at_once));
+                              step_threads(jobs_at_once, plan.jobs[i].ranks));
       running.push_back({pid, i, std::chrono::steady_clock::now()});
       state[i] = 1;
     }

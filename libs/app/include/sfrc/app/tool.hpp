@@ -35,6 +35,10 @@ struct ToolInfo {
   // is neither checked nor locked; it logs errors only, shows no progress and prints no --json.
   bool secondary_process = false;
   std::string process_label;  // in error messages when not empty
+  // A distributed run: its processes, and how many of them share this machine's memory (the
+  // memory check compares the cost model's bytes per process with the budget over them).
+  int processes = 1;
+  int processes_on_this_machine = 1;
 };
 
 struct Invocation {
@@ -56,6 +60,7 @@ struct Invocation {
   // Set by run_tool from the ToolInfo.
   CostModel estimate;
   std::string size_keys;
+  int processes = 1, processes_on_this_machine = 1;
 };
 
 // The memory a run may plan for, bytes: SFRC_MEMORY_BYTES when set (a batch job's limit), else

@@ -13,12 +13,13 @@ namespace sfrc {
 
 struct CostEstimate {
   double seconds = 0.5;  // wall time on one core of this kind of machine (docs/benchmarks.md)
-  double bytes = 5e7;    // peak memory
+  double bytes = 5e7;    // peak memory (of each process, for a distributed run)
 };
 
 struct InputSizes {
   double particles = 10000;  // of the specimen (a packing or a phase model)
   double voxels = 128;       // per edge of the grid
+  double processes = 1;      // of a distributed run (sfrc-run's ranks): the cost is per process
 };
 
 using CostModel = std::function<CostEstimate(const Config& config, const InputSizes& inputs)>;

@@ -45,6 +45,8 @@ class MpiSession {
   int rank() const { return rank_; }
   int size() const { return size_; }
   bool active() const { return active_; }
+  // The processes of the job on this machine (sharing its memory).
+  int size_on_this_machine() const { return size_here_; }
   // Ends every process of the job (MPI_Abort) with `code`; a no-op without MPI.
   [[noreturn]] void abort(int code) const;
   // The processes of MPI_COMM_WORLD (one_process() when not active).
@@ -52,7 +54,7 @@ class MpiSession {
 
  private:
   bool active_ = false;
-  int rank_ = 0, size_ = 1;
+  int rank_ = 0, size_ = 1, size_here_ = 1;
   std::unique_ptr<Processes> world_;
 };
 

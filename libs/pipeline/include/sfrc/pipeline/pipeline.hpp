@@ -10,6 +10,10 @@
 //     grid:   {tool: sfrc-voxelise, inputs: [fibres], with: {voxels: "${voxels}"}}
 //     table:  {tool: sfrc-post, inputs: [grid], gather: true, with: {report: convergence}}
 //
+// A step of a tool that runs distributed (sfrc-fft) may take `ranks: N`: it then runs as
+// `LAUNCHER -n N TOOL ...`, the launcher `mpirun` unless `launcher:` names another ("srun",
+// "mpiexec --oversubscribe"); its threads are the step's share of the cores over N.
+//
 // A step runs once per combination of the swept parameters it depends on: those its `with`
 // refers to, and those of its inputs. A gather step runs once over all of its inputs' runs
 // (`members` in its configuration lists each input's parameter values).
@@ -28,7 +32,9 @@ struct Job {
   std::string config_yaml;                    // resolved `with` block
   std::vector<std::size_t> inputs;            // jobs whose outputs are the inputs, in order
   bool gather = false;
-  std::string key;                            // content hash: tool version, config, inputs' keys
+  int ranks = 1;                              // MPI processes
+  std::vector<std::string> launcher;          // program and its arguments, before "-n ranks"
+  std::string key;                            // content hash: tool version, config, inputs' keys, ranks
   std::string label() const;                  // "grid[voxels=32 seed=1]"
 };
 
@@ -42,7 +48,11 @@ struct Plan {
 // (--set voxels=[32,64]); any other path addresses the document (--set steps.fft.with.tolerance=1e-5).
 // `tool_version(tool)` gives the version string that enters each job's key.
 // Errors name the file and the field: unknown step in inputs, a cycle, a sweep parameter that no
-// step uses, a reference to an unknown parameter, zip lists of different lengths.
+// step uses, a reference to an unknown parameter, zip lists of different lengths, ranks that are
+// not a whole number in [1, kMaxRanks] or that a tool without distributed runs is given.
+inline constexpr int kMaxRanks = 65536;
+// The tools that run distributed under an MPI launcher.
+bool runs_distributed(const std::string& tool);
 Plan load_plan(const std::string& path, const std::vector<std::string>& overrides,
                const std::function<std::string(const std::string&)>& tool_version);
 
