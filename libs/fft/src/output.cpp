@@ -110,6 +110,7 @@ Json write_effective_fft(io::File& file, const Homogenisation& h, const FftSetti
                h.contrast, h.c0 / 1e9);
   Json model = io::effective_json(r);
   model["cases"] = cases;
+  model["peak_memory_bytes"] = peak_memory_bytes;
   return model;
 }
 
