@@ -14,6 +14,7 @@ option(SFRC_WERROR "Treat warnings as errors" OFF)
 option(SFRC_BUILD_TESTS "Build the tests" ON)
 option(SFRC_BUILD_BENCH "Build the benchmarks" ON)
 option(SFRC_MPI "sfrc-fft under mpirun: FFTW-MPI slabs over Open MPI (libfftw3-mpi-dev, libopenmpi-dev)" ON)
+option(SFRC_PETSC "The DEM's linear solves with PETSc's GAMG (petsc-dev; needs SFRC_MPI)" ON)
 option(SFRC_FUZZ "Build the fuzzers of tests/fuzz (clang with -fsanitize=fuzzer-no-link: the fuzz preset)" OFF)
 
 find_program(SFRC_CCACHE ccache)

@@ -16,6 +16,11 @@ sfrc_add_library(dem WHOLE
   PUBLIC_DEPS sfrc::core sfrc::io sfrc::pack
   PRIVATE_DEPS sfrc::geom ${CHOLMOD_LIBRARY} ${SUITESPARSE_CONFIG_LIBRARY} OpenMP::OpenMP_CXX)
 target_include_directories(sfrc_dem SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+# PETSc (linalg/petsc_gamg.cpp) stays private too.
+if(SFRC_PETSC)
+  target_link_libraries(sfrc_dem PRIVATE PkgConfig::PETSC MPI::MPI_CXX)
+  target_compile_definitions(sfrc_dem PRIVATE SFRC_HAS_PETSC=1)
+endif()
 # The bond kernels have clones for wider vector units (beam.cpp); without contraction into fused
 # multiply-adds each clone does the scalar operations and gives the same bits. No errno from sqrt
 # and no floating-point traps (neither is used) let the kernels' selects vectorise.

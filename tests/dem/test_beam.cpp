@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "dem_test_util.hpp"
+#include "sfrc/dem/linalg/petsc_gamg.hpp"
 #include "sfrc/dem/solvers/linear_static.hpp"
 
 using namespace sfrc;
@@ -254,6 +255,7 @@ LinearSolution clamped_chain(const Model& m, int dof, double value, LinearSettin
 class BeamChain : public testing::TestWithParam<ChainCase> {};
 
 TEST_P(BeamChain, MatchesEulerBernoulli) {
+  if (GetParam().method == LinearSettings::Method::petsc && !petsc_built()) GTEST_SKIP() << "a build without PETSc";
   const std::size_t n = 21;
   const Model m = chain(n, kR, kLaw);
   const double L = 2 * kR * static_cast<double>(n - 1);
@@ -294,6 +296,7 @@ INSTANTIATE_TEST_SUITE_P(Solvers, BeamChain,
                                          ChainCase{LinearSettings::Method::amg, "amg_assembled",
                                                    LinearSettings::Operator::assembled},
                                          ChainCase{LinearSettings::Method::jacobi, "jacobi"},
+                                         ChainCase{LinearSettings::Method::petsc, "petsc_gamg"},
                                          ChainCase{LinearSettings::Method::jacobi, "jacobi_matrix_free",
                                                    LinearSettings::Operator::matrix_free}),
                          [](const testing::TestParamInfo<ChainCase>& i) { return std::string(i.param.name); });

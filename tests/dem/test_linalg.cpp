@@ -12,6 +12,7 @@
 #include "sfrc/core/rng.hpp"
 #include "sfrc/dem/linalg/float_blocks.hpp"
 #include "sfrc/dem/linalg/gmres.hpp"
+#include "sfrc/dem/linalg/petsc_gamg.hpp"
 #include "sfrc/dem/solvers/linear_static.hpp"
 
 using namespace sfrc;
@@ -117,6 +118,30 @@ LinearSolution solve_pulled_lattice(const Model& m, LinearSettings::Method metho
 }
 
 }  // namespace
+
+// PETSc's GAMG under our conjugate gradients: the factor's solution of the pulled block (a
+// configuration away from the reference one), the same bits twice, and multigrid's iteration
+// count, far below block Jacobi's.
+TEST(PetscGamg, SolvesThePulledLatticeAsTheFactorDeterministically) {
+  if (!petsc_built()) GTEST_SKIP() << "a build without PETSc";
+  Model m = lattice(10, 8, 6, kR, BeamLaw{10e9, 0.5, 0.3}, 0.2, 3, true, 1000, 0.2);
+  Rng rng(5);
+  for (double& x : m.particles.x) x += 2e-3 * kR * rng.uniform(-1, 1);
+  using Method = LinearSettings::Method;
+  using Operator = LinearSettings::Operator;
+  const LinearSolution direct = solve_pulled_lattice(m, Method::direct, Operator::assembled);
+  const LinearSolution gamg = solve_pulled_lattice(m, Method::petsc, Operator::automatic);
+  const LinearSolution again = solve_pulled_lattice(m, Method::petsc, Operator::automatic);
+  const LinearSolution jacobi = solve_pulled_lattice(m, Method::jacobi, Operator::assembled);
+  EXPECT_EQ(gamg.report.method, "petsc");
+  EXPECT_EQ(gamg.report.stiffness, "assembled");
+  EXPECT_LT(max_difference(gamg.u, direct.u), 1e-6 * max_abs(direct.u));
+  EXPECT_LT(max_difference(gamg.theta, direct.theta), 1e-6 * max_abs(direct.theta));
+  EXPECT_LT(max_difference(gamg.reactions, direct.reactions), 1e-6 * max_abs(direct.reactions));
+  EXPECT_EQ(gamg.u, again.u);
+  EXPECT_EQ(gamg.report.iterations, again.report.iterations);
+  EXPECT_LT(2 * gamg.report.iterations, jacobi.report.iterations);
+}
 
 class MatrixFreeSystem : public testing::TestWithParam<SolveCase> {};
 

@@ -12,6 +12,7 @@
 #include "sfrc/core/log.hpp"
 #include "sfrc/core/progress.hpp"
 #include "sfrc/dem/linalg/cholesky.hpp"
+#include "sfrc/dem/linalg/petsc_gamg.hpp"
 
 namespace sfrc::dem {
 namespace {
@@ -29,6 +30,7 @@ const char* method_name(LinearSettings::Method m) {
     case LinearSettings::Method::direct: return "direct";
     case LinearSettings::Method::amg: return "amg";
     case LinearSettings::Method::jacobi: return "jacobi";
+    case LinearSettings::Method::petsc: return "petsc";
   }
   return "?";
 }
@@ -67,6 +69,7 @@ struct LinearSystem::Impl {
   V3 centre{0, 0, 0};
   std::unique_ptr<SparseCholesky> chol;
   std::unique_ptr<Amg> amg;
+  std::unique_ptr<PetscGamg> gamg;
   std::vector<double> dinv;
   LinearReport setup;
   // Couplings of a particle's bonds that K leaves out (StrainAveraging): applied as products,
@@ -93,6 +96,10 @@ struct LinearSystem::Impl {
     }
     if (amg) {
       amg->apply(r, z);
+      return;
+    }
+    if (gamg) {
+      gamg->apply(r, z);
       return;
     }
     for (std::size_t i = 0; i < n; ++i) {
@@ -384,6 +391,12 @@ LinearSystem::LinearSystem(const Model& model, const Boundary& boundary_in, cons
     m.setup.levels = m.amg->levels();
     m.setup.amg_bytes = m.amg->bytes_by_part();
     m.setup.solver_bytes = m.amg->bytes();
+  } else if (m.method == LinearSettings::Method::petsc) {
+    std::vector<std::uint8_t> active;
+    const std::vector<double> modes = m.rigid_body_modes(p, active);
+    m.gamg = std::make_unique<PetscGamg>(Ks, modes);
+    spdlog::debug("PETSc GAMG: {} levels, {:.1f} MB", m.gamg->levels(), m.gamg->bytes() / 1e6);
+    m.setup.solver_bytes = m.gamg->bytes();
   } else {
     m.dinv.resize(36 * n);
     for (std::size_t i = 0; i < n; ++i) mat6_spd_inverse(Ks.block(Ks.find(i, i)), &m.dinv[36 * i]);
@@ -641,6 +654,7 @@ bool solves_matrix_free(const LinearSettings& linear, std::size_t particles) {
   if (linear.indefinite || solves_directly(linear, particles)) return false;
   using Method = LinearSettings::Method;
   const bool multigrid = linear.method == Method::amg || linear.method == Method::automatic;
+  if (linear.method == Method::petsc) return false;  // PETSc reads an assembled matrix
   switch (linear.stiffness) {
     case LinearSettings::Operator::assembled: return false;
     case LinearSettings::Operator::matrix_free: return true;
@@ -657,11 +671,15 @@ bool solves_directly(const LinearSettings& linear, std::size_t particles) {
 LinearSettings read_linear_settings(const Config& scene) {
   LinearSettings ls;
   if (const auto x = scene.optional_section("linear")) {
-    const std::string m = x->choice("solver", "auto", {"auto", "direct", "amg", "jacobi"});
+    const std::string m = x->choice("solver", "auto", {"auto", "direct", "amg", "jacobi", "petsc"});
     ls.method = m == "direct" ? LinearSettings::Method::direct
                 : m == "amg" ? LinearSettings::Method::amg
                 : m == "jacobi" ? LinearSettings::Method::jacobi
+                : m == "petsc" ? LinearSettings::Method::petsc
                                 : LinearSettings::Method::automatic;
+    if (ls.method == LinearSettings::Method::petsc && !petsc_built())
+      throw Error(ErrorContext{x->source(), "linear.solver", m, "auto, direct, amg, jacobi (this build has no PETSc)"},
+                  "this build has no PETSc: rebuild with -DSFRC_PETSC=ON (Debian's petsc-dev)");
     ls.tolerance = x->number("tolerance", 1e-8, Range::open(0.0, 1.0));
     ls.balance_tolerance = x->number("balance_tolerance", 1e-6, Range::open(0.0, 1.0));
     ls.max_iterations = static_cast<int>(x->integer("max_iterations", 1000, Range::closed(1, 1e7)));
@@ -670,6 +688,9 @@ LinearSettings read_linear_settings(const Config& scene) {
     ls.stiffness = k == "assembled"     ? LinearSettings::Operator::assembled
                    : k == "matrix_free" ? LinearSettings::Operator::matrix_free
                                         : LinearSettings::Operator::automatic;
+    if (ls.method == LinearSettings::Method::petsc && ls.stiffness == LinearSettings::Operator::matrix_free)
+      throw Error(ErrorContext{x->source(), "linear.stiffness", k, "auto or assembled with solver petsc"},
+                  "PETSc's multigrid reads an assembled matrix");
     if (const auto a = x->optional_section("amg")) {
       ls.amg.strength = a->number("strength", 0.0, Range::closed(0.0, 1.0));
       ls.amg.pre_smooth = static_cast<int>(a->integer("pre_smooth", 2, Range::closed(0, 20)));

@@ -2,8 +2,8 @@
 // The linear-static solver: the bonded lattice linearised at the model's current configuration
 // (6 DOFs per particle, every bond set's element stiffness), Dirichlet conditions from the
 // boundary, solved directly (CHOLMOD) or by conjugate gradients preconditioned by
-// smoothed-aggregation multigrid with the six rigid-body modes (or by block Jacobi, for
-// comparison). Iterative solves stop on the residual AND on the balance of reactions: a small
+// smoothed-aggregation multigrid with the six rigid-body modes (ours, or PETSc's GAMG), or by
+// block Jacobi, for comparison. Iterative solves stop on the residual AND on the balance of reactions: a small
 // residual alone can hide large errors in bending (../shared/notes/dem.md).
 #include <memory>
 #include <string>
@@ -18,7 +18,8 @@
 namespace sfrc::dem {
 
 struct LinearSettings {
-  enum class Method { automatic, direct, amg, jacobi };
+  // petsc: conjugate gradients preconditioned by PETSc's GAMG (linalg/petsc_gamg.hpp), assembled.
+  enum class Method { automatic, direct, amg, jacobi, petsc };
   Method method = Method::automatic;
   // How the solve reads the stiffness: assembled into a block matrix, or matrix-free (the bonds'
   // own product, no fine-level matrix: multigrid only; automatic: matrix-free whenever the
