@@ -28,6 +28,7 @@
 #include "sfrc/dem/bonds/physics.hpp"
 #include "sfrc/dem/model/build.hpp"
 #include "sfrc/dem/solvers/explicit.hpp"
+#include "sfrc/dem/linalg/petsc_gamg.hpp"
 #include "sfrc/dem/solvers/linear_static.hpp"
 #include "sfrc/dem/scenes/tensile.hpp"
 #include "sfrc/pack/packing.hpp"
@@ -215,14 +216,17 @@ void bench_linear(const std::vector<std::size_t>& sizes, bool cantilever) {
     }
     b.finalise();
     const std::vector<double> pres = b.displacements(1.0);
-    // AMG matrix-free (stored and implicit finest prolongator), AMG assembled, CHOLMOD, Jacobi.
-    enum Variant { free_stored, free_implicit, assembled, direct, jacobi };
+    // AMG matrix-free (stored and implicit finest prolongator), AMG assembled, PETSc's GAMG
+    // (assembled), CHOLMOD, Jacobi.
+    enum Variant { free_stored, free_implicit, assembled, petsc, direct, jacobi };
     for (int variant = free_stored; variant <= jacobi; ++variant) {
-      if (variant == assembled && n > assembled_limit) continue;
+      if ((variant == assembled || variant == petsc) && n > assembled_limit) continue;
+      if (variant == petsc && !petsc_built()) continue;
       if (variant == direct && n > 30000) continue;  // CHOLMOD with the reference BLAS: minutes and GBs beyond
       if (variant == jacobi && n > 100000) continue;
       LinearSettings s;
       s.method = variant <= assembled ? LinearSettings::Method::amg
+                 : variant == petsc   ? LinearSettings::Method::petsc
                  : variant == direct  ? LinearSettings::Method::direct
                                       : LinearSettings::Method::jacobi;
       s.stiffness = variant <= free_implicit ? LinearSettings::Operator::matrix_free : LinearSettings::Operator::assembled;

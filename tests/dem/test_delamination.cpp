@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "dem_run_util.hpp"
+#include "sfrc/dem/linalg/petsc_gamg.hpp"
 #include "sfrc/io/h5.hpp"
 #include "sfrc/io/schema.hpp"
 
@@ -262,7 +263,7 @@ TEST(Delamination, DissipationStepAsACrackAreaIsTheStepOfAsManyLinkEnergies) {
 // bonds' product) preconditioned by a K0 kept across increments: the direct solver's factor with
 // the links' low-rank update, or the multigrid hierarchy. Both follow the path of the updated
 // matrix (the same equilibria at the tolerance: force, crack length and dissipated energy at
-// the end), with fewer factorisations than it.
+// the end), with fewer factorisations than it; so does PETSc's GAMG in place of our multigrid.
 TEST(Delamination, PreconditionedNewtonMatrixFollowsTheUpdatedMatrixPathWithFewerFactorisations) {
   const std::string settings = "{control: dissipation, increments: 10, max_iterations: 60, matrix: ";
   auto follow = [&](const std::string& matrix, const std::string& linear, const std::string& name) {
@@ -274,8 +275,12 @@ TEST(Delamination, PreconditionedNewtonMatrixFollowsTheUpdatedMatrixPathWithFewe
   const auto [updated, updated_factorisations] = follow("updated", "direct", "dcb_qs_updated.h5");
   const auto [direct, direct_factorisations] = follow("preconditioned", "direct", "dcb_qs_preconditioned.h5");
   const auto [multigrid, hierarchies] = follow("preconditioned", "amg", "dcb_qs_preconditioned_amg.h5");
+  // PETSc's GAMG as the kept preconditioner (where the build has PETSc; else the updated path again).
+  const bool petsc = petsc_built();
+  const auto [gamg, gamg_hierarchies] =
+      petsc ? follow("preconditioned", "petsc", "dcb_qs_preconditioned_petsc.h5") : std::make_pair(updated, 0.0);
   ASSERT_GT(updated.a.back(), updated.a0 + 0.5e-3);  // the crack has grown by a link or two
-  for (const DcbRun* r : {&direct, &multigrid}) {
+  for (const DcbRun* r : {&direct, &multigrid, &gamg}) {
     EXPECT_NEAR(r->d.back(), updated.d.back(), 1e-12);
     EXPECT_NEAR(r->F.back(), updated.F.back(), 1e-3 * updated.F.back());
     EXPECT_NEAR(r->a.back(), updated.a.back(), 1e-9);
@@ -283,6 +288,9 @@ TEST(Delamination, PreconditionedNewtonMatrixFollowsTheUpdatedMatrixPathWithFewe
   }
   EXPECT_LT(direct_factorisations, updated_factorisations);
   EXPECT_LT(hierarchies, updated_factorisations);
+  if (petsc) {
+    EXPECT_LT(gamg_hierarchies, updated_factorisations);
+  }
 }
 
 // The MMB with its lever, quasi-static: the lever a rank-one correction of each solve, contact in
