@@ -18,7 +18,7 @@ sfrc_add_library(dem WHOLE
 target_include_directories(sfrc_dem SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 # PETSc (linalg/petsc_gamg.cpp) stays private too.
 if(SFRC_PETSC)
-  target_link_libraries(sfrc_dem PRIVATE PkgConfig::PETSC MPI::MPI_CXX)
+  target_link_libraries(sfrc_dem PRIVATE PkgConfig::PETSC MPI::MPI_CXX sfrc::parallel)
   target_compile_definitions(sfrc_dem PRIVATE SFRC_HAS_PETSC=1)
 endif()
 # The bond kernels have clones for wider vector units (beam.cpp); without contraction into fused

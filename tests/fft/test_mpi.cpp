@@ -9,7 +9,7 @@
 
 #include "fft_test_grids.hpp"
 #include "sfrc/fft/output.hpp"
-#include "sfrc/fft/processes.hpp"
+#include "sfrc/parallel/processes.hpp"
 #include "sfrc/fft/solver.hpp"
 
 using namespace sfrc;
@@ -18,7 +18,7 @@ using namespace sfrc::fft::testing;
 
 namespace {
 
-const MpiSession* g_mpi = nullptr;
+const parallel::MpiSession* g_mpi = nullptr;
 
 // The largest entry difference over the largest entry (the tensors have NaN nowhere here).
 double relative_difference(const Mat6& a, const Mat6& b) {
@@ -133,7 +133,7 @@ TEST(FftMpi, GatheredLocalFieldsAreTheSingleProcessFields) {
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
-  MpiSession mpi(argc, argv);
+  parallel::MpiSession mpi(argc, argv);
   g_mpi = &mpi;
   return RUN_ALL_TESTS();
 }

@@ -130,7 +130,7 @@ TEST(PipelinePlan, ErrorsNameTheFileAndTheField) {
       {"steps: {a: {tool: sfrc-fft, ranks: 0}}\n", "not a number of processes"},
       {"steps: {a: {tool: sfrc-fft, ranks: 2.5}}\n", "not a number of processes"},
       {"steps: {a: {tool: sfrc-fft, ranks: 100000}}\n", "[1, 65536]"},
-      {"steps: {a: {tool: sfrc-dem, ranks: 2}}\n", "sfrc-dem runs on one process"},
+      {"steps: {a: {tool: sfrc-pack, ranks: 2}}\n", "sfrc-pack runs on one process"},
       {"steps: {a: {tool: sfrc-fft, ranks: 2, launcher: \"\"}}\n", "not a launcher"},
   };
   int i = 0;

@@ -2,16 +2,59 @@
 // cohesive-beam DEM (paper secs. 3.2-3.4, 4.1): explicit, linear-static or quasi-static solver.
 // Writes a file of kind `run` (time series, snapshots, final state; XDMF for ParaView) or, for
 // the tensile scene with output.kind: effective, a file of kind `effective` (model "dem").
+// Under mpirun with several processes, every process runs the same model and only PETSc's
+// multigrid (linear.solver: petsc) is distributed; process 0 writes the output, the others
+// write theirs into a private temporary folder that is removed.
+#include <unistd.h>
+
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <memory>
 
 #include "sfrc/app/tool.hpp"
+#include "sfrc/core/error.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/dem/run/run.hpp"
 #include "sfrc/dem/scenes/scene.hpp"
+#include "sfrc/parallel/processes.hpp"
 
 using namespace sfrc;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The replicated run of a process other than 0: its output in a folder of its own, removed after.
+class PrivateOutput {
+ public:
+  explicit PrivateOutput(const std::string& output, int rank)
+      : folder_(fs::temp_directory_path() /
+                ("sfrc-dem-rank" + std::to_string(rank) + "-" + std::to_string(static_cast<long>(getpid())))) {
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+    path_ = (folder_ / fs::path(output).filename()).string();
+  }
+  ~PrivateOutput() {
+    std::error_code ec;
+    fs::remove_all(folder_, ec);
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  fs::path folder_;
+  std::string path_;
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  std::unique_ptr<parallel::MpiSession> mpi;
+  try {
+    mpi = std::make_unique<parallel::MpiSession>(argc, argv);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "sfrc-dem: error: %s\n", e.what());
+    return 1;
+  }
   app::ToolInfo info;
   info.name = "sfrc-dem";
   info.estimate = dem::run_cost;
@@ -23,12 +66,32 @@ int main(int argc, char** argv) {
   info.min_inputs = 1;
   info.max_inputs = 2;
   info.flags = {{"resume", "continue an interrupted run from its last checkpoint (same configuration and inputs)"}};
-  return app::run_tool(argc, argv, info, [](app::Invocation& inv) {
+  if (mpi->active()) {
+    info.secondary_process = mpi->rank() != 0;
+    info.process_label = "rank " + std::to_string(mpi->rank()) + " of " + std::to_string(mpi->size());
+  }
+  const int code = app::run_tool(argc, argv, info, [&](app::Invocation& inv) {
     const dem::Scene scene = dem::read_scene(inv.config);
+    if (mpi->active()) {
+      // Every process holds the whole model: only a distributed solve gains from them.
+      const bool distributed_solves = scene.solver != dem::SolverKind::explicit_dynamics &&
+                                      scene.linear.method == dem::LinearSettings::Method::petsc;
+      if (!distributed_solves)
+        throw Error(ErrorContext{inv.config.source(), "linear.solver", dem::method_name(scene.linear.method),
+                                 "petsc, with solver linear-static or quasi-static, under mpirun"},
+                    "on " + std::to_string(mpi->size()) +
+                        " processes sfrc-dem distributes only PETSc's solves (the explicit solver is shared-memory): "
+                        "run one process, or set linear.solver: petsc");
+      if (inv.has_flag("resume"))
+        throw Error(ErrorContext{"(command line)", "--resume", "", "a run on one process"},
+                    "a run on several processes does not resume: run it again from the start");
+    }
     inv.config_complete();
+    std::unique_ptr<PrivateOutput> private_output;
+    if (mpi->rank() != 0) private_output = std::make_unique<PrivateOutput>(inv.output, mpi->rank());
     dem::RunOptions o;
     o.inputs = inv.inputs;
-    o.output = inv.output;
+    o.output = private_output ? private_output->path() : inv.output;
     o.resume = inv.has_flag("resume");
     o.command_line = inv.command_line;
     o.config_yaml = inv.config.dump();
@@ -38,4 +101,7 @@ int main(int argc, char** argv) {
     spdlog::info("wrote {}", inv.output);
     return summary;
   });
+  // A process that failed alone would leave the others waiting in a collective step: end them all.
+  if (code != 0 && mpi->active()) mpi->abort(code);
+  return code;
 }

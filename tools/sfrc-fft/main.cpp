@@ -11,7 +11,7 @@
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/fft/output.hpp"
-#include "sfrc/fft/processes.hpp"
+#include "sfrc/parallel/processes.hpp"
 #include "sfrc/io/h5.hpp"
 #include "sfrc/io/schema.hpp"
 #include "sfrc/micro/voxelise.hpp"
@@ -27,9 +27,9 @@ double peak_rss_bytes() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::unique_ptr<fft::MpiSession> mpi;
+  std::unique_ptr<parallel::MpiSession> mpi;
   try {
-    mpi = std::make_unique<fft::MpiSession>(argc, argv);
+    mpi = std::make_unique<parallel::MpiSession>(argc, argv);
   } catch (const Error& e) {
     std::fprintf(stderr, "sfrc-fft: error: %s\n", e.what());
     return 1;

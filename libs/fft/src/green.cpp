@@ -19,7 +19,7 @@ inline long signed_frequency(std::size_t k, std::size_t n) {
 }  // namespace
 
 Projector::Projector(const GridShape& shape, const std::array<double, 3>& h, GreenOperator kind,
-                     const Processes& processes)
+                     const parallel::Processes& processes)
     : shape_(shape), kind_(kind), processes_(&processes) {
   for (int a = 0; a < 3; ++a) {
     const std::size_t n = shape.n[a];

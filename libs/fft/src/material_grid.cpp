@@ -119,10 +119,10 @@ std::array<double, 2> stiffness_eigenvalue_range(const MaterialGrid& g) {
 }
 
 PointwiseMap::PointwiseMap(const MaterialGrid& g, const std::function<double(double)>& f)
-    : PointwiseMap(g, f, g.shape, one_process()) {}
+    : PointwiseMap(g, f, g.shape, parallel::one_process()) {}
 
 PointwiseMap::PointwiseMap(const MaterialGrid& g, const std::function<double(double)>& f, const GridShape& slab,
-                           const Processes& processes)
+                           const parallel::Processes& processes)
     : shape_(slab), processes_(&processes), phase_(g.phase.data()), full_(g.rule == CompositeRule::laminate) {
   for (const auto& m : g.phases) phase_map_.push_back({f(3 * m.bulk()), f(2 * m.mu())});
   if (g.fibre_fraction.empty()) return;

@@ -1,4 +1,4 @@
-// FFTW-MPI: the grid in z slabs over MPI_COMM_WORLD (FFTW manual, "Distributed-memory FFTW
+// FFTW-MPI: the grid in z slabs over MPI_COMM_WORLD, MPI initialised by parallel::MpiSession (FFTW manual, "Distributed-memory FFTW
 // with MPI"). Transforms keep the slab layout on output (no FFTW_MPI_TRANSPOSED_OUT): the
 // projection then walks the frequencies as the serial one does, for two more transposes per
 // transform pair.
@@ -13,56 +13,12 @@
 
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/log.hpp"
-#include "sfrc/fft/processes.hpp"
+#include "sfrc/fft/engine.hpp"
 #include "fftw_planner.hpp"
 
 namespace sfrc::fft {
 
 namespace {
-
-class WorldProcesses final : public Processes {
- public:
-  int rank() const override {
-    int r = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &r);
-    return r;
-  }
-  int count() const override {
-    int n = 1;
-    MPI_Comm_size(MPI_COMM_WORLD, &n);
-    return n;
-  }
-  void sum(double* values, std::size_t count) const override {
-    for (std::size_t first = 0; first < count; first += INT_MAX) {
-      const int chunk = static_cast<int>(std::min<std::size_t>(INT_MAX, count - first));
-      MPI_Allreduce(MPI_IN_PLACE, values + first, chunk, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    }
-  }
-  void gather(const std::vector<float>& local, std::vector<float>& all) const override {
-    const int ranks = count(), me = rank();
-    // Counts in floats fit an int per rank up to 2^31 floats (a 700^3 grid's six components
-    // over two ranks); larger slabs need more ranks.
-    if (local.size() > static_cast<std::size_t>(INT_MAX))
-      throw Error("gathering the local fields: a slab of more than 2^31 values; run on more processes");
-    const int mine = static_cast<int>(local.size());
-    std::vector<int> counts(ranks), offsets(ranks, 0);
-    MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-    std::size_t total = 0;
-    if (me == 0) {
-      for (int r = 0; r < ranks; ++r) {
-        if (total > static_cast<std::size_t>(INT_MAX))
-          throw Error("gathering the local fields: more than 2^31 values; write fields on a smaller grid");
-        offsets[r] = static_cast<int>(total);
-        total += static_cast<std::size_t>(counts[r]);
-      }
-      all.assign(total, 0.0f);
-    } else {
-      all.clear();
-    }
-    MPI_Gatherv(local.data(), mine, MPI_FLOAT, me == 0 ? all.data() : nullptr, counts.data(), offsets.data(), MPI_FLOAT,
-                0, MPI_COMM_WORLD);
-  }
-};
 
 void init_fftw_mpi() {
   static const bool ready = [] {
@@ -123,34 +79,6 @@ class FftwMpiEngine final : public FftEngine {
 };
 
 }  // namespace
-
-bool mpi_built() { return true; }
-
-MpiSession::MpiSession(int& argc, char**& argv) {
-  if (!launched_as_several_processes()) return;
-  int provided = 0;
-  // Only the main thread calls MPI; OpenMP and FFTW's threads work inside each process.
-  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
-  active_ = true;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
-  MPI_Comm machine;
-  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &machine);
-  MPI_Comm_size(machine, &size_here_);
-  MPI_Comm_free(&machine);
-  world_ = std::make_unique<WorldProcesses>();
-}
-
-MpiSession::~MpiSession() {
-  if (active_) MPI_Finalize();
-}
-
-void MpiSession::abort(int code) const {
-  if (active_) MPI_Abort(MPI_COMM_WORLD, code);
-  std::exit(code);
-}
-
-const Processes& MpiSession::processes() const { return active_ ? *world_ : one_process(); }
 
 GridShape mpi_slab(const GridShape& shape) {
   {

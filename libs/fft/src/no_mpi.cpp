@@ -1,26 +1,13 @@
-// A build without MPI (SFRC_MPI=OFF): one process; a launch under mpirun is refused.
-#include <cstdlib>
-
+// A build without MPI (SFRC_MPI=OFF): no FFTW-MPI engine (the Homogeniser asks for one only
+// with several processes, which such a build never has).
 #include "sfrc/core/error.hpp"
-#include "sfrc/fft/processes.hpp"
+#include "sfrc/fft/engine.hpp"
 
 namespace sfrc::fft {
 
 namespace {
-[[noreturn]] void refuse() {
-  throw Error(ErrorContext{"(command line)", "mpirun", "several processes", "a build with cmake -DSFRC_MPI=ON"},
-              "this build has no MPI: rebuild with -DSFRC_MPI=ON, or run one process");
-}
+[[noreturn]] void refuse() { throw Error("this build has no MPI: rebuild with -DSFRC_MPI=ON for distributed FFTs"); }
 }  // namespace
-
-bool mpi_built() { return false; }
-
-MpiSession::MpiSession(int&, char**&) {
-  if (launched_as_several_processes()) refuse();
-}
-MpiSession::~MpiSession() = default;
-void MpiSession::abort(int code) const { std::exit(code); }
-const Processes& MpiSession::processes() const { return one_process(); }
 
 GridShape mpi_slab(const GridShape&) { refuse(); }
 std::unique_ptr<FftEngine> make_fftw_mpi_engine(const GridShape&, TensorField&, Planning, int, const std::string&) {

@@ -128,7 +128,7 @@ LocalFields solve_local_fields(const MaterialGrid& mg, const FftSettings& s) {
   solver.solve(load);
   TensorField strain(solver.slab()), stress(solver.slab());
   solver.local_fields(strain, stress);
-  const Processes& processes = s.solver.processes ? *s.solver.processes : one_process();
+  const parallel::Processes& processes = s.solver.processes ? *s.solver.processes : parallel::one_process();
   LocalFields out;
   out.load_case = load.name;
   processes.gather(unpad(strain), out.strain);

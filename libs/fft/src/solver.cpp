@@ -25,7 +25,7 @@ double norm6(const std::array<double, 6>& a) {
 // Sum over voxels of f(a_p, b_p) per z plane, then over the whole grid's planes in order
 // (independent of the threads and of the processes).
 template <class F>
-double reduce(const TensorField& a, const TensorField& b, const Processes& processes, F f) {
+double reduce(const TensorField& a, const TensorField& b, const parallel::Processes& processes, F f) {
   const auto& s = a.shape();
   const std::size_t nx = s.n[0], ny = s.n[1], local_nz = s.local_nz(), px = s.padded_x();
   std::vector<double> plane(s.n[2], 0.0);
@@ -62,8 +62,8 @@ void set_mean(TensorField& spectrum, const std::array<double, 6>& mean) {
   for (int c = 0; c < 6; ++c) spectrum.spectrum(c)[0] = mean[c];
 }
 
-const Processes& processes_of(const SolverSettings& s) {
-  return s.processes && s.processes->count() > 1 ? *s.processes : one_process();
+const parallel::Processes& processes_of(const SolverSettings& s) {
+  return s.processes && s.processes->count() > 1 ? *s.processes : parallel::one_process();
 }
 
 void check_finite(double r, const std::string& what) {

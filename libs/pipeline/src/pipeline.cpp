@@ -282,7 +282,7 @@ std::vector<Step> read_steps(const YAML::Node& doc, const std::string& path, std
         fail(path, where + ".ranks", text, "not a number of processes", "a whole number in [1, " + std::to_string(kMaxRanks) + "]");
       if (ranks > 1 && !runs_distributed(s.tool))
         fail(path, where + ".ranks", text, s.tool + " runs on one process (its distributed runs are not built)",
-             "1, or a tool that runs distributed: sfrc-fft");
+             "1, or a tool that runs distributed: sfrc-fft, sfrc-dem (linear.solver: petsc)");
       s.ranks = static_cast<int>(ranks);
     }
     if (n["launcher"]) {
@@ -461,7 +461,7 @@ Plan read_plan(const std::string& path, const std::vector<std::string>& override
 }
 }  // namespace
 
-bool runs_distributed(const std::string& tool) { return tool == "sfrc-fft"; }
+bool runs_distributed(const std::string& tool) { return tool == "sfrc-fft" || tool == "sfrc-dem"; }
 
 Plan load_plan(const std::string& path, const std::vector<std::string>& overrides,
                const std::function<std::string(const std::string&)>& tool_version) {

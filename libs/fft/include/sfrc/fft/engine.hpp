@@ -1,6 +1,6 @@
 #pragma once
-// The FFT engine behind a small interface, so that an MPI engine (FFTW-MPI slabs) can replace
-// the serial/threaded FFTW one. Transforms are in place and unnormalised.
+// The FFT engine behind a small interface: the serial/threaded FFTW one, or FFTW-MPI's on
+// z slabs. Transforms are in place and unnormalised.
 #include <memory>
 #include <string>
 
@@ -23,6 +23,15 @@ enum class Planning { estimate, measure };
 // planning cost is paid once per grid size. Plans are made on `scratch` (overwritten).
 std::unique_ptr<FftEngine> make_fftw_engine(const GridShape& shape, TensorField& scratch, Planning planning,
                                             int threads, const std::string& wisdom_file);
+
+// FFTW-MPI's z slab of this process for the whole grid `shape` (z_begin, z_count and the local
+// allocation filled in), over MPI_COMM_WORLD (MPI initialised: parallel::MpiSession).
+GridShape mpi_slab(const GridShape& shape);
+
+// FFTW-MPI 3-d transforms of the slab `slab` (from mpi_slab) over MPI_COMM_WORLD; plans made on
+// `scratch` (overwritten). Wisdom is read on process 0 and broadcast.
+std::unique_ptr<FftEngine> make_fftw_mpi_engine(const GridShape& slab, TensorField& scratch, Planning planning,
+                                                int threads, const std::string& wisdom_file);
 
 // Default wisdom location: $SFRC_FFTW_WISDOM, else $XDG_CACHE_HOME/sfrc/fftw-wisdom, else
 // ~/.cache/sfrc/fftw-wisdom.

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "sfrc/fft/field.hpp"
-#include "sfrc/fft/processes.hpp"
+#include "sfrc/parallel/processes.hpp"
 
 namespace sfrc::fft {
 
@@ -25,7 +25,7 @@ class Projector {
   // `shape`: the whole grid, or this process's z slab of it (equilibrium_residual then sums
   // over `processes`).
   Projector(const GridShape& shape, const std::array<double, 3>& spacing, GreenOperator kind,
-            const Processes& processes = one_process());
+            const parallel::Processes& processes = parallel::one_process());
 
   // On every nonzero frequency: x <- scale (a x + b P x). The zero frequency is left alone.
   void combine(TensorField& spectrum, double scale, double a, double b) const;
@@ -49,7 +49,7 @@ class Projector {
                    double sb) const;
   GridShape shape_;
   GreenOperator kind_;
-  const Processes* processes_;
+  const parallel::Processes* processes_;
   std::array<std::vector<double>, 3> sine_, cosine_;  // per axis: xi (continuous) or sin/cos factors
 };
 

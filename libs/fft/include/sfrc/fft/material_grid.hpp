@@ -13,7 +13,7 @@
 
 #include "sfrc/core/elasticity.hpp"
 #include "sfrc/fft/field.hpp"
-#include "sfrc/fft/processes.hpp"
+#include "sfrc/parallel/processes.hpp"
 
 namespace sfrc::fft {
 
@@ -42,7 +42,7 @@ class PointwiseMap {
   PointwiseMap(const MaterialGrid& grid, const std::function<double(double)>& f);
   // On the z slab `slab` of the grid (mpi_slab), its means summed over `processes`.
   PointwiseMap(const MaterialGrid& grid, const std::function<double(double)>& f, const GridShape& slab,
-               const Processes& processes);
+               const parallel::Processes& processes);
 
   // out = M in, voxel by voxel (in and out may be the same field). Adds the means of in and
   // out (6 components each) to the given arrays when not null.
@@ -76,7 +76,7 @@ class PointwiseMap {
   void pass(const TensorField& in, TensorField& out, std::array<double, 6>* mean_in, std::array<double, 6>* mean_out,
             double* change2, double* norm2) const;
   GridShape shape_;  // this process's slab
-  const Processes* processes_;
+  const parallel::Processes* processes_;
   const std::uint8_t* phase_;
   std::vector<std::array<double, 2>> phase_map_;   // (f(3K), f(2 mu)) per phase
   std::vector<std::uint64_t> composite_index_;     // sorted voxel indices (unpadded)

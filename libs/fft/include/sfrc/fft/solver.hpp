@@ -42,10 +42,10 @@ struct SolverSettings {
   // of 3-d transforms plus separate passes. Same iterates up to rounding.
   bool fused_passes = true;
   std::size_t lines_per_block = 0;  // of the fused line sweep; 0: the default (>= 32)
-  // Several processes (MpiSession::processes(), count > 1): the grid is distributed over them
+  // Several processes (parallel::MpiSession::processes(), count > 1): the grid is distributed over them
   // in FFTW-MPI z slabs, every process holding the whole material grid. The fused sweeps need
   // whole z lines: a distributed solve uses the 3-d transforms instead.
-  const Processes* processes = nullptr;
+  const parallel::Processes* processes = nullptr;
 };
 
 // A macroscopic load: strain E (Mandel), with some components stress-controlled instead
@@ -89,7 +89,7 @@ class Homogeniser {
   SolveResult solve_cg(const LoadCase& load);
   const MaterialGrid& grid_;
   SolverSettings settings_;
-  const Processes* processes_;
+  const parallel::Processes* processes_;
   GridShape slab_;  // this process's planes of the grid (all of them on one process)
   std::array<double, 2> range_{};
   double c0_ = 0.0;

@@ -10,7 +10,7 @@
 //     grid:   {tool: sfrc-voxelise, inputs: [fibres], with: {voxels: "${voxels}"}}
 //     table:  {tool: sfrc-post, inputs: [grid], gather: true, with: {report: convergence}}
 //
-// A step of a tool that runs distributed (sfrc-fft) may take `ranks: N`: it then runs as
+// A step of a tool that runs distributed (sfrc-fft; sfrc-dem with PETSc) may take `ranks: N`: it then runs as
 // `LAUNCHER -n N TOOL ...`, the launcher `mpirun` unless `launcher:` names another ("srun",
 // "mpiexec --oversubscribe"); its threads are the step's share of the cores over N.
 //

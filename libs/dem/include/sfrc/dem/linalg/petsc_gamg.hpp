@@ -3,9 +3,11 @@
 // Multigrid") on an assembled block matrix, as the preconditioner of our conjugate gradients:
 // one V-cycle per application, beside our own multigrid (amg.hpp) for comparison
 // (docs/benchmarks.md). The matrix goes to PETSc as AIJ with block size 6 (GAMG in PETSc 3.18
-// does not aggregate BAIJ) and the six rigid-body modes as its near-null space. PETSc options
-// from the environment (PETSC_OPTIONS, e.g. "-pc_gamg_threshold 0.01") apply. PETSc stays
-// private to this file's source; a build without it (SFRC_PETSC=OFF) refuses with a clear error.
+// does not aggregate BAIJ) and the six rigid-body modes as its near-null space. Under mpirun
+// (several processes, the same model on each) the matrix rows are distributed and the V-cycle
+// runs across the processes, its result gathered to each. PETSc options from the environment
+// (PETSC_OPTIONS, e.g. "-pc_gamg_threshold 0.01") apply. PETSc stays private to this file's
+// source; a build without it (SFRC_PETSC=OFF) refuses with a clear error.
 #include <cstddef>
 #include <memory>
 #include <vector>

@@ -1,10 +1,10 @@
 // The single process, and what tells an MPI launch apart from a plain one.
-#include "sfrc/fft/processes.hpp"
+#include "sfrc/parallel/processes.hpp"
 
 #include <cstdlib>
 #include <string>
 
-namespace sfrc::fft {
+namespace sfrc::parallel {
 
 namespace {
 class OneProcess final : public Processes {
@@ -28,4 +28,4 @@ bool launched_as_several_processes() {
   return false;
 }
 
-}  // namespace sfrc::fft
+}  // namespace sfrc::parallel
