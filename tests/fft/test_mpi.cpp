@@ -82,6 +82,15 @@ TEST(FftMpi, DistributedSchemesGiveTheSingleProcessTensor) {
     }
 }
 
+// The rotated scheme's discrete Green operator (Willot 2015), whose z factors each process takes
+// from its global planes; an even grid, so that its Nyquist planes are in play.
+TEST(FftMpi, DistributedWillotOperatorGivesTheSingleProcessTensor) {
+  const MaterialGrid g = random_grid(12, 10, 14, 29);
+  SolverSettings a = settings(Scheme::eyre_milton, false), b = settings(Scheme::eyre_milton, true);
+  a.green = b.green = GreenOperator::willot;
+  EXPECT_LT(relative_difference(homogenise(g, b, LoadSet::all).C, homogenise(g, a, LoadSet::all).C), 1e-10);
+}
+
 TEST(FftMpi, DistributedStressLoadingGivesTheSingleProcessCompliance) {
   const MaterialGrid g = composite_grid();
   for (bool single_field : {false, true}) {

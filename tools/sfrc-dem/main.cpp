@@ -69,6 +69,8 @@ int main(int argc, char** argv) {
   if (mpi->active()) {
     info.secondary_process = mpi->rank() != 0;
     info.process_label = "rank " + std::to_string(mpi->rank()) + " of " + std::to_string(mpi->size());
+    info.processes = mpi->size();
+    info.processes_on_this_machine = mpi->size_on_this_machine();
   }
   const int code = app::run_tool(argc, argv, info, [&](app::Invocation& inv) {
     const dem::Scene scene = dem::read_scene(inv.config);

@@ -228,3 +228,10 @@
   exit: 1
   stderr: [material.volumetric, "the calibration chooses it"]
   absent: ["{tmp}/run.h5"]
+
+- name: dem_estimate_of_a_distributed_petsc_solve
+  # dem::run_cost for linear.solver: petsc on 2 processes: 2.1e-4 s per particle over 2 x 0.83,
+  # 16.4 kB per particle on each process (the model is on every one): 10,000 particles, 1.265 s
+  # and 164 MB.
+  run: sfrc-dem --check --estimate --input-particles 10000 --processes 2 --set scene=tensile --set solver=linear-static --set material.E_mu="1 GPa" --set material.r_mu=0.5 --set linear.solver=petsc
+  values: {seconds: [1.26506, 1e-4], bytes: [164000000, 1e-3]}

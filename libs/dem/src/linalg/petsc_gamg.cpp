@@ -42,10 +42,10 @@ void initialise_petsc() {
 
 }  // namespace
 
-// On several processes each owns the rows of a contiguous range of particles (the packing's
-// order: cells of space, so a range is a region); the vectors outside stay whole and identical on
-// every process, which run the same conjugate gradients: only the V-cycle is distributed, and its
-// result is gathered to every process.
+// On several processes each owns the rows of a contiguous range of particles (the model is in
+// Hilbert order, so a range is a compact region of space); the vectors outside stay whole and
+// identical on every process, which run the same conjugate gradients: only the V-cycle is
+// distributed, and its result is gathered to every process.
 struct PetscGamg::Impl {
   Mat matrix = nullptr;
   KSP ksp = nullptr;

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -22,6 +23,11 @@ std::string work_folder(const std::string& output) {
   const fs::path p(output);
   return (p.parent_path() / ("." + p.filename().string() + ".work")).string();
 }
+
+namespace {
+// Speed-up per process of PETSc's distributed solve (1.66x on 2, docs/benchmarks.md).
+constexpr double kPetscEfficiency = 0.83;
+}  // namespace
 
 CostEstimate run_cost(const Config& c, const InputSizes& inputs) {
   const double n = inputs.particles;
@@ -49,6 +55,14 @@ CostEstimate run_cost(const Config& c, const InputSizes& inputs) {
     direct_limit = cost_number(*linear, "direct_limit", direct_limit);
     if (const auto amg = linear->optional_section("amg"); amg && amg->has("prolongator"))
       prolongator = amg->string("prolongator");
+  }
+  if (method == "petsc") {
+    // PETSc's GAMG, assembled, on the 10^5-particle tensile test (docs/benchmarks.md): 2.1e-4 s
+    // and 14.3 kB per particle on one process; on two, 1.66x faster and 16.4 kB per particle on
+    // each (every process holds the model and the matrix).
+    const double processes = std::max(1.0, inputs.processes);
+    if (processes == 1) return {2.1e-4 * n, 14.3e3 * n};
+    return {2.1e-4 * n / (processes * kPetscEfficiency), 16.4e3 * n};
   }
   const bool direct = method == "direct" || (method == "auto" && n <= direct_limit);
   if (stiffness == "assembled" || direct || method == "jacobi") return {6.5e-5 * n, 14.5e3 * n};

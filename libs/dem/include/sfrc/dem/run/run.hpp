@@ -34,7 +34,8 @@ Json run_scene(const Scene& scene, const RunOptions& options);
 // sfrc-dem's cost for a specimen of inputs.particles: linear-static, one solve (6.5e-5 s and
 // 14.5 kB per particle); quasi-static, ~3 solves per increment, or under path following through
 // a delamination ~2.5e-5 n^2 s (6 s at 600 particles, 42 s at 1,500, 85 s at 2,000, 760 s at
-// 4,000: docs/validation.md; within a factor of 2 to 3); explicit, ~6.4e6 particle-steps/s on one
+// 4,000: docs/validation.md; within a factor of 2 to 3); linear.solver: petsc per process of a
+// distributed run (inputs.processes); explicit, ~6.4e6 particle-steps/s on one
 // thread (about twice on two), 1,282 B per particle and a rough 8e4 steps per loading period (the
 // true count depends on T1 / dt).
 CostEstimate run_cost(const Config& config, const InputSizes& inputs);
