@@ -47,6 +47,20 @@ for rank in "rank 0 of 2" "rank 1 of 2"; do
 done
 [ "$(cat kept.h5)" = "an earlier result" ] || fail "the existing output was changed"
 ls ./*.tmp.* 2>/dev/null && fail "a temporary file was left behind"
+# One process failing alone (its memory budget, set for it only, refuses the run) while the other
+# waits in the transforms: the job ends, the failing process names its error, the other says
+# it was ended, and nothing is written.
+set +e
+timeout 120 "${mpiexec[@]}" -n 1 "$bin/sfrc-fft" grid.h5 -o lone.h5 "${settings[@]}" \
+  : -n 1 env SFRC_MEMORY_BYTES=1000 "$bin/sfrc-fft" grid.h5 -o lone.h5 "${settings[@]}" > /dev/null 2> lone.txt
+status=$?
+set -e
+[ "$status" -ne 0 ] && [ "$status" -ne 124 ] || fail "a process failing alone did not end the job (status $status)"
+grep -q "(rank 1 of 2): error: .*memory" lone.txt || fail "no error from the failing process: $(cat lone.txt)"
+grep -q "(rank 0 of 2): ended: another process of the job failed" lone.txt || fail "the other process said nothing: $(cat lone.txt)"
+[ ! -e lone.h5 ] || fail "the failed job wrote its output"
+ls ./*.tmp.* 2>/dev/null && fail "a temporary file was left behind"
+
 # A pipeline step with ranks: 2 runs under the launcher, and gives the one-process result.
 cat > pipeline.yaml <<YAML
 name: mpi

@@ -1,8 +1,13 @@
 // MPI_COMM_WORLD behind the Processes interface, and the session of a tool under mpirun.
 #include <mpi.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstring>
 
 #include <algorithm>
 #include <climits>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -58,6 +63,21 @@ class WorldProcesses final : public Processes {
   }
 };
 
+// What a process says when the launcher ends it because another process failed: Open MPI's
+// launcher sends SIGTERM to the others when one calls MPI_Abort. Written by the signal handler
+// with write(2), so prepared beforehand.
+char g_ended_line[256] = {0};
+std::size_t g_ended_length = 0;
+volatile std::sig_atomic_t g_aborting = 0;  // this process called abort(): it failed itself
+
+extern "C" void on_ended_by_launcher(int signal_number) {
+  if (!g_aborting) {
+    const ssize_t written = write(STDERR_FILENO, g_ended_line, g_ended_length);
+    (void)written;
+  }
+  _exit(128 + signal_number);
+}
+
 struct Finalisers {
   bool session_active = false;
   std::vector<void (*)()> functions;
@@ -97,6 +117,14 @@ MpiSession::MpiSession(int& argc, char**& argv) {
   MPI_Comm_free(&machine);
   world_ = std::make_unique<WorldProcesses>();
   finalisers().session_active = true;
+  const char* tool = argc > 0 ? std::strrchr(argv[0], '/') : nullptr;
+  tool = tool ? tool + 1 : (argc > 0 ? argv[0] : "sfrc");
+  const int length = std::snprintf(g_ended_line, sizeof g_ended_line,
+                                   "%s (rank %d of %d): ended: another process of the job failed (its error is above); "
+                                   "nothing was written\n",
+                                   tool, rank_, size_);
+  g_ended_length = length > 0 ? std::min<std::size_t>(static_cast<std::size_t>(length), sizeof g_ended_line - 1) : 0;
+  std::signal(SIGTERM, on_ended_by_launcher);
 }
 
 MpiSession::~MpiSession() {
@@ -109,6 +137,7 @@ MpiSession::~MpiSession() {
 }
 
 void MpiSession::abort(int code) const {
+  g_aborting = 1;
   if (active_) MPI_Abort(MPI_COMM_WORLD, code);
   std::exit(code);
 }

@@ -42,7 +42,8 @@ bool run_before_mpi_finalize(void (*finalise)());
 // MPI for a tool's lifetime. MPI is initialised only when the process was started by an MPI
 // launcher (mpirun, mpiexec, srun: their environment variables say so), so that a plain run
 // stays the serial path and needs no MPI runtime. Under a launcher in a build without MPI, the
-// constructor throws.
+// constructor throws. A process ended by the launcher because another one failed (SIGTERM after
+// an MPI_Abort) says so on its standard error, naming the tool and its rank.
 class MpiSession {
  public:
   MpiSession(int& argc, char**& argv);
