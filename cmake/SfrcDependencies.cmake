@@ -19,10 +19,12 @@ if(SFRC_MPI)
   endif()
   find_program(SFRC_MPIEXEC NAMES mpiexec mpirun REQUIRED)
   # Tests under mpiexec: more processes than cores (2-core CI), as root (containers), without
-  # the single-copy transfers that containers forbid (ptrace), with passive OpenMP waits.
+  # the single-copy transfers that containers forbid (ptrace), time for a process ended by the
+  # launcher to say so on a loaded machine (SIGTERM, then SIGKILL 10 s later), passive OpenMP waits.
   set(SFRC_MPIEXEC_FLAGS --oversubscribe)
   set(SFRC_MPI_TEST_ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-      OMPI_MCA_btl_vader_single_copy_mechanism=none OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1)
+      OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_odls_base_sigkill_timeout=10
+      OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1)
 endif()
 if(SFRC_PETSC)
   if(NOT SFRC_MPI)

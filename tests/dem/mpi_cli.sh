@@ -39,7 +39,9 @@ status=$?
 set -e
 [ "$status" -ne 0 ] || fail "an explicit run on two processes was not refused"
 for rank in "rank 0 of 2" "rank 1 of 2"; do
-  grep -q "($rank): error: .*distributes only PETSc" error.txt || fail "no error from $rank: $(cat error.txt)"
+  grep -q "($rank): error: .*distributes only PETSc\|($rank): ended: another process" error.txt ||
+    fail "nothing from $rank: $(cat error.txt)"
 done
+grep -q "error: .*distributes only PETSc" error.txt || fail "no process named the error: $(cat error.txt)"
 [ ! -e explicit.h5 ] || fail "the refused run wrote its output"
 echo "mpi_cli: ok"

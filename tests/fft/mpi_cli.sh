@@ -42,9 +42,13 @@ set +e
 status=$?
 set -e
 [ "$status" -ne 0 ] || fail "a missing material did not fail the job"
+# Each process says why it stopped: its own error or, ended by the launcher first, that another
+# process failed; at least one names the error.
 for rank in "rank 0 of 2" "rank 1 of 2"; do
-  grep -q "($rank): error: .*fibre.*missing material" error.txt || fail "no error from $rank: $(cat error.txt)"
+  grep -q "($rank): error: .*fibre.*missing material\|($rank): ended: another process" error.txt ||
+    fail "nothing from $rank: $(cat error.txt)"
 done
+grep -q "error: .*fibre.*missing material" error.txt || fail "no process named the error: $(cat error.txt)"
 [ "$(cat kept.h5)" = "an earlier result" ] || fail "the existing output was changed"
 ls ./*.tmp.* 2>/dev/null && fail "a temporary file was left behind"
 # One process failing alone (its memory budget, set for it only, refuses the run) while the other

@@ -102,13 +102,13 @@ void Projector::combine_run(std::size_t ky, std::size_t kz, std::size_t kx0, std
 }
 
 void Projector::combine(TensorField& f, double scale, double a, double b) const {
-  const std::size_t nx = shape_.complex_x(), ny = shape_.n[1], local_nz = shape_.local_nz(), z0 = shape_.z_begin;
+  const std::size_t nx = shape_.complex_x(), rows = shape_.spectral_rows(), columns = shape_.spectral_columns();
 #pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < local_nz; ++k)
-    for (std::size_t ky = 0; ky < ny; ++ky) {
+  for (std::size_t row = 0; row < rows; ++row)
+    for (std::size_t column = 0; column < columns; ++column) {
       double* x[6];
-      for (int c = 0; c < 6; ++c) x[c] = f.component(c) + 2 * (k * ny + ky) * nx;
-      combine_run(ky, z0 + k, 0, nx, x, scale * a, scale * b);
+      for (int c = 0; c < 6; ++c) x[c] = f.component(c) + 2 * (row * columns + column) * nx;
+      combine_run(shape_.run_ky(row, column), shape_.run_kz(row, column), 0, nx, x, scale * a, scale * b);
     }
 }
 
@@ -122,20 +122,20 @@ void Projector::combine_block(std::size_t ky, std::size_t kx0, std::size_t count
 }
 
 double Projector::equilibrium_residual(TensorField& f) const {
-  const std::size_t nx = shape_.complex_x(), ny = shape_.n[1], nz = shape_.n[2], nxr = shape_.n[0];
-  const std::size_t local_nz = shape_.local_nz(), z0 = shape_.z_begin;
+  const std::size_t nx = shape_.complex_x(), nxr = shape_.n[0];
+  const std::size_t rows = shape_.spectral_rows(), columns = shape_.spectral_columns(), all = shape_.global_rows();
   std::complex<double>* x[6];
   for (int c = 0; c < 6; ++c) x[c] = f.spectrum(c);
-  // Per-plane sums of the whole grid (the total depends neither on threads nor on processes),
-  // then |sigma_hat(0)|^2 from the process that holds it.
-  std::vector<double> plane(nz + 1, 0.0);
+  // Sums per spectral row of the whole grid (the total depends neither on threads nor on
+  // processes), then |sigma_hat(0)|^2 from the process that holds it.
+  std::vector<double> plane(all + 1, 0.0);
 #pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < local_nz; ++k) {
-    const std::size_t kz = z0 + k;
+  for (std::size_t row = 0; row < rows; ++row) {
     double sum = 0;
-    for (std::size_t ky = 0; ky < ny; ++ky)
+    for (std::size_t column = 0; column < columns; ++column)
       for (std::size_t kx = 0; kx < nx; ++kx) {
-        const std::size_t i = (k * ny + ky) * nx + kx;
+        const std::size_t ky = shape_.run_ky(row, column), kz = shape_.run_kz(row, column);
+        const std::size_t i = (row * columns + column) * nx + kx;
         double n[3];
         if ((kz == 0 && ky == 0 && kx == 0) || !direction(kx, ky, kz, n)) continue;
         const std::complex<double> t00 = x[0][i], t11 = x[1][i], t22 = x[2][i];
@@ -147,14 +147,14 @@ double Projector::equilibrium_residual(TensorField& f) const {
         const double w = (kx == 0 || (nxr % 2 == 0 && kx == nxr / 2)) ? 1.0 : 2.0;
         sum += w * (std::norm(v0) + std::norm(v1) + std::norm(v2));
       }
-    plane[kz] = sum;
+    plane[shape_.global_row(row)] = sum;
   }
   if (shape_.holds_zero_frequency())
-    for (int c = 0; c < 6; ++c) plane[nz] += std::norm(x[c][0]);
+    for (int c = 0; c < 6; ++c) plane[all] += std::norm(x[c][0]);
   processes_->sum(plane.data(), plane.size());
   double total = 0;
-  for (std::size_t kz = 0; kz < nz; ++kz) total += plane[kz];
-  const double mean2 = plane[nz];
+  for (std::size_t r = 0; r < all; ++r) total += plane[r];
+  const double mean2 = plane[all];
   if (!(mean2 > 0)) return total > 0 ? std::numeric_limits<double>::infinity() : 0.0;
   return std::sqrt(total / mean2);
 }

@@ -1,7 +1,7 @@
 // FFTW-MPI: the grid in z slabs over MPI_COMM_WORLD, MPI initialised by parallel::MpiSession (FFTW manual, "Distributed-memory FFTW
-// with MPI"). Transforms keep the slab layout on output (no FFTW_MPI_TRANSPOSED_OUT): the
-// projection then walks the frequencies as the serial one does, for two more transposes per
-// transform pair.
+// with MPI"). The spectrum stays transposed between the forward and the backward transform
+// (FFTW_MPI_TRANSPOSED_OUT / _IN): two transposes per pair instead of four; the projection walks
+// it as [ky][kz][kx] (GridShape's spectral rows).
 #include <fftw3-mpi.h>
 #include <mpi.h>
 
@@ -47,8 +47,8 @@ class FftwMpiEngine final : public FftEngine {
                nx = static_cast<ptrdiff_t>(s.n[0]);
     double* data = scratch.component(0);
     auto* spectrum = reinterpret_cast<fftw_complex*>(data);
-    forward_ = fftw_mpi_plan_dft_r2c_3d(nz, ny, nx, data, spectrum, MPI_COMM_WORLD, flags);
-    backward_ = fftw_mpi_plan_dft_c2r_3d(nz, ny, nx, spectrum, data, MPI_COMM_WORLD, flags);
+    forward_ = fftw_mpi_plan_dft_r2c_3d(nz, ny, nx, data, spectrum, MPI_COMM_WORLD, flags | FFTW_MPI_TRANSPOSED_OUT);
+    backward_ = fftw_mpi_plan_dft_c2r_3d(nz, ny, nx, spectrum, data, MPI_COMM_WORLD, flags | FFTW_MPI_TRANSPOSED_IN);
     if (!forward_ || !backward_) throw Error("FFTW-MPI could not make a plan for this grid");
     if (use_wisdom) {
       fftw_mpi_gather_wisdom(MPI_COMM_WORLD);
@@ -85,13 +85,16 @@ GridShape mpi_slab(const GridShape& shape) {
     std::lock_guard<std::mutex> lock(detail::fftw_planner_mutex());
     init_fftw_mpi();
   }
-  ptrdiff_t local_planes = 0, first_plane = 0;
-  const ptrdiff_t complex_count = fftw_mpi_local_size_3d(
+  ptrdiff_t local_planes = 0, first_plane = 0, local_ky = 0, first_ky = 0;
+  const ptrdiff_t complex_count = fftw_mpi_local_size_3d_transposed(
       static_cast<ptrdiff_t>(shape.n[2]), static_cast<ptrdiff_t>(shape.n[1]),
-      static_cast<ptrdiff_t>(shape.complex_x()), MPI_COMM_WORLD, &local_planes, &first_plane);
+      static_cast<ptrdiff_t>(shape.complex_x()), MPI_COMM_WORLD, &local_planes, &first_plane, &local_ky, &first_ky);
   GridShape slab = shape;
   slab.z_begin = static_cast<std::size_t>(first_plane);
   slab.z_count = static_cast<std::size_t>(local_planes);
+  slab.spectrum_transposed = true;
+  slab.ky_begin = static_cast<std::size_t>(first_ky);
+  slab.ky_count = static_cast<std::size_t>(local_ky);
   slab.min_component_doubles = std::max<std::size_t>(2 * static_cast<std::size_t>(complex_count), 8);
   return slab;
 }

@@ -18,7 +18,7 @@ namespace {
 constexpr double kPhaseBytesPerVoxel = 1.0;  // the phase array every process holds whole
 // Speed-up over the processes of a distributed run, per process (docs/benchmarks.md, "FFT on
 // several processes").
-constexpr double kDistributedEfficiency = 0.6;
+constexpr double kDistributedEfficiency = 0.75;
 
 // Local fields in C order [nz][ny][nx][6] (this process's planes), float32, Mandel components.
 std::vector<float> unpad(const TensorField& f) {

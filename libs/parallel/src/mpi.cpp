@@ -63,6 +63,8 @@ class WorldProcesses final : public Processes {
   }
 };
 
+constexpr useconds_t kAbortGraceMicroseconds = 300000;
+
 // What a process says when the launcher ends it because another process failed: Open MPI's
 // launcher sends SIGTERM to the others when one calls MPI_Abort. Written by the signal handler
 // with write(2), so prepared beforehand.
@@ -138,6 +140,9 @@ MpiSession::~MpiSession() {
 
 void MpiSession::abort(int code) const {
   g_aborting = 1;
+  // A moment for the other processes that failed the same way (a configuration error) to say so
+  // before the launcher ends them.
+  if (active_) usleep(kAbortGraceMicroseconds);
   if (active_) MPI_Abort(MPI_COMM_WORLD, code);
   std::exit(code);
 }

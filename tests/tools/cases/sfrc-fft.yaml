@@ -61,7 +61,7 @@
   # A distributed run's memory per process (fft::homogenisation_cost): 100 bytes per voxel of
   # fields over the 4 processes, plus the 1-byte phase array each holds whole; 100^3 voxels:
   # 1e6 x (100 / 4 + 1) = 26 MB. Its time: one process's (3 cases x 65 iterations x 2.2e-9 s x
-  # V log2 V = 8.551 s) over 4 x 0.6 = 3.563 s.
+  # V log2 V = 8.551 s) over 4 x 0.75 = 2.850 s.
   run: >-
     sfrc-fft --check --estimate --input-voxels 100 --set matrix=pa6 --set fibre=e-glass --set load=normal --processes 4
-  values: {bytes: [26000000, 1e-3], seconds: [3.5628, 1e-3]}
+  values: {bytes: [26000000, 1e-3], seconds: [2.85023, 1e-3]}
