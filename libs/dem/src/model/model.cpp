@@ -24,6 +24,30 @@ void Model::stiffness_product(const double* u, const double* theta, double scale
   for (const auto& set : bonds) set->add_stiffness_product(particles, u, theta, scale, f, m);
 }
 
+void Model::split_stiffness_product(SplitVectors& split) const {
+  const std::size_t n = particles.size();
+  split.f.assign(3 * n, 0.0);
+  split.m.assign(3 * n, 0.0);
+  stiffness_product(split.u.data(), split.theta.data(), -1.0, split.f.data(), split.m.data());  // f += K [u; theta]
+}
+
+void Model::interleaved_stiffness_product(const double* x, double* y, SplitVectors& split) const {
+  const std::size_t n = particles.size();
+  split.u.resize(3 * n);
+  split.theta.resize(3 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) {
+      split.u[3 * i + d] = x[6 * i + d];
+      split.theta[3 * i + d] = x[6 * i + 3 + d];
+    }
+  split_stiffness_product(split);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) {
+      y[6 * i + d] = split.f[3 * i + d];
+      y[6 * i + 3 + d] = split.m[3 * i + d];
+    }
+}
+
 std::vector<double> Model::critical_time_steps() const {
   const std::size_t n = particles.size();
   std::vector<double> lt(n, 0.0), lr(n, 0.0), dt(n);

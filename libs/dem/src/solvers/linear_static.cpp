@@ -80,7 +80,7 @@ struct LinearSystem::Impl {
   // Matrix-free: K is the bonds' own product at the model's configuration (the strain
   // averaging included), nothing assembled.
   const Model* model = nullptr;
-  mutable std::vector<double> split_u, split_theta, split_f, split_m;  // [n][3] scratch of the product
+  mutable Model::SplitVectors split;  // scratch of the product
 
   // y (unscaled, [N]) += K_avg x with the prescribed DOFs of x and y taken as given (x's
   // entries there are used, y's are not masked: the caller picks the rows it needs).
@@ -113,64 +113,47 @@ struct LinearSystem::Impl {
   }
   void release_bond_scratch() const {
     for (const auto& set : model->bonds) set->release_scratch();
-    for (std::vector<double>* v : {&split_u, &split_theta, &split_f, &split_m}) std::vector<double>().swap(*v);
+    for (std::vector<double>* v : {&split.u, &split.theta, &split.f, &split.m}) std::vector<double>().swap(*v);
   }
   // w = K x (unscaled, no Dirichlet rows: every DOF of x used, every DOF of w computed).
-  void bond_product(const double* x, double* w) const {
-    split_u.resize(3 * n);
-    split_theta.resize(3 * n);
-    for (std::size_t i = 0; i < n; ++i)
-      for (int d = 0; d < 3; ++d) {
-        split_u[3 * i + d] = x[6 * i + d];
-        split_theta[3 * i + d] = x[6 * i + 3 + d];
-      }
-    bond_product_of_split(w);
-  }
+  void bond_product(const double* x, double* w) const { model->interleaved_stiffness_product(x, w, split); }
   // The reactions (K u - f at each constraint, u = S y) for a solution y of the scaled system,
   // from the split product alone (no vector of all the DOFs).
   void bond_reactions(const double* y, const std::vector<Constraint>& cons, const std::vector<double>& f,
                       std::vector<double>& out) const {
-    split_u.resize(3 * n);
-    split_theta.resize(3 * n);
+    split.u.resize(3 * n);
+    split.theta.resize(3 * n);
     for (std::size_t i = 0; i < n; ++i)
       for (int d = 0; d < 3; ++d) {
-        split_u[3 * i + d] = y[6 * i + d] * scale[6 * i + d];
-        split_theta[3 * i + d] = y[6 * i + 3 + d] * scale[6 * i + 3 + d];
+        split.u[3 * i + d] = y[6 * i + d] * scale[6 * i + d];
+        split.theta[3 * i + d] = y[6 * i + 3 + d] * scale[6 * i + 3 + d];
       }
-    split_product();
+    model->split_stiffness_product(split);
     for (std::size_t k = 0; k < cons.size(); ++k) {
       const std::size_t i = cons[k].particle, d = cons[k].dof;
-      const double ku = d < 3 ? split_f[3 * i + d] : split_m[3 * i + d - 3];
+      const double ku = d < 3 ? split.f[3 * i + d] : split.m[3 * i + d - 3];
       out[k] = ku - (f.empty() ? 0.0 : f[6 * i + d]);
     }
   }
-  // [split_f; split_m] = K [split_u; split_theta].
-  void split_product() const {
-    split_f.assign(3 * n, 0.0);
-    split_m.assign(3 * n, 0.0);
-    for (const auto& set : model->bonds)  // f += -scale K [u; theta] with scale -1
-      set->add_stiffness_product(model->particles, split_u.data(), split_theta.data(), -1.0, split_f.data(),
-                                 split_m.data());
-  }
-  // w = K [split_u; split_theta], interleaved per particle.
+  // w = K [split.u; split.theta], interleaved per particle.
   void bond_product_of_split(double* w) const {
-    split_product();
+    model->split_stiffness_product(split);
     for (std::size_t i = 0; i < n; ++i)
       for (int d = 0; d < 3; ++d) {
-        w[6 * i + d] = split_f[3 * i + d];
-        w[6 * i + 3 + d] = split_m[3 * i + d];
+        w[6 * i + d] = split.f[3 * i + d];
+        w[6 * i + 3 + d] = split.m[3 * i + d];
       }
   }
   // The scaled system's product by the bonds: S K S y on the free DOFs, identity on the
   // prescribed ones (the same operator as the assembled one's, without storing it).
   void bond_scaled_product(const double* y, double* out) const {
-    split_u.resize(3 * n);
-    split_theta.resize(3 * n);
+    split.u.resize(3 * n);
+    split.theta.resize(3 * n);
     for (std::size_t i = 0; i < n; ++i)
       for (int d = 0; d < 3; ++d) {
         const std::size_t ku = 6 * i + d, kr = ku + 3;
-        split_u[3 * i + d] = fixed[ku] ? 0.0 : y[ku] * scale[ku];
-        split_theta[3 * i + d] = fixed[kr] ? 0.0 : y[kr] * scale[kr];
+        split.u[3 * i + d] = fixed[ku] ? 0.0 : y[ku] * scale[ku];
+        split.theta[3 * i + d] = fixed[kr] ? 0.0 : y[kr] * scale[kr];
       }
     bond_product_of_split(out);
     for (std::size_t k = 0; k < N; ++k) out[k] = fixed[k] ? y[k] : scale[k] * out[k];

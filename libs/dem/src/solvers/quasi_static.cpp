@@ -475,27 +475,8 @@ void QuasiStaticSolver::prepare_newton_matrix(IncrementReport& rep, bool with_ta
 }
 
 void QuasiStaticSolver::newton_product(const double* x, double* y) {
-  const std::size_t n = model_.size();
-  product_u_.resize(3 * n);
-  product_theta_.resize(3 * n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int d = 0; d < 3; ++d) {
-      product_u_[3 * i + d] = x[6 * i + d];
-      product_theta_[3 * i + d] = x[6 * i + 3 + d];
-    }
-  product_f_.assign(3 * n, 0.0);
-  product_m_.assign(3 * n, 0.0);
-  {
-    const LinkMatrixScope scope(links_, newton_tangent_, kMatrixFloor);
-    for (const auto& set : model_.bonds)
-      set->add_stiffness_product(model_.particles, product_u_.data(), product_theta_.data(), -1.0, product_f_.data(),
-                                 product_m_.data());
-  }
-  for (std::size_t i = 0; i < n; ++i)
-    for (int d = 0; d < 3; ++d) {
-      y[6 * i + d] = product_f_[3 * i + d];
-      y[6 * i + 3 + d] = product_m_[3 * i + d];
-    }
+  const LinkMatrixScope scope(links_, newton_tangent_, kMatrixFloor);
+  model_.interleaved_stiffness_product(x, y, product_);
 }
 
 void QuasiStaticSolver::precondition(const double* r, double* z) {

@@ -27,6 +27,15 @@ struct Model {
   void forces_and_damping(double* f, double* m, BondEnergy* energy, const Damping& damping);
   // f, m += -scale K [u; theta] (linearised stiffness of all bond sets).
   void stiffness_product(const double* u, const double* theta, double scale, double* f, double* m) const;
+  // The vectors of a split product ([n][3] each), kept by the caller across products.
+  struct SplitVectors {
+    std::vector<double> u, theta, f, m;
+  };
+  // [split.f; split.m] = K [split.u; split.theta] (split.u and split.theta given).
+  void split_stiffness_product(SplitVectors& split) const;
+  // y = K x for interleaved vectors ([n][6]: displacements then rotations of each particle in,
+  // forces then moments out), through split.
+  void interleaved_stiffness_product(const double* x, double* y, SplitVectors& split) const;
   // Per-particle critical time step from the summed stiffness of its bonds (eq. 9 of the paper,
   // in the block-Gershgorin form: 2 / sqrt(sum over the particle's bonds of the mass-scaled
   // stiffness)); infinite for a particle without bonds.

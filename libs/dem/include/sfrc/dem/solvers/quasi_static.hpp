@@ -195,7 +195,7 @@ class QuasiStaticSolver {
   std::unique_ptr<LinearSystem> preconditioner_;    // K0 when the solver is not direct (multigrid)
   int first_krylov_iterations_ = -1;                // of the first solve with the current K0
   std::vector<double> krylov_scale_;
-  std::vector<double> product_u_, product_theta_, product_f_, product_m_;  // [n][3] scratch of newton_product
+  Model::SplitVectors product_;  // scratch of newton_product
   bool newton_tangent_ = false;  // the Newton matrix has the links' tangent (else their secant)
   bool refresh_due_ = false;
   int factorisations_ = 0;
