@@ -1,5 +1,6 @@
 #pragma once
-// Small bonded models for the libs/dem tests: chains, cubic lattices, random rigid motions.
+// Small bonded models for the libs/dem tests: chains, cubic lattices, random rigid motions, and
+// the pulled block the linear solvers are compared on.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -9,6 +10,7 @@
 #include "sfrc/dem/bonds/beam.hpp"
 #include "sfrc/dem/boundary/boundary.hpp"
 #include "sfrc/dem/model/model.hpp"
+#include "sfrc/dem/solvers/linear_static.hpp"
 
 namespace sfrc::dem::test {
 
@@ -73,6 +75,12 @@ inline void rigid_motion(Particles& p, Q4 r, V3 centre, V3 t) {
   }
 }
 
+inline double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) m = std::max(m, std::fabs(a[k] - b[k]));
+  return m;
+}
+
 inline double max_abs(const std::vector<double>& v) {
   double m = 0;
   for (double x : v) m = std::max(m, std::fabs(x));
@@ -99,6 +107,36 @@ inline Boundary pull(const Model& m, double u, double duration, double layer) {
     if (z > zmax - layer) b.constrain(static_cast<std::uint32_t>(i), uz, up, z);
   }
   return b;
+}
+
+// The 10 x 8 x 6 block of particles of radius R (480, with diagonals) in a configuration away
+// from the reference one (chords turned): the linear solvers' common test model.
+inline Model turned_block(double R, const BeamLaw& law) {
+  Model m = lattice(10, 8, 6, R, law, 0.2, 3, true, 1000, 0.2);
+  Rng rng(5);
+  for (double& x : m.particles.x) x += 2e-3 * R * rng.uniform(-1, 1);
+  return m;
+}
+
+// A block pulled along z at its top (its bottom clamped), with a point force and a moment inside,
+// solved to a residual of 1e-12 and a reaction balance of 1e-9.
+inline LinearSolution solve_pulled_block(const Model& m, double R, LinearSettings::Method method,
+                                         LinearSettings::Operator stiffness = LinearSettings::Operator::automatic,
+                                         bool implicit_prolongator = false) {
+  Boundary b = pull(m, 1e-6, 1.0, 0.6 * R);
+  b.finalise();
+  std::vector<double> loads(6 * m.size(), 0.0);
+  loads[6 * (m.size() / 2) + ux] = 1e-2;
+  loads[6 * (m.size() / 3) + ry] = 1e-6;
+  LinearSettings s;
+  s.method = method;
+  s.stiffness = stiffness;
+  s.tolerance = 1e-12;
+  s.balance_tolerance = 1e-9;
+  s.max_iterations = 20000;
+  s.amg.coarse_size = 20;  // three levels on 480 particles
+  s.amg.implicit_prolongator = implicit_prolongator;
+  return solve_linear(m, b, b.displacements(1.0), loads, s);
 }
 
 }  // namespace sfrc::dem::test

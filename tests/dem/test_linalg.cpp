@@ -39,12 +39,6 @@ void fill_random(std::vector<float>& v, Rng& rng) {
   for (float& x : v) x = static_cast<float>(rng.uniform(-1, 1));
 }
 
-double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  double m = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) m = std::max(m, std::fabs(a[k] - b[k]));
-  return m;
-}
-
 }  // namespace
 
 TEST(SymmetricBlockMatrix, ProductIsTheProductOfBothTriangles) {
@@ -99,24 +93,6 @@ struct SolveCase {
   const char* name;
 };
 
-LinearSolution solve_pulled_lattice(const Model& m, LinearSettings::Method method, LinearSettings::Operator stiffness,
-                                    bool implicit_prolongator = false) {
-  Boundary b = pull(m, 1e-6, 1.0, 0.6 * kR);
-  b.finalise();
-  std::vector<double> loads(6 * m.size(), 0.0);
-  loads[6 * (m.size() / 2) + ux] = 1e-2;  // a point force and a moment inside
-  loads[6 * (m.size() / 3) + ry] = 1e-6;
-  LinearSettings s;
-  s.method = method;
-  s.stiffness = stiffness;
-  s.tolerance = 1e-12;
-  s.balance_tolerance = 1e-9;
-  s.max_iterations = 20000;
-  s.amg.coarse_size = 20;  // three levels on 480 particles
-  s.amg.implicit_prolongator = implicit_prolongator;
-  return solve_linear(m, b, b.displacements(1.0), loads, s);
-}
-
 }  // namespace
 
 // PETSc's GAMG under our conjugate gradients: the factor's solution of the pulled block (a
@@ -124,15 +100,13 @@ LinearSolution solve_pulled_lattice(const Model& m, LinearSettings::Method metho
 // count, far below block Jacobi's.
 TEST(PetscGamg, SolvesThePulledLatticeAsTheFactorDeterministically) {
   if (!petsc_built()) GTEST_SKIP() << "a build without PETSc";
-  Model m = lattice(10, 8, 6, kR, BeamLaw{10e9, 0.5, 0.3}, 0.2, 3, true, 1000, 0.2);
-  Rng rng(5);
-  for (double& x : m.particles.x) x += 2e-3 * kR * rng.uniform(-1, 1);
+  const Model m = turned_block(kR, BeamLaw{10e9, 0.5, 0.3});
   using Method = LinearSettings::Method;
   using Operator = LinearSettings::Operator;
-  const LinearSolution direct = solve_pulled_lattice(m, Method::direct, Operator::assembled);
-  const LinearSolution gamg = solve_pulled_lattice(m, Method::petsc, Operator::automatic);
-  const LinearSolution again = solve_pulled_lattice(m, Method::petsc, Operator::automatic);
-  const LinearSolution jacobi = solve_pulled_lattice(m, Method::jacobi, Operator::assembled);
+  const LinearSolution direct = solve_pulled_block(m, kR, Method::direct, Operator::assembled);
+  const LinearSolution gamg = solve_pulled_block(m, kR, Method::petsc, Operator::automatic);
+  const LinearSolution again = solve_pulled_block(m, kR, Method::petsc, Operator::automatic);
+  const LinearSolution jacobi = solve_pulled_block(m, kR, Method::jacobi, Operator::assembled);
   EXPECT_EQ(gamg.report.method, "petsc");
   EXPECT_EQ(gamg.report.stiffness, "assembled");
   EXPECT_LT(max_difference(gamg.u, direct.u), 1e-6 * max_abs(direct.u));
@@ -148,16 +122,14 @@ class MatrixFreeSystem : public testing::TestWithParam<SolveCase> {};
 TEST_P(MatrixFreeSystem, SolvesAsTheAssembledSystemAndTheFactor) {
   BeamLaw law{10e9, 0.5, 0.3};
   law.volumetric = GetParam().volumetric;
-  Model m = lattice(10, 8, 6, kR, law, 0.2, 3, true, 1000, 0.2);
-  Rng rng(5);  // a configuration away from the reference one: chords turned
-  for (double& x : m.particles.x) x += 2e-3 * kR * rng.uniform(-1, 1);
+  const Model m = turned_block(kR, law);
   using Method = LinearSettings::Method;
   using Operator = LinearSettings::Operator;
-  const LinearSolution direct = solve_pulled_lattice(m, Method::direct, Operator::assembled);
-  const LinearSolution assembled = solve_pulled_lattice(m, Method::amg, Operator::assembled);
-  const LinearSolution free = solve_pulled_lattice(m, Method::amg, Operator::matrix_free);
-  const LinearSolution jacobi = solve_pulled_lattice(m, Method::jacobi, Operator::matrix_free);
-  const LinearSolution implicit = solve_pulled_lattice(m, Method::amg, Operator::matrix_free, true);
+  const LinearSolution direct = solve_pulled_block(m, kR, Method::direct, Operator::assembled);
+  const LinearSolution assembled = solve_pulled_block(m, kR, Method::amg, Operator::assembled);
+  const LinearSolution free = solve_pulled_block(m, kR, Method::amg, Operator::matrix_free);
+  const LinearSolution jacobi = solve_pulled_block(m, kR, Method::jacobi, Operator::matrix_free);
+  const LinearSolution implicit = solve_pulled_block(m, kR, Method::amg, Operator::matrix_free, true);
   EXPECT_EQ(free.report.stiffness, "matrix-free");
   EXPECT_EQ(assembled.report.stiffness, "assembled");
   EXPECT_GE(free.report.levels.size(), 3u);

@@ -11,7 +11,6 @@
 #include "delamination_util.hpp"
 #include "dem_run_util.hpp"
 #include "dem_test_util.hpp"
-#include "sfrc/core/rng.hpp"
 #include "sfrc/dem/solvers/linear_static.hpp"
 #include "sfrc/parallel/processes.hpp"
 
@@ -26,30 +25,10 @@ const parallel::MpiSession* g_mpi = nullptr;
 const BeamLaw kLaw{10e9, 0.5, 0.3};
 constexpr double kR = 0.5e-3;
 
-double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  double d = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::fabs(a[i] - b[i]));
-  return d;
-}
-
 // Every process waits for the others (a sum over them is a collective step).
 void barrier() {
   double token = 0;
   g_mpi->processes().sum(&token, 1);
-}
-
-LinearSolution solve_pulled(const Model& m, LinearSettings::Method method) {
-  Boundary b = pull(m, 1e-6, 1.0, 0.6 * kR);
-  b.finalise();
-  std::vector<double> loads(6 * m.size(), 0.0);
-  loads[6 * (m.size() / 2) + ux] = 1e-2;  // a point force and a moment inside
-  loads[6 * (m.size() / 3) + ry] = 1e-6;
-  LinearSettings s;
-  s.method = method;
-  s.tolerance = 1e-12;
-  s.balance_tolerance = 1e-9;
-  s.max_iterations = 20000;
-  return solve_linear(m, b, b.displacements(1.0), loads, s);
 }
 
 }  // namespace
@@ -62,11 +41,9 @@ TEST(DemMpi, RunsOnSeveralProcesses) {
 // A block pulled at one face, with a point force and moment inside, in a configuration away
 // from the reference one: the distributed GAMG's solution is the factor's.
 TEST(DemMpi, DistributedGamgSolvesThePulledBlockAsTheFactor) {
-  Model m = lattice(10, 8, 6, kR, kLaw, 0.2, 3, true, 1000, 0.2);
-  Rng rng(5);
-  for (double& x : m.particles.x) x += 2e-3 * kR * rng.uniform(-1, 1);
-  const LinearSolution direct = solve_pulled(m, LinearSettings::Method::direct);
-  const LinearSolution gamg = solve_pulled(m, LinearSettings::Method::petsc);
+  const Model m = turned_block(kR, kLaw);
+  const LinearSolution direct = solve_pulled_block(m, kR, LinearSettings::Method::direct);
+  const LinearSolution gamg = solve_pulled_block(m, kR, LinearSettings::Method::petsc);
   EXPECT_LT(max_difference(gamg.u, direct.u), 1e-6 * max_abs(direct.u));
   EXPECT_LT(max_difference(gamg.theta, direct.theta), 1e-6 * max_abs(direct.theta));
   EXPECT_LT(max_difference(gamg.reactions, direct.reactions), 1e-6 * max_abs(direct.reactions));
