@@ -1,1 +1,1 @@
-sfrc_add_tool(sfrc-dem DEPS sfrc::dem sfrc::parallel)
+sfrc_add_tool(sfrc-dem DEPS sfrc::dem)

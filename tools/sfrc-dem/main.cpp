@@ -7,7 +7,6 @@
 // write theirs into a private temporary folder that is removed.
 #include <unistd.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -48,13 +47,6 @@ class PrivateOutput {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::unique_ptr<parallel::MpiSession> mpi;
-  try {
-    mpi = std::make_unique<parallel::MpiSession>(argc, argv);
-  } catch (const Error& e) {
-    std::fprintf(stderr, "sfrc-dem: error: %s\n", e.what());
-    return 1;
-  }
   app::ToolInfo info;
   info.name = "sfrc-dem";
   info.estimate = dem::run_cost;
@@ -66,22 +58,16 @@ int main(int argc, char** argv) {
   info.min_inputs = 1;
   info.max_inputs = 2;
   info.flags = {{"resume", "continue an interrupted run from its last checkpoint (same configuration and inputs)"}};
-  if (mpi->active()) {
-    info.secondary_process = mpi->rank() != 0;
-    info.process_label = "rank " + std::to_string(mpi->rank()) + " of " + std::to_string(mpi->size());
-    info.processes = mpi->size();
-    info.processes_on_this_machine = mpi->size_on_this_machine();
-  }
-  const int code = app::run_tool(argc, argv, info, [&](app::Invocation& inv) {
+  return app::run_distributed_tool(argc, argv, info, [](app::Invocation& inv, const parallel::MpiSession& mpi) {
     const dem::Scene scene = dem::read_scene(inv.config);
-    if (mpi->active()) {
+    if (mpi.active()) {
       // Every process holds the whole model: only a distributed solve gains from them.
       const bool distributed_solves = scene.solver != dem::SolverKind::explicit_dynamics &&
                                       scene.linear.method == dem::LinearSettings::Method::petsc;
       if (!distributed_solves)
         throw Error(ErrorContext{inv.config.source(), "linear.solver", dem::method_name(scene.linear.method),
                                  "petsc, with solver linear-static or quasi-static, under mpirun"},
-                    "on " + std::to_string(mpi->size()) +
+                    "on " + std::to_string(mpi.size()) +
                         " processes sfrc-dem distributes only PETSc's solves (the explicit solver is shared-memory): "
                         "run one process, or set linear.solver: petsc");
       if (inv.has_flag("resume"))
@@ -90,7 +76,7 @@ int main(int argc, char** argv) {
     }
     inv.config_complete();
     std::unique_ptr<PrivateOutput> private_output;
-    if (mpi->rank() != 0) private_output = std::make_unique<PrivateOutput>(inv.output, mpi->rank());
+    if (mpi.rank() != 0) private_output = std::make_unique<PrivateOutput>(inv.output, mpi.rank());
     dem::RunOptions o;
     o.inputs = inv.inputs;
     o.output = private_output ? private_output->path() : inv.output;
@@ -103,7 +89,4 @@ int main(int argc, char** argv) {
     spdlog::info("wrote {}", inv.output);
     return summary;
   });
-  // A process that failed alone would leave the others waiting in a collective step: end them all.
-  if (code != 0 && mpi->active()) mpi->abort(code);
-  return code;
 }

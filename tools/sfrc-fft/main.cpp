@@ -4,17 +4,13 @@
 // process reads the grid file, process 0 writes the output once every collective step is done.
 #include <sys/resource.h>
 
-#include <cstdio>
-#include <memory>
-
 #include "sfrc/app/tool.hpp"
-#include "sfrc/core/error.hpp"
 #include "sfrc/core/log.hpp"
 #include "sfrc/fft/output.hpp"
-#include "sfrc/parallel/processes.hpp"
 #include "sfrc/io/h5.hpp"
 #include "sfrc/io/schema.hpp"
 #include "sfrc/micro/voxelise.hpp"
+#include "sfrc/parallel/processes.hpp"
 
 using namespace sfrc;
 
@@ -27,13 +23,6 @@ double peak_rss_bytes() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::unique_ptr<parallel::MpiSession> mpi;
-  try {
-    mpi = std::make_unique<parallel::MpiSession>(argc, argv);
-  } catch (const Error& e) {
-    std::fprintf(stderr, "sfrc-fft: error: %s\n", e.what());
-    return 1;
-  }
   app::ToolInfo info;
   info.name = "sfrc-fft";
   info.estimate = fft::homogenisation_cost;
@@ -41,16 +30,10 @@ int main(int argc, char** argv) {
   info.summary = "FFT homogenisation (Eyre-Milton, basic, conjugate gradients) of a voxel grid";
   info.inputs_help = "GRID.h5 (kind grid)";
   info.min_inputs = info.max_inputs = 1;
-  if (mpi->active()) {
-    info.secondary_process = mpi->rank() != 0;
-    info.process_label = "rank " + std::to_string(mpi->rank()) + " of " + std::to_string(mpi->size());
-    info.processes = mpi->size();
-    info.processes_on_this_machine = mpi->size_on_this_machine();
-  }
-  const int code = app::run_tool(argc, argv, info, [&](app::Invocation& inv) {
+  return app::run_distributed_tool(argc, argv, info, [](app::Invocation& inv, const parallel::MpiSession& mpi) {
     fft::FftSettings s = fft::read_fft_settings(inv.config);
     inv.config_complete();
-    s.solver.processes = &mpi->processes();
+    s.solver.processes = &mpi.processes();
     micro::Grid grid = micro::read_grid(inv.inputs[0]);
     const fft::MaterialGrid mg = fft::material_grid(grid.cells, grid.spacing, std::move(grid.phase),
                                                     std::move(grid.fibre_fraction), s);
@@ -59,13 +42,13 @@ int main(int argc, char** argv) {
                  mg.shape.n[0], mg.shape.n[1], mg.shape.n[2], fft::kSchemeNames.name(s.solver.scheme),
                  fft::kGreenOperatorNames.name(s.solver.green),
                  per_voxel * static_cast<double>(mg.shape.voxels()) / (1 << 20), per_voxel,
-                 mpi->active() ? fmt::format(", over {} processes", mpi->size()) : std::string());
+                 mpi.active() ? fmt::format(", over {} processes", mpi.size()) : std::string());
     const fft::Homogenisation h = fft::homogenise(mg, s.solver, s.load, s.axis);
     fft::require_converged(h, s, inv.config.source());
     // The last collective step: after it, process 0 writes alone.
     const fft::LocalFields fields = s.write_fields ? fft::solve_local_fields(mg, s) : fft::LocalFields{};
     Json j = Json::object();
-    if (mpi->rank() != 0) return j;
+    if (mpi.rank() != 0) return j;
 
     io::OutputFile out(inv.output);
     io::write_header(out.file(), "effective", {"sfrc-fft", inv.command_line, inv.config.dump(), ""});
@@ -78,7 +61,4 @@ int main(int argc, char** argv) {
     j["output"] = inv.output;
     return j;
   });
-  // A process that failed alone would leave the others waiting in a collective step: end them all.
-  if (code != 0 && mpi->active()) mpi->abort(code);
-  return code;
 }

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "sfrc/core/error.hpp"
@@ -20,6 +21,7 @@
 #include "sfrc/core/version.hpp"
 #include "sfrc/io/h5.hpp"
 #include "sfrc/io/schema.hpp"
+#include "sfrc/parallel/processes.hpp"
 
 namespace sfrc::app {
 
@@ -249,6 +251,26 @@ int run_tool(int argc, char** argv, const ToolInfo& info, const ToolMain& main) 
     std::fprintf(stderr, "%s: error: %s\n", who.c_str(), e.what());
     return 1;
   }
+}
+
+int run_distributed_tool(int argc, char** argv, ToolInfo info, const DistributedToolMain& main) {
+  std::unique_ptr<parallel::MpiSession> mpi;
+  try {
+    mpi = std::make_unique<parallel::MpiSession>(argc, argv);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "%s: error: %s\n", info.name.c_str(), e.what());
+    return 1;
+  }
+  if (mpi->active()) {
+    info.secondary_process = mpi->rank() != 0;
+    info.process_label = "rank " + std::to_string(mpi->rank()) + " of " + std::to_string(mpi->size());
+    info.processes = mpi->size();
+    info.processes_on_this_machine = mpi->size_on_this_machine();
+  }
+  const int code = run_tool(argc, argv, info, [&](Invocation& inv) { return main(inv, *mpi); });
+  // A process that failed alone would leave the others waiting in a collective step: end them all.
+  if (code != 0 && mpi->active()) mpi->abort(code);
+  return code;
 }
 
 }  // namespace sfrc::app

@@ -11,6 +11,10 @@
 #include "sfrc/core/cost.hpp"
 #include "sfrc/core/json.hpp"
 
+namespace sfrc::parallel {
+class MpiSession;
+}
+
 namespace sfrc::app {
 
 struct ToolInfo {
@@ -85,5 +89,12 @@ void check_output_file(const std::string& output, const std::vector<std::string>
 
 // Returns the process exit code: 0 on success, 1 on an sfrc::Error, 2 on a usage error.
 int run_tool(int argc, char** argv, const ToolInfo& info, const ToolMain& main);
+
+// run_tool for a tool that runs on several processes under an MPI launcher: the session
+// (parallel::MpiSession) for the tool's lifetime, a launch the build cannot serve refused as an
+// error, the ToolInfo's process fields filled (ranks other than 0 secondary), and a run that
+// fails on one process ending them all.
+using DistributedToolMain = std::function<Json(Invocation&, const parallel::MpiSession&)>;
+int run_distributed_tool(int argc, char** argv, ToolInfo info, const DistributedToolMain& main);
 
 }  // namespace sfrc::app
