@@ -91,14 +91,6 @@ Finalisers& finalisers() {
 
 }  // namespace
 
-bool mpi_built() { return true; }
-
-bool mpi_initialised() {
-  int flag = 0;
-  MPI_Initialized(&flag);
-  return flag != 0;
-}
-
 bool run_before_mpi_finalize(void (*finalise)()) {
   if (!finalisers().session_active) return false;
   finalisers().functions.push_back(finalise);

@@ -6,8 +6,6 @@
 
 namespace sfrc::parallel {
 
-bool mpi_built() { return false; }
-bool mpi_initialised() { return false; }
 bool run_before_mpi_finalize(void (*)()) { return false; }
 
 MpiSession::MpiSession(int&, char**&) {

@@ -25,14 +25,8 @@ class Processes {
 // The single process (sum and gather copy).
 const Processes& one_process();
 
-// Whether this build has MPI (cmake -DSFRC_MPI=ON).
-bool mpi_built();
-
 // Whether the environment says an MPI launcher started this process, with more than one process.
 bool launched_as_several_processes();
-
-// Whether MPI has been initialised (by an MpiSession, or by a library that needed it).
-bool mpi_initialised();
 
 // Registers `finalise` (a library's own finalisation, e.g. PETSc's) to run before the
 // session's MPI_Finalize, in the reverse order of registration. False when no session is
