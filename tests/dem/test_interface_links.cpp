@@ -21,7 +21,7 @@ namespace {
 
 constexpr double kR = 50e-6;
 
-InterfaceLaw test_law(bool contact = true) {
+InterfaceLaw test_law(bool contact = true, bool normals_follow = true) {
   InterfaceLaw law;
   CohesiveParameters& c = law.cohesive;
   c.area = 4 * kR * kR;
@@ -30,18 +30,20 @@ InterfaceLaw test_law(bool contact = true) {
   c.GIc = 300;
   c.GIIc = 600;
   law.contact = contact;
+  law.normals_follow = normals_follow;
   return law;
 }
 
 // Two particles one above the other (j above i along z, slightly offset) and one link.
-Model pair_model(bool contact = true) {
+Model pair_model(bool contact = true, bool normals_follow = true) {
   Model m;
   const double mass = sphere_mass(kR, 2000);
   m.particles.add(0, 0, 0, kR, mass, 0.4 * mass * kR * kR);
   m.particles.add(0.3 * kR, -0.2 * kR, 1.9 * kR, kR, mass, 0.4 * mass * kR * kR);
   const double kn = 1e15 * test_law().cohesive.area;
   m.bonds.push_back(std::make_unique<InterfaceLinks>(std::vector<std::uint32_t>{0, 1}, std::vector<double>{kn},
-                                                     std::vector<double>{0.4 * kn}, V3{0, 0, 1}, test_law(contact)));
+                                                     std::vector<double>{0.4 * kn}, V3{0, 0, 1},
+                                                     test_law(contact, normals_follow)));
   return m;
 }
 
@@ -154,6 +156,109 @@ TEST(InterfaceLinks, ForcesAndMomentsBalanceAndATranslationIsFree) {
   }
   EXPECT_LT(norm(F), 1e-12 * max_abs(r));
   EXPECT_LT(norm(M), 1e-12 * max_abs(r) * kR);
+}
+
+namespace {
+double link_energy(Model& m) {
+  std::vector<double> f(3 * m.size()), t(3 * m.size());
+  BondEnergy e;
+  m.forces(f.data(), t.data(), &e);
+  return e.total();
+}
+}  // namespace
+
+// With the normal turning with the pair, the link's energy E(Un, Us) is a function of the
+// configuration alone: its forces and moments must be minus its gradient (central differences)
+// also far from the reference, where the particles have turned by 0.5 rad and 0.6 rad (particle
+// 1 placed so that the opening u stays elastic), and the normal's turn contributes moments of
+// ~1e-3 of the levers' (c = (fn - ks Un) n x u), which the tolerance resolves. The forces and
+// moments balance exactly (E is rotation invariant).
+TEST(InterfaceLinks, ForcesAndMomentsAreTheGradientOfTheEnergyAfterTheParticlesTurned) {
+  auto make = [] {
+    Model m = pair_model();
+    const Q4 qi = rotation_quaternion({0.3, -0.35, 0.2}), qj = rotation_quaternion({0.36, -0.42, 0.26});
+    store4(&m.particles.q[0], qi);
+    store4(&m.particles.q[4], qj);
+    const V3 d0 = load3(&m.particles.x0[3]) - load3(&m.particles.x0[0]);
+    const V3 u{1.2e-7, -0.8e-7, 1.5e-7};  // elastic: below the onset
+    store3(&m.particles.x[3], load3(&m.particles.x[0]) + 0.5 * (rotate(qi, d0) + rotate(qj, d0)) + u);
+    return m;
+  };
+  Model m = make();
+  const std::vector<double> r = forces(m);
+  EXPECT_EQ(static_cast<const InterfaceLinks&>(*m.bonds[0]).damage(0), 0.0);
+  const double h_u = 1e-10, h_t = 1e-7;
+  double largest_force = 0, largest_moment = 0;
+  for (std::size_t i = 0; i < 2; ++i)
+    for (int d = 0; d < 3; ++d) {
+      largest_force = std::max(largest_force, std::fabs(r[6 * i + d]));
+      largest_moment = std::max(largest_moment, std::fabs(r[6 * i + 3 + d]));
+    }
+  ASSERT_GT(largest_force, 0.1);
+  for (std::size_t i = 0; i < 2; ++i)
+    for (int d = 0; d < 6; ++d) {
+      const double h = d < 3 ? h_u : h_t;
+      double e[2];
+      for (int side = 0; side < 2; ++side) {
+        Model mm = make();
+        V3 du{0, 0, 0}, dt{0, 0, 0};
+        (d < 3 ? (&du.x)[d] : (&dt.x)[d - 3]) = side ? h : -h;
+        displace(mm, i, du, dt);
+        e[side] = link_energy(mm);
+      }
+      const double gradient = -(e[1] - e[0]) / (2 * h);
+      EXPECT_NEAR(r[6 * i + d], gradient, 1e-7 * (d < 3 ? largest_force : largest_moment))
+          << "particle " << i << " dof " << d;
+    }
+  V3 F{0, 0, 0}, M{0, 0, 0};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const V3 f{r[6 * i], r[6 * i + 1], r[6 * i + 2]};
+    F += f;
+    M += cross(load3(&m.particles.x[3 * i]), f) + V3{r[6 * i + 3], r[6 * i + 4], r[6 * i + 5]};
+  }
+  EXPECT_LT(norm(F), 1e-12 * largest_force);
+  EXPECT_LT(norm(M), 1e-11 * largest_moment);
+}
+
+// Objectivity: a link opened in mode I (with a little shear), then turned rigidly by 0.6 rad
+// about an axis in its plane, keeps its openings, energy and damage, and its forces and moments
+// turn with it. With the normal fixed in space the same opening reads as mostly shear
+// (Un falls by cos 0.6 and Us grows by about sin 0.6 of the opening): the option the scenes
+// with large rotations (bending) must not use.
+TEST(InterfaceLinks, RigidRotationKeepsTheOpeningsOfAnOpenedLinkWhenItsNormalFollows) {
+  const V3 phi{0.6, 0, 0};
+  const Q4 q = rotation_quaternion(phi);
+  for (bool follow : {true, false}) {
+    Model m = pair_model(true, follow);
+    displace(m, 1, {0.2e-7, 0, 2.5e-7}, {0, 0, 0});  // Un 2.5e-7 (onset 3e-7), Us 2e-8
+    const auto& links = static_cast<const InterfaceLinks&>(*m.bonds[0]);
+    const std::vector<double> r0 = forces(m);
+    const double e0 = link_energy(m);
+    const auto before = links.outputs(m.particles);
+    turn_pair(m, phi);
+    const std::vector<double> r1 = forces(m);
+    const auto after = links.outputs(m.particles);
+    ASSERT_EQ(before[1].name, "normal_opening");
+    ASSERT_EQ(before[2].name, "shear_opening");
+    const double un0 = before[1].values[0], us0 = before[2].values[0];
+    const double un1 = after[1].values[0], us1 = after[2].values[0];
+    if (follow) {
+      EXPECT_NEAR(un1, un0, 1e-10 * un0);
+      EXPECT_NEAR(us1, us0, 1e-8 * un0);
+      EXPECT_NEAR(link_energy(m), e0, 1e-9 * e0);
+      EXPECT_EQ(links.damage(0), 0.0);
+      const double scale = max_abs(r0);
+      for (std::size_t i = 0; i < 2; ++i)
+        for (int part = 0; part < 2; ++part) {
+          const V3 turned = rotate(q, V3{r0[6 * i + 3 * part], r0[6 * i + 3 * part + 1], r0[6 * i + 3 * part + 2]});
+          const V3 got{r1[6 * i + 3 * part], r1[6 * i + 3 * part + 1], r1[6 * i + 3 * part + 2]};
+          EXPECT_LT(norm(got - turned), 1e-9 * scale) << "particle " << i << (part ? " moment" : " force");
+        }
+    } else {
+      EXPECT_LT(un1, 0.9 * un0);
+      EXPECT_GT(us1, 0.4 * un0);
+    }
+  }
 }
 
 // Drives particle 1 along `dir` from the reference in many steps, committing each, and returns

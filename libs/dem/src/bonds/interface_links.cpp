@@ -46,11 +46,52 @@ InterfaceLinks::Openings InterfaceLinks::openings(const Particles& p, std::size_
   Openings o;
   const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
   o.u = (load3(&p.x[3 * j]) - load3(&p.x[3 * i])) - (lever(p, i, d0) + lever(p, j, d0));
-  o.n = normal(b);
+  o.n = current_normal(p, b);
   o.un = dot(o.u, o.n);
   o.us = o.u - o.un * o.n;
   o.s = norm(o.us);
   return o;
+}
+
+namespace {
+// The pair's quaternions on one hemisphere (q and -q are the same rotation), so that their sum
+// is the mean rotation's direction.
+struct PairRotation {
+  Q4 qi, qj, mean;
+  double sum_norm;  // |qi + qj|
+};
+PairRotation pair_rotation(const Particles& p, std::uint32_t i, std::uint32_t j) {
+  PairRotation r;
+  r.qi = load4(&p.q[4 * i]);
+  r.qj = load4(&p.q[4 * j]);
+  if (r.qi.w * r.qj.w + r.qi.x * r.qj.x + r.qi.y * r.qj.y + r.qi.z * r.qj.z < 0)
+    r.qj = {-r.qj.w, -r.qj.x, -r.qj.y, -r.qj.z};
+  const Q4 sum{r.qi.w + r.qj.w, r.qi.x + r.qj.x, r.qi.y + r.qj.y, r.qi.z + r.qj.z};
+  r.sum_norm = std::sqrt(sum.w * sum.w + sum.x * sum.x + sum.y * sum.y + sum.z * sum.z);
+  const double inv = 1.0 / r.sum_norm;
+  r.mean = {inv * sum.w, inv * sum.x, inv * sum.y, inv * sum.z};
+  return r;
+}
+// dE/dtheta of a particle with quaternion q for E depending on the normal n = Rm n0 alone:
+// (w c + v x c) / |qi + qj| with (w, v) = q qm^*, c = n x dE/dn.
+V3 normal_turn_gradient(Q4 q, const PairRotation& r, V3 c) {
+  const Q4 rel = q * conj(r.mean);
+  const V3 v{rel.x, rel.y, rel.z};
+  return (1.0 / r.sum_norm) * (rel.w * c + cross(v, c));
+}
+}  // namespace
+
+V3 InterfaceLinks::current_normal(const Particles& p, std::size_t b) const {
+  if (!law_.normals_follow) return normal(b);
+  return rotate(pair_rotation(p, ij_[2 * b], ij_[2 * b + 1]).mean, normal(b));
+}
+
+void InterfaceLinks::normal_turn_moments(const Particles& p, std::size_t b, const Openings& o, double fn, double ks, V3& mi,
+                                         V3& mj) const {
+  const PairRotation r = pair_rotation(p, ij_[2 * b], ij_[2 * b + 1]);
+  const V3 c = (fn - ks * o.un) * cross(o.n, o.u);  // n x dE/dn, dE/dn = (fn - ks Un) u
+  mi = -normal_turn_gradient(r.qi, r, c);
+  mj = -normal_turn_gradient(r.qj, r, c);
 }
 
 double InterfaceLinks::effective_opening(const Particles& p, std::size_t b) const {
@@ -189,10 +230,18 @@ void InterfaceLinks::add_forces(const Particles& p, double* f, double* m, BondEn
         }
         const V3 fj = -(fn * o.n + ks * o.us);
         const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
-        const V3 mm = cross(-0.5 * (load3(&p.x[3 * j]) - load3(&p.x[3 * i])), fj);
         store3(out, fj);
-        store3(out + 3, mm);
-        store3(out + 6, mm);
+        if (law_.normals_follow) {
+          V3 mi, mj;
+          normal_turn_moments(p, b, o, fn, ks, mi, mj);
+          const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
+          store3(out + 3, mi - cross(lever(p, i, d0), fj));
+          store3(out + 6, mj - cross(lever(p, j, d0), fj));
+        } else {
+          const V3 mm = cross(-0.5 * (load3(&p.x[3 * j]) - load3(&p.x[3 * i])), fj);
+          store3(out + 3, mm);
+          store3(out + 6, mm);
+        }
         normal_energy += smoothed ? contact_energy : 0.5 * kn * o.un * o.un;
         shear_energy += 0.5 * ks * o.s * o.s;
       }
@@ -247,7 +296,7 @@ void InterfaceLinks::add_stiffness_product(const Particles& p, const double* u, 
       const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
       const V3 hi = lever(p, i, d0), hj = lever(p, j, d0);
       const V3 du = load3(&u[3 * j]) - load3(&u[3 * i]) + cross(hi, load3(&theta[3 * i])) + cross(hj, load3(&theta[3 * j]));
-      const V3 n = normal(b);
+      const V3 n = current_normal(p, b);
       const double dn = dot(du, n);
       fj = (-scale) * ((kn * dn) * n + ks * (du - dn * n));
       store3(out, fj);
@@ -285,7 +334,7 @@ bool InterfaceLinks::link_matrix(const Particles& p, std::size_t b, double* kl, 
   const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
   hi = lever(p, i, d0);
   hj = lever(p, j, d0);
-  const V3 nb = normal(b);
+  const V3 nb = current_normal(p, b);
   const double n[3] = {nb.x, nb.y, nb.z};
   for (int r = 0; r < 3; ++r)
     for (int q = 0; q < 3; ++q) kl[3 * r + q] = (kn - ks) * n[r] * n[q] + (r == q ? ks : 0.0);

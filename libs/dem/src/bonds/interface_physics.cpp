@@ -108,6 +108,8 @@ void InterfaceLinksPhysics::read(const Config& c) {
   }
   f.contact = i.boolean("contact", true);
   f.contact_smoothing = i.number("contact_smoothing", 0.0, Range::closed(0.0, 100.0));
+  const std::string normals = i.choice("normals", "auto", {"auto", "follow", "fixed"});
+  f.normals_follow = normals == "follow" || (normals == "auto" && f.surface == InterfaceSpec::Surface::fibres);
 }
 
 void InterfaceLinksPhysics::configure_build(const Specimen& specimen, BuildOptions& options) const {
@@ -174,6 +176,7 @@ Json InterfaceLinksPhysics::add_bonds(const PhysicsBuild& build, Model& model) c
   c.eta_bk = f.eta_bk;
   law.contact = f.contact;
   law.contact_smoothing = f.contact_smoothing;
+  law.normals_follow = f.normals_follow;
   std::vector<std::uint32_t> pairs;
   std::vector<double> kn, ks;
   std::vector<std::uint8_t> broken;
@@ -247,6 +250,7 @@ Json InterfaceLinksPhysics::add_bonds(const PhysicsBuild& build, Model& model) c
   Json j = Json::object();
   j["links"] = static_cast<std::uint64_t>(m);
   j["surface"] = fibres ? "fibres" : "plane";
+  j["normals"] = f.normals_follow ? "follow" : "fixed";
   j["interface_area"] = interface_area;
   j["precrack_links"] = static_cast<std::uint64_t>(precrack);
   j["area"] = area;

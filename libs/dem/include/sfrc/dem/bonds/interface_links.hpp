@@ -3,15 +3,25 @@
 // particles on either side of an interface (a plane, or a fibre's surface: a normal per link), softened by the bilinear mixed-mode cohesive
 // law of cohesive_law.hpp (eqs. 11-28). The openings are the relative displacement of the two
 // particles at the link's midpoint (particle rotations theta included, small rotations as in the
-// beam-theory references), split along the link's normal n (fixed in space) and the tangent plane:
+// beam-theory references), split along the link's normal n and the tangent plane:
 //   u = (xj - xi) - (Ri + Rj) d0 / 2,  d0 = xj0 - xi0,  Ri the rotation of particle i,
 //   Un = u . n,  Us = |u - Un n|,   i on the negative side of n
 // (to first order u = (xj - xj0) - (xi - xi0) - (theta_i + theta_j)/2 x d0; written with the
 // rotations themselves, a rigid rotation of the pair opens nothing, and the linearisation
 // below is exact for the rotation increments the solvers apply, q <- exp(dtheta) q).
-// The force acts at the midpoint: f_j = -(fn n + ks u_s), f_i = -f_j, and the moments
-// m_i = m_j = -(d/2) x f_j (d = xj - xi) balance the couple of the two forces exactly (the
-// Newton matrix's moment rows use the levers hi = Ri d0 / 2 instead: equal to first order).
+//
+// The normal turns with the pair (normals: follow, the default): n = Rm n0, Rm the mean rotation
+// qm = (qi + qj) / |qi + qj|. Under a rigid rotation Q of the pair, u -> Q u and n -> Q n, so Un,
+// Us, the damage and the mode mix are unchanged (objective), where a normal fixed in space
+// (normals: fixed) reads a turned mode I opening as part shear.
+// The forces and moments are then the exact gradient of the link's energy E(Un, Us):
+//   f_j = -(fn n + ks u_s), f_i = -f_j,  m_i = -hi x f_j - dE/dtheta_i|n,  hi = Ri d0 / 2,
+//   dE/dtheta_i|n = (w_i c + v_i x c) / |qi + qj|,  c = n x dE/dn = (fn - ks Un) (n x u),
+// (w_i, v_i) = qi qm^* (the derivative of qm for qi <- exp(dtheta_i) qi), and they balance
+// exactly because E is invariant under rotations. With fixed normals the moments are
+// m_i = m_j = -(d/2) x f_j (d = xj - xi), which balance the couple of the two forces exactly.
+// The Newton matrix uses the current n and the levers hi and leaves out the turn of n: a term
+// of relative size |u| / |d0| (1e-5 at an onset opening).
 //
 // Damage is a history variable: forces use the trial damage max(D_committed, D(u)), and
 // commit() (after each explicit step or converged increment) makes it permanent and adds the
@@ -37,6 +47,7 @@ struct InterfaceLaw {
   // cycle on. With w = contact_smoothing x N / K_n > 0 the force is rounded over |un| < w:
   // K_n g(un), g = un below -w, -(un - w)^2 / (4 w) between, 0 above (C1, conservative).
   double contact_smoothing = 0;
+  bool normals_follow = true;  // the normal turns with the pair's mean rotation (false: fixed in space)
 };
 
 // B (3 x 12) maps small increments [ui ti uj tj] of a link's two particles to the change of its
@@ -78,7 +89,7 @@ class InterfaceLinks final : public BondSet {
   // step its damage began (NaN while it is undamaged): the mode mix its fracture energy was spent at.
   double onset_mode_ii_share(std::size_t b) const { return onset_mode_ii_[b]; }
   double area() const { return law_.cohesive.area; }  // of each link, m^2 (eqs. 12, 16)
-  V3 normal(std::size_t b) const { return load3(&normals_[3 * b]); }
+  V3 normal(std::size_t b) const { return load3(&normals_[3 * b]); }  // in the reference configuration
 
   // Path following by the crack tip (quasi_static.control: crack-tip): the effective opening
   // Ue = sqrt(<Un>^2 + Us^2) of link b (eq. 21) and its failure opening Ume at the current mode
@@ -124,6 +135,13 @@ class InterfaceLinks final : public BondSet {
     double effective() const { return std::hypot(std::max(un, 0.0), s); }  // Ue, eq. 21
   };
   Openings openings(const Particles& p, std::size_t b) const;
+  // The normal of link b in the current configuration: turned by the mean rotation qm of its
+  // particles (normals: follow), or the reference one.
+  V3 current_normal(const Particles& p, std::size_t b) const;
+  // The moments of the turn of the normal, -dE/dtheta_i|n and -dE/dtheta_j|n (header), for the
+  // normal force fn and secant shear stiffness ks at openings o.
+  void normal_turn_moments(const Particles& p, std::size_t b, const Openings& o, double fn, double ks, V3& mi,
+                           V3& mj) const;
   // Ri d0 / 2: the half link vector d0 turned with particle i.
   static V3 lever(const Particles& p, std::uint32_t i, V3 d0) { return 0.5 * rotate(load4(&p.q[4 * i]), d0); }
   CohesiveParameters link(std::size_t b) const;

@@ -32,6 +32,9 @@ struct InterfaceSpec {
   double precrack_length = 0;        // a0, m
   bool contact = true;               // broken and pre-crack links resist closing
   double contact_smoothing = 0;      // their contact law rounded over +-this x the onset opening N / K_n
+  // normals: follow (turn with the link's particles) or fixed; auto follows on the fibres'
+  // surface, which a bent beam turns, and keeps a plane's fixed (interface_links.hpp).
+  bool normals_follow = false;
 };
 
 // The interface_links settings of a scene's physics, or null when it has none.
