@@ -229,6 +229,58 @@ TEST(Bending, LinearOnsetPredictsWhereTheQuasiStaticRunFirstDamagesALink) {
   EXPECT_GT(r.damaged[10], 0.0);
 }
 
+TEST(Bending, QuasiStaticRunGoesPastBrittleBreaksAndBalancesItsEnergy) {
+  // At G_c = 0.2 J/m^2 the links are brittle in mode II (their onset energy above A G_c) and
+  // soften steeply in mode I. Under displacement control the quasi-static solver holds their
+  // damage in Newton and advances it between balances (quasi_static.damage: staggered), and goes
+  // past the first breaks to 4.5 times the elastic onset; with the law's damage inside Newton
+  // (damage: newton) it stops there.
+  const std::string model = single_fibre_model();
+  const std::string material =
+      "physics: [beams, interface_links]\n"
+      "matrix: {E_mu: 10 GPa, r_mu: 0.3, density: 1140 kg/m^3}\nfibre: {E_mu: 250 GPa, r_mu: 0.3, density: 2540 kg/m^3}\n"
+      "interface_links: {surface: fibres, normal_strength: 10 MPa, shear_strength: 10 MPa, G_Ic: 0.2 J/m^2, "
+      "G_IIc: 0.2 J/m^2, area: beam, stiffness: beam}\noutput: {frames: 0}\n";
+  const Json linear = run("scene: bending\nsolver: linear-static\n" + material + "bending: {displacement: 0.3 mm}\n", {model},
+                          temp_path("bending_events_linear.h5"));
+  const double onset = number(linear, "bending", "onset_deflection");
+  ASSERT_GT(onset, 0.0);
+  const double links = number(linear, "interface_links", "links");
+  EXPECT_EQ(number(linear, "interface_links", "brittle_mode_II"), links);
+  const double end = 4.5 * onset;
+  const std::string scene = "scene: bending\nsolver: quasi-static\nlinear: {solver: direct}\nloading: {profile: linear}\n" +
+                            material + fmt::format("bending: {{displacement: {:.17g} m}}\n", end);
+  const std::string out = temp_path("bending_staggered_quasi_static.h5");
+  const Json j = run(scene + "quasi_static: {increments: 15, tolerance: 1e-6}\n", {model}, out);
+  const BendingRun r = read_bending(out);
+  ASSERT_EQ(r.deflection.size(), 16u);
+  EXPECT_NEAR(r.deflection.back(), end, 1e-6 * onset);
+  EXPECT_GT(r.broken.back(), 0.02);
+  std::size_t drops = 0;
+  for (std::size_t k = 1; k < r.force.size(); ++k) {
+    EXPECT_GE(r.broken[k], r.broken[k - 1]);
+    EXPECT_GE(r.dissipated[k], r.dissipated[k - 1]);
+    drops += r.broken[k] > r.broken[k - 1] && r.force[k] < r.force[k - 1] * r.deflection[k] / r.deflection[k - 1];
+  }
+  EXPECT_GT(drops, 0u);  // the secant stiffness falls where links break
+  // A broken link dissipated at least A G_c (its onset energy where brittle); the cascades release
+  // elastic energy beyond the links' (reported as damped) and never take it in; the work is the
+  // elastic energy plus both, to the trapezoid rule of the work over the increments.
+  const io::File f = io::File::open_read(out);
+  const std::vector<double> damped = f.group("series").read<double>("energy_damped");
+  EXPECT_GE(r.dissipated.back(), r.broken_area.back() * 0.2);
+  EXPECT_GT(damped.back(), 0.0);
+  for (std::size_t k = 1; k < damped.size(); ++k) EXPECT_GE(damped[k], damped[k - 1] - 1e-12 * r.work.back());
+  EXPECT_LT(std::fabs(r.balance.back()), 1e-3 * r.work.back());
+  double advanced = 0;
+  for (const Json& inc : j.find("solver_report")->find("increments")->items())
+    if (const Json* e = inc.find("damage_events")) advanced += e->number();
+  EXPECT_GE(advanced, std::round(r.broken.back() * links));
+  EXPECT_THROW(run(scene + "quasi_static: {increments: 15, tolerance: 1e-6, damage: newton}\n", {model},
+                   temp_path("bending_newton_quasi_static.h5")),
+               Error);
+}
+
 TEST(Bending, GroupsAreTheEdgeLinesAndTheSymmetryFaceTheyAreMeantToBe) {
   // On the half beam: the loading line is the upper edge at the symmetry face (x min, z max),
   // the support the lower edge at the far end (x max, z min), the symmetry group the particles

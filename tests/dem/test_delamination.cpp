@@ -72,7 +72,7 @@ std::string qs_scene(const std::string& solver) { return dcb_scene("4 mm", "0.4 
 
 }  // namespace
 
-TEST(Delamination, CrackTipControlFollowsPropagationWhereDisplacementControlStalls) {
+TEST(Delamination, CrackTipControlAndStaggeredDamageFollowPropagationWhereNewtonDamageStalls) {
   const std::string out = temp_path("dcb_qs_tip.h5");
   const Json j = run(qs_scene(quasi_static("{control: crack-tip, increments: 10, max_iterations: 60}")),
                      {qs_specimen()}, out);
@@ -111,17 +111,29 @@ TEST(Delamination, CrackTipControlFollowsPropagationWhereDisplacementControlStal
   EXPECT_NEAR(F.back(), x.F.back(), 0.25 * x.F.back());
   EXPECT_NEAR(diss.back(), x.diss.back(), 0.1 * x.diss.back());
 
-  // Displacement control in the same increments and iteration limit: no convergence through
-  // the propagation, or several times the iterations.
+  // Displacement control in the same increments and iteration limit, the links' damage inside
+  // Newton (damage: newton): no convergence through the propagation, or several times the
+  // iterations.
   try {
-    const Json jd = run(qs_scene(quasi_static("{control: displacement, increments: 10, max_iterations: 60}")), {qs_specimen()},
-                        temp_path("dcb_qs_displacement.h5"));
+    const Json jd = run(qs_scene(quasi_static("{control: displacement, increments: 10, max_iterations: 60, damage: newton}")),
+                        {qs_specimen()}, temp_path("dcb_qs_displacement.h5"));
     EXPECT_GT(jd.find("solver_report")->find("newton_iterations")->number(), 3 * tip_iterations);
   } catch (const Error& e) {
     // Newton's non-convergence and no other error (a typo in the scene would throw here too).
     EXPECT_EQ(e.context().field, "quasi_static.max_iterations") << e.what();
     EXPECT_NE(e.problem().find("Newton did not converge"), std::string::npos) << e.what();
   }
+  // With the damage advanced between balances (damage: staggered, the default) displacement
+  // control goes through: the DCB's propagation is stable under displacement control. The same
+  // crack within one mean diameter and the same dissipation as the crack-tip path (10 %), and the
+  // energy balance as above.
+  const std::string out_s = temp_path("dcb_qs_staggered.h5");
+  run(qs_scene(quasi_static("{control: displacement, increments: 10, max_iterations: 60}")), {qs_specimen()}, out_s);
+  const DcbRun st = read_dcb(out_s);
+  EXPECT_NEAR(st.d.back(), 0.4e-3, 1e-9);
+  EXPECT_NEAR(st.a.back(), a.back(), 0.45e-3);
+  EXPECT_NEAR(st.diss.back(), diss.back(), 0.1 * diss.back());
+  EXPECT_LT(std::fabs(st.balance.back()), 0.03 * st.work.back());
 }
 
 // A quasi-static run interrupted between increments (twice) and resumed gives the same bits as

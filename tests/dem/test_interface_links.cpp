@@ -541,3 +541,69 @@ TEST(InterfaceLinks, OnsetModeMixIsTheModeIIShareOfTheStoredEnergyWhenDamageBegi
   EXPECT_NEAR(onset_share({1.5 * ucs, 0, 0}), 1.0, 1e-12);
   EXPECT_NEAR(onset_share({1.5 * ucn, 0, 1.5 * ucn}), 0.4 / 1.4, 1e-9);
 }
+
+// Damage advanced between balances (quasi_static.damage: staggered). At G_c = 10 J/m^2 the
+// pair's link is brittle (2 A G_Ic / N = 6.7e-8 m below the onset opening N / K_n = 3e-7 m).
+// Held, it carries K_n u past its onset and keeps no trial damage; advance_held_damage() then
+// breaks it once, dissipating its onset energy N^2 / (2 K_n) as the law does when it is not
+// held. A softening link (G_c = 300 J/m^2) held past onset takes the law's damage and
+// dissipation when its growth exceeds the step asked for, and not below it.
+TEST(InterfaceLinks, HeldDamageWaitsForTheBalanceAndThenFollowsTheLaw) {
+  auto link_pair = [](double G_c) {
+    Model m = pair_model();
+    InterfaceLaw law = test_law();
+    law.cohesive.GIc = law.cohesive.GIIc = G_c;
+    const double kn = 1e15 * law.cohesive.area;
+    m.bonds[0] = std::make_unique<InterfaceLinks>(std::vector<std::uint32_t>{0, 1}, std::vector<double>{kn},
+                                                  std::vector<double>{0.4 * kn}, V3{0, 0, 1}, law);
+    return m;
+  };
+  const CohesiveParameters c = test_law().cohesive;
+  const double kn = 1e15 * c.area, ucn = c.N / kn;
+  {
+    Model m = link_pair(10.0);
+    auto& links = dynamic_cast<InterfaceLinks&>(*m.bonds[0]);
+    links.set_damage_hold(true);
+    displace(m, 1, {0, 0, 0.99 * ucn}, {0, 0, 0});
+    forces(m);
+    EXPECT_EQ(links.advance_held_damage(m.particles, 0.0), 0u);  // below onset
+    displace(m, 1, {0, 0, 0.03 * ucn}, {0, 0, 0});
+    const std::vector<double> r = forces(m);
+    EXPECT_NEAR(r[6 + 2], -kn * 1.02 * ucn, 1e-9 * kn * ucn);  // elastic past onset, held
+    EXPECT_EQ(links.damage(0), 0.0);
+    EXPECT_EQ(links.trial_dissipation(), 0.0);
+    EXPECT_EQ(links.advance_held_damage(m.particles, 0.5), 1u);  // a break passes any step
+    EXPECT_EQ(links.damage(0), 1.0);
+    EXPECT_NEAR(m.dissipated(), c.N * c.N / (2 * kn), 1e-12 * c.N * c.N / kn);
+    EXPECT_EQ(links.onset_mode_ii_share(0), 0.0);
+    EXPECT_EQ(links.advance_held_damage(m.particles, 0.0), 0u);  // broken once
+    // Not held: the same opening breaks it in the trial step, with the same dissipation.
+    Model free = link_pair(10.0);
+    displace(free, 1, {0, 0, 1.02 * ucn}, {0, 0, 0});
+    forces(free);
+    free.commit();
+    EXPECT_EQ(dynamic_cast<InterfaceLinks&>(*free.bonds[0]).damage(0), 1.0);
+    EXPECT_NEAR(free.dissipated(), m.dissipated(), 1e-12 * m.dissipated());
+  }
+  {
+    Model m = link_pair(300.0);  // softening: failure opening 2e-6 m, past the onset
+    auto& links = dynamic_cast<InterfaceLinks&>(*m.bonds[0]);
+    links.set_damage_hold(true);
+    displace(m, 1, {0, 0, 1.5 * ucn}, {0, 0, 0});
+    forces(m);
+    EXPECT_EQ(links.trial_dissipation(), 0.0);
+    Model free = link_pair(300.0);
+    displace(free, 1, {0, 0, 1.5 * ucn}, {0, 0, 0});
+    forces(free);
+    const auto& free_links = dynamic_cast<InterfaceLinks&>(*free.bonds[0]);
+    const double law_dissipation = free_links.trial_dissipation();
+    ASSERT_GT(law_dissipation, 0.0);
+    EXPECT_EQ(links.advance_held_damage(m.particles, 0.99), 0u);  // grows by less than that
+    EXPECT_EQ(links.advance_held_damage(m.particles, 1e-3), 1u);
+    free.commit();
+    EXPECT_EQ(links.damage(0), free_links.damage(0));
+    EXPECT_GT(links.damage(0), 0.0);
+    EXPECT_LT(links.damage(0), 1.0);
+    EXPECT_NEAR(m.dissipated(), law_dissipation, 1e-12 * law_dissipation);
+  }
+}

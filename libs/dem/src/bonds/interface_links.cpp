@@ -216,8 +216,8 @@ void InterfaceLinks::add_forces(const Particles& p, double* f, double* m, BondEn
           trial_dissipation_[b] = 0;
         } else {
           const CohesiveResponse r = cohesive_update(link(b), o.un, o.s, damage_[b]);
-          trial_[b] = r.damage;
-          trial_dissipation_[b] = r.dissipated;
+          trial_[b] = hold_ ? damage_[b] : r.damage;
+          trial_dissipation_[b] = hold_ ? 0.0 : r.dissipated;
         }
         double kn = 0, ks = 0, fn = 0, contact_energy = 0;
         const bool smoothed = smoothed_contact(b, o.un, fn, contact_energy);
@@ -406,6 +406,27 @@ void InterfaceLinks::commit(const Particles& p) {
     }
     trial_dissipation_[b] = 0;
   }
+}
+
+std::size_t InterfaceLinks::advance_held_damage(const Particles& p, double min_growth) {
+  std::size_t grown = 0;
+  if (!hold_) return grown;
+  for (std::size_t b = 0; b < size(); ++b) {
+    if (damage_[b] >= 1.0) continue;
+    const Openings o = openings(p, b);
+    const CohesiveParameters law = link(b);
+    const CohesiveResponse r = cohesive_update(law, o.un, o.s, damage_[b]);
+    if (!(r.damage - damage_[b] > min_growth) && !(r.damage >= 1.0 && r.damage > damage_[b])) continue;
+    if (damage_[b] == 0.0) {
+      const double unp = std::max(o.un, 0.0), mode_i = kn_[b] * unp * unp, mode_ii = ks_[b] * o.s * o.s;
+      onset_mode_ii_[b] = mode_ii / (mode_i + mode_ii);
+    }
+    dissipated_total_ += r.dissipated;
+    damage_[b] = trial_[b] = r.damage;
+    trial_dissipation_[b] = 0;
+    ++grown;
+  }
+  return grown;
 }
 
 std::vector<BondArray> InterfaceLinks::outputs(const Particles& p) const {

@@ -35,8 +35,14 @@ Json increment_json(const IncrementReport& ir, bool path_following, int k, int i
                  ir.iterations, ir.linear_iterations, ir.residual, ir.balance,
                  ir.cutbacks ? fmt::format(", step halved {} times", ir.cutbacks) : "");
   } else {
-    spdlog::info("increment {}/{}: {} Newton iterations ({} linear), out-of-balance {:.2e}, reaction balance {:.2e}", k,
-                 increments, ir.iterations, ir.linear_iterations, ir.residual, ir.balance);
+    if (ir.damage_events > 0) {
+      j["damage_events"] = ir.damage_events;
+      j["event_rounds"] = ir.event_rounds;
+    }
+    spdlog::info("increment {}/{}: {} Newton iterations ({} linear), out-of-balance {:.2e}, reaction balance {:.2e}{}", k,
+                 increments, ir.iterations, ir.linear_iterations, ir.residual, ir.balance,
+                 ir.damage_events ? fmt::format(", damage of {} links advanced in {} re-balances", ir.damage_events, ir.event_rounds)
+                                   : "");
   }
   return j;
 }

@@ -133,6 +133,12 @@ QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const Quas
     const auto& c = boundary_.constraints[k];
     if (c.dof < 3) applied_[k] = model_.particles.x[3 * c.particle + c.dof] - c.base;
   }
+  if (s.control == QuasiStaticSettings::Control::displacement && s.damage != QuasiStaticSettings::Damage::newton)
+    for (const auto& set : model_.bonds)
+      if (auto* l = dynamic_cast<InterfaceLinks*>(set.get())) {
+        l->set_damage_hold(true);
+        held_links_.push_back(l);
+      }
   residual(boundary_.load_vector(0.0, model_.size()), &bond_energy_);
   if (s.control != QuasiStaticSettings::Control::displacement) {
     const std::string name = s.control == QuasiStaticSettings::Control::crack_tip ? "crack-tip" : "dissipation";
@@ -162,7 +168,9 @@ QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const Quas
   }
 }
 
-QuasiStaticSolver::~QuasiStaticSolver() = default;
+QuasiStaticSolver::~QuasiStaticSolver() {
+  for (auto* l : held_links_) l->set_damage_hold(false);
+}
 
 int QuasiStaticSolver::factorisations() const {
   return factorisations_before_ + (updated_ ? updated_->factorisations() : factorisations_);
@@ -175,6 +183,7 @@ void QuasiStaticSolver::save(io::Group& g) const {
   s.set_attribute("time", t_);
   s.set_attribute("load_factor", lambda_);
   s.set_attribute("external_work", external_);
+  s.set_attribute("released_by_damage_events", released_);
   s.set_attribute("factorisations", static_cast<std::int64_t>(factorisations()));
   s.set_attribute("column_solves", static_cast<std::int64_t>(column_solves()));
   s.write("applied", applied_, {applied_.size()}, "m or rad");
@@ -187,6 +196,7 @@ void QuasiStaticSolver::load(const io::Group& g) {
   t_ = s.attribute_number("time");
   lambda_ = s.attribute_number("load_factor");
   external_ = s.attribute_number("external_work");
+  released_ = s.has_attribute("released_by_damage_events") ? s.attribute_number("released_by_damage_events") : 0.0;
   factorisations_before_ = static_cast<int>(s.attribute_integer("factorisations", 0, std::numeric_limits<int>::max()));
   column_solves_before_ = static_cast<int>(s.attribute_integer("column_solves", 0, std::numeric_limits<int>::max()));
   applied_ = s.read<double>("applied", {applied_.size()});
@@ -232,26 +242,16 @@ std::vector<double> QuasiStaticSolver::residual(const std::vector<double>& loads
   return r;
 }
 
-IncrementReport QuasiStaticSolver::advance_to(double t) {
-  IncrementReport rep;
-  rep.time = t;
-  const std::size_t n = model_.size();
-  const std::vector<double> point_loads = boundary_.load_vector(t, n);
-  std::vector<double> loads = point_loads, load_motion(boundary_.loads.size(), 0.0);
-  const double lever_u0 = lever_ ? boundary_.motions[lever_->motion].u(t_) : 0.0;
-  const double lever_u = lever_ ? boundary_.motions[lever_->motion].u(t) : 0.0;
-  const double lever_F0 = lever_force(lever_u0), lever_d0 = lever_ ? lever_->displacement(model_.particles.x, model_.particles.x0) : 0.0;
+void QuasiStaticSolver::balance(double t, const std::vector<double>& prescribed, const std::vector<double>& point_loads,
+                                double lever_u, std::vector<double>& load_motion, IncrementReport& rep) {
   // Newton on the secant stiffness of the current configuration, rebuilt at every iteration
   // (the co-rotational frames turn with the structure; a stiffness kept from the start of the
   // increment diverges on slender bodies, where axial forces from the rotation are large).
   std::unique_ptr<LinearSystem> system;
-  std::vector<double> previous_reaction = reaction_;
-  std::vector<double> delta(boundary_.constraints.size(), 0.0), moved(boundary_.constraints.size(), 0.0);
-  for (std::size_t k = 0; k < delta.size(); ++k) delta[k] = boundary_.motions[boundary_.constraints[k].motion].u(t) - applied_[k];
-  double previous_residual = 0;
-  bool refactor = true;
-  for (int it = 1;; ++it) {
-    loads = point_loads;
+  const std::vector<double> zero(prescribed.size(), 0.0);
+  // The out-of-balance force with the constraints' reactions taken out (rep's measures updated).
+  auto evaluate = [&] {
+    std::vector<double> loads = point_loads;
     add_lever_force(loads, lever_u);
     std::vector<double> r = residual(loads, &bond_energy_);
     for (std::size_t k = 0; k < boundary_.constraints.size(); ++k) {
@@ -259,44 +259,124 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
       reaction_[k] = -r[6 * c.particle + c.dof];
       r[6 * c.particle + c.dof] = 0.0;
     }
+    measure(r, reaction_, loads, model_.particles, boundary_, rep);
+    return r;
+  };
+  double previous_residual = 0, residual_two_back = 0;
+  bool refactor = true;
+  std::vector<double> x_start, q_start;
+  for (int it = 1;; ++it) {
+    std::vector<double> r = evaluate();
+    bool cycling = false;
     if (it > 1) {
-      measure(r, reaction_, loads, model_.particles, boundary_, rep);
-      rep.iterations = it - 1;
+      ++rep.iterations;
       spdlog::debug("t = {:.6g}, Newton iteration {}: out-of-balance {:.3e}, reaction balance {:.3e}", t, it - 1,
                     rep.residual, rep.balance);
-      if (balanced(rep, settings_.tolerance)) break;
+      if (balanced(rep, settings_.tolerance)) return;
       refactor = refactor_due(settings_.stiffness, it, rep.residual, previous_residual);
+      // A two-cycle (the out-of-balance force of two iterations ago again): a broken link's contact
+      // switching between two iterates; the step is then halved (below).
+      cycling = it > 3 && std::fabs(rep.residual - residual_two_back) <= 1e-3 * rep.residual;
+      residual_two_back = previous_residual;
       previous_residual = rep.residual;
       if (it > settings_.max_iterations)
         throw not_converged(fmt::format("t = {:.6g}", t), rep, settings_,
                             "more iterations, smaller increments (quasi_static.increments) or a looser tolerance");
     }
     // Solve K du = r with the prescribed increments (first iteration only).
-    const std::vector<double> prescribed = it == 1 ? delta : std::vector<double>(delta.size(), 0.0);
     if (!system || refactor) {
       system = std::make_unique<LinearSystem>(model_, boundary_, linear_);
-      if (lever_) lever_h_ = system->solve(std::vector<double>(delta.size(), 0.0), lever_g_);
+      if (lever_) lever_h_ = system->solve(zero, lever_g_);
     }
     refactor = false;
-    const LinearSolution s = lever_corrected(system->solve(prescribed, r));
+    const LinearSolution s = lever_corrected(system->solve(it == 1 ? prescribed : zero, r));
     rep.linear_iterations += s.report.iterations;
     last_linear_ = s.report;
-    apply_increment(model_, s.u, s.theta);
+    double alpha = 1;
+    if (cycling && settings_.line_search > 0) {
+      // Halve the step while it raises the out-of-balance force, and keep the best fraction.
+      const double start_residual = rep.residual;
+      x_start = model_.particles.x;
+      q_start = model_.particles.q;
+      std::vector<double> su(s.u.size()), stheta(s.theta.size());
+      auto take = [&](double fraction) {
+        model_.particles.x = x_start;
+        model_.particles.q = q_start;
+        for (std::size_t k = 0; k < su.size(); ++k) su[k] = fraction * s.u[k], stheta[k] = fraction * s.theta[k];
+        apply_increment(model_, su, stheta);
+      };
+      double best = std::numeric_limits<double>::infinity();
+      for (int h = 0; h <= settings_.line_search; ++h) {
+        const double fraction = std::ldexp(1.0, -h);
+        take(fraction);
+        evaluate();
+        if (rep.residual < best) best = rep.residual, alpha = fraction;
+        if (rep.residual < start_residual) break;
+      }
+      take(alpha);
+      ++rep.line_searches;
+      spdlog::trace("two-cycle: the line search keeps {:.3g} of the step", alpha);
+    } else {
+      apply_increment(model_, s.u, s.theta);
+    }
     for (std::size_t k = 0; k < boundary_.loads.size(); ++k) {
       const auto& l = boundary_.loads[k];
-      load_motion[k] += l.dof < 3 ? s.u[3 * l.particle + l.dof] : s.theta[3 * l.particle + l.dof - 3];
+      load_motion[k] += alpha * (l.dof < 3 ? s.u[3 * l.particle + l.dof] : s.theta[3 * l.particle + l.dof - 3]);
     }
-    if (it == 1)
-      for (std::size_t k = 0; k < delta.size(); ++k) moved[k] = delta[k];
   }
-  for (std::size_t k = 0; k < applied_.size(); ++k) applied_[k] += moved[k];
+}
+
+IncrementReport QuasiStaticSolver::advance_to(double t) {
+  IncrementReport rep;
+  rep.time = t;
+  const std::size_t n = model_.size();
+  const std::vector<double> point_loads = boundary_.load_vector(t, n);
+  std::vector<double> load_motion(boundary_.loads.size(), 0.0);
+  const double lever_u0 = lever_ ? boundary_.motions[lever_->motion].u(t_) : 0.0;
+  const double lever_u = lever_ ? boundary_.motions[lever_->motion].u(t) : 0.0;
+  const double lever_F0 = lever_force(lever_u0), lever_d0 = lever_ ? lever_->displacement(model_.particles.x, model_.particles.x0) : 0.0;
+  const std::vector<double> previous_reaction = reaction_;
+  std::vector<double> delta(boundary_.constraints.size(), 0.0);
+  for (std::size_t k = 0; k < delta.size(); ++k) delta[k] = boundary_.motions[boundary_.constraints[k].motion].u(t) - applied_[k];
+  balance(t, delta, point_loads, lever_u, load_motion, rep);
+  for (std::size_t k = 0; k < applied_.size(); ++k) applied_[k] += delta[k];
   // External work of the supports (trapezoid) and of the loads.
-  for (std::size_t k = 0; k < reaction_.size(); ++k) external_ += 0.5 * (previous_reaction[k] + reaction_[k]) * moved[k];
+  for (std::size_t k = 0; k < reaction_.size(); ++k) external_ += 0.5 * (previous_reaction[k] + reaction_[k]) * delta[k];
   for (std::size_t k = 0; k < boundary_.loads.size(); ++k)
     external_ += 0.5 * (boundary_.loads[k].at(t_) + boundary_.loads[k].at(t)) * load_motion[k];
   if (lever_)
     external_ += 0.5 * (lever_F0 + lever_force(lever_u)) *
                  (lever_->displacement(model_.particles.x, model_.particles.x0) - lever_d0);
+  // Staggered damage: advance the held links' damage to what the balanced state gives them and
+  // balance again at the same motions, until none grows. The prescribed motions do not move (no
+  // work of the supports); the point loads' and the lever's work along their points' motion is
+  // counted.
+  const std::vector<double> none(delta.size(), 0.0);
+  auto dissipated = [&] {  // committed, and what this increment's trial damage dissipates
+    double d = model_.dissipated();
+    for (const auto* links : held_links_) d += links->trial_dissipation();
+    return d;
+  };
+  for (;;) {
+    const double energy_before = bond_energy_.total() + dissipated();
+    std::size_t grown = 0;
+    for (auto* links : held_links_) grown += links->advance_held_damage(model_.particles, settings_.damage_step);
+    if (grown == 0) break;
+    if (++rep.event_rounds > settings_.max_damage_rounds)
+      throw Error(ErrorContext{"", "quasi_static.max_damage_rounds", std::to_string(settings_.max_damage_rounds),
+                               "more rounds, smaller increments, or a larger quasi_static.damage_step"},
+                  fmt::format("t = {:.6g}: link damage still grows after {} re-balances ({} links in this increment)", t,
+                              settings_.max_damage_rounds, rep.damage_events + static_cast<int>(grown)));
+    rep.damage_events += static_cast<int>(grown);
+    std::vector<double> moved(boundary_.loads.size(), 0.0);
+    const double lever_before = lever_ ? lever_->displacement(model_.particles.x, model_.particles.x0) : 0.0;
+    balance(t, none, point_loads, lever_u, moved, rep);
+    double work = 0;
+    for (std::size_t k = 0; k < boundary_.loads.size(); ++k) work += boundary_.loads[k].at(t) * moved[k];
+    if (lever_) work += lever_force(lever_u) * (lever_->displacement(model_.particles.x, model_.particles.x0) - lever_before);
+    external_ += work;
+    released_ += energy_before + work - (bond_energy_.total() + dissipated());
+  }
   model_.commit();
   t_ = t;
   return rep;
@@ -781,6 +861,7 @@ Energies QuasiStaticSolver::energies() {
   e.elastic = bond_energy_.total();
   e.bonds = bond_energy_;
   e.dissipated = model_.dissipated();
+  e.damped = released_;
   return e;
 }
 
@@ -814,6 +895,10 @@ QuasiStaticSettings read_quasi_static_settings(const Config& scene) {
     s.line_search = static_cast<int>(q->integer("line_search", 4, Range::closed(0, 30)));
     s.refresh_iterations = static_cast<int>(q->integer("refresh_iterations", 8, Range::closed(1, 1000)));
     s.forcing = q->number("forcing", 1e-8, Range::closed(1e-14, 0.5));
+    s.damage = q->choice("damage", "staggered", {"staggered", "newton"}) == "staggered" ? QuasiStaticSettings::Damage::staggered
+                                                                                     : QuasiStaticSettings::Damage::newton;
+    s.damage_step = q->number("damage_step", 1e-3, Range::closed(1e-9, 1.0));
+    s.max_damage_rounds = static_cast<int>(q->integer("max_damage_rounds", 1000, Range::closed(1, 1e7)));
   }
   return s;
 }

@@ -122,6 +122,15 @@ class InterfaceLinks final : public BondSet {
   // stiffness, so that a particle held only by broken links leaves the matrix regular; the
   // forces are unchanged, so the converged state is too.
   void set_matrix_floor(double fraction) { floor_ = fraction; }
+  // Damage advanced between balances (quasi_static.damage: staggered). While held, every link
+  // keeps its committed damage in the forces, past its onset too, so that Newton balances a
+  // smooth (elastic) law: a brittle link (failure opening of eq. 27 not above its onset opening,
+  // eq. 24) jumps from K to 0, which Newton's iterates cycle on, as they do on a steep softening.
+  // advance_held_damage() then commits the damage the current (balanced) state gives each link
+  // whose damage would grow by more than min_growth (a brittle link breaks), with the energy the
+  // law dissipates, and returns how many: the solver balances again at the same load and repeats.
+  void set_damage_hold(bool hold) { hold_ = hold; }
+  std::size_t advance_held_damage(const Particles& p, double min_growth);
   // The 3 x 3 stiffness k (row-major) link b puts in the Newton matrix (secant or tangent as
   // set above, with the floor) and the levers of its particles: K_e = B^T k B with B of
   // link_kinematics(hi, hj). False when the link has no stiffness (k = 0).
@@ -163,6 +172,7 @@ class InterfaceLinks final : public BondSet {
   double dissipated_total_ = 0;
   bool tangent_ = false;
   double floor_ = 0;
+  bool hold_ = false;
   BondGather gather_;
   mutable std::vector<double> contributions_;  // [m][kContributionStride], scratch of the force passes
   std::vector<double> block_energy_;           // [blocks][2]: normal, shear

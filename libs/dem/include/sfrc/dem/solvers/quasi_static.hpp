@@ -72,6 +72,21 @@ struct QuasiStaticSettings {
   // kept: it breaks the two-cycles of a piecewise-linear law (a link or a contact switching state
   // between two iterates). 0: full steps.
   int line_search = 4;
+  // Displacement control: how the interface links' damage grows within an increment.
+  // `staggered` (default): Newton balances the increment with the links' damage held at its
+  // committed value (interface_links.hpp, advance_held_damage); then every link whose damage the
+  // balanced state would raise by more than damage_step takes that damage (a brittle link, whose
+  // failure opening is not above its onset, breaks), and the increment is balanced again at the
+  // same motions, until none grows (at most max_damage_rounds): a staggered fixed point, and a
+  // cascade of breaks at fixed displacement where the structure cannot hold its load. Growth
+  // below damage_step waits for a later increment. The elastic energy a cascade releases beyond
+  // the links' dissipation is what a dynamic run would shed through its kinetic energy: it is
+  // reported as damped. `newton`: the law's damage inside Newton's iterations, which cycle on a
+  // brittle or steep softening law (they stop at the first break). Path following always uses
+  // `newton`.
+  enum class Damage { staggered, newton } damage = Damage::staggered;
+  double damage_step = 1e-3;
+  int max_damage_rounds = 1000;
 };
 
 // Reads the scene's optional `quasi_static` section (docs/file-formats.md); errors name the key.
@@ -94,6 +109,7 @@ struct IncrementReport {
   int cutbacks = 0;
   int tangent_matrices = 0, secant_matrices = 0;  // follow(): Newton matrices with the links' tangent / secant
   int line_searches = 0;                          // follow(): Newton steps the line search shortened
+  int damage_events = 0, event_rounds = 0;        // advance_to(): links damaged as events, re-balances
 };
 
 class InterfaceLinks;
@@ -170,6 +186,10 @@ class QuasiStaticSolver {
   double constraint_value(const PathConstraint& pc) const;
   double constraint_change_along(const PathConstraint& pc, const LinearSolution& v) const;
   std::unique_ptr<LinearSystem> newton_matrix(IncrementReport& rep, bool tangent);
+  // advance_to(): Newton to the balance of the motions and loads of time t, the constraints
+  // moved by `prescribed` in its first iteration; throws when it does not converge.
+  void balance(double t, const std::vector<double>& prescribed, const std::vector<double>& point_loads, double lever_u,
+               std::vector<double>& load_motion, IncrementReport& rep);
   Model& model_;
   Boundary boundary_;
   QuasiStaticSettings settings_;
@@ -181,6 +201,8 @@ class QuasiStaticSolver {
   LinearReport last_linear_;
   // Path following: the interface link sets, the prescribed increment and loads per unit lambda.
   std::vector<InterfaceLinks*> links_;
+  std::vector<InterfaceLinks*> held_links_;  // damage: events or staggered, the link sets it holds
+  double released_ = 0;  // elastic energy the damage events released beyond the links' dissipation, J
   std::vector<double> pattern_, unit_loads_;
   double lambda_ = 0;
   std::unique_ptr<WoodburySystem> updated_;  // path following with a direct solver, matrix: updated or preconditioned
