@@ -112,6 +112,48 @@ TEST(Beam, LinearisedBeamIsTheTangentAtRest) {
   }
 }
 
+// The Newton matrices' geometric term (quasi-static displacement control): a slender beam
+// (r_mu 0.06, PA6's calibration) stretched by 1 % carries N = kn (L - L0), and moving one end
+// sideways turns that force with the chord: N / L, 3.7 times the beam's own lateral stiffness
+// 12 E I / L^3 here. With the term the element's lateral column is the finite-difference
+// derivative of the forces (the rest is of the order of the strain); without it, it misses N / L.
+TEST(Beam, GeometricStiffnessOfAStretchedSlenderBeamIsTheDerivativeOfItsForces) {
+  const BeamLaw slender{2e9, 0.06, 0.3};
+  Model m = lattice(2, 1, 1, kR, slender);
+  const double L0 = 2 * kR, strain = 0.01;
+  m.particles.x[3] += strain * L0;  // stretched along x
+  auto* beams = m.beams();
+  const BeamStiffness k = beams->stiffness(0);
+  const double lateral = 12 * k.kb / (L0 * L0), N = k.kn * strain * L0, L = (1 + strain) * L0;
+  ASSERT_GT(N / L, 3 * lateral);
+  auto lateral_column = [&](bool geometric) {
+    beams->set_geometric_stiffness(geometric);
+    double kyy = 0;
+    beams->for_each_element(m.particles, [&](std::uint32_t, std::uint32_t, const double* ke) { kyy = ke[12 * 7 + 7]; });
+    beams->set_geometric_stiffness(false);
+    return kyy;  // j's y row and column
+  };
+  const double h = 1e-9 * kR;
+  const double y = m.particles.x[4];
+  auto force_y = [&](double dy) {
+    m.particles.x[4] = y + dy;
+    std::vector<double> f(6), t(6);
+    m.forces(f.data(), t.data(), nullptr);
+    m.particles.x[4] = y;
+    return f[4];
+  };
+  const double fd = -(force_y(h) - force_y(-h)) / (2 * h);
+  EXPECT_NEAR(lateral_column(true), fd, 3 * strain * fd);
+  EXPECT_NEAR(lateral_column(false), fd - N / L, 3 * strain * fd);
+  // The forces and the stiffness product never see it.
+  beams->set_geometric_stiffness(true);
+  std::vector<double> u(6, 0.0), th(6, 0.0), f(6, 0.0), t(6, 0.0);
+  u[4] = 1.0;
+  beams->add_stiffness_product(m.particles, u.data(), th.data(), 1.0, f.data(), t.data());
+  beams->set_geometric_stiffness(false);
+  EXPECT_NEAR(-f[4], lateral_column(false), 1e-9 * lateral_column(false));
+}
+
 TEST(Beam, ElementMatrixIsTheTextbookEulerBernoulliBeam) {
   // A beam along x: the 12 x 12 matrix has EA/L, 12EI/L^3, 6EI/L^2, 4EI/L, 2EI/L, GJ/L.
   Model m = chain(2, kR, kLaw);

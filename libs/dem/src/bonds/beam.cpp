@@ -562,6 +562,17 @@ void BeamBonds::for_each_element(const Particles& p, const ElementSink& sink) co
       const double out[12] = {fi.x, fi.y, fi.z, r.mi.x, r.mi.y, r.mi.z, r.fj.x, r.fj.y, r.fj.z, r.mj.x, r.mj.y, r.mj.z};
       for (int row = 0; row < 12; ++row) k[12 * row + col] = -out[row];
     }
+    if (geometric_) {
+      const double g = std::fmax(kb.kn * (L - L0_[b]) / L, -6.0 * kb.kb / (L * L));  // kb = E I / L
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+          const double kg = g * ((r == c ? 1.0 : 0.0) - (&n.x)[r] * (&n.x)[c]);
+          k[12 * r + c] += kg;
+          k[12 * (6 + r) + 6 + c] += kg;
+          k[12 * r + 6 + c] -= kg;
+          k[12 * (6 + r) + c] -= kg;
+        }
+    }
     sink(i, j, k);
   }
 }

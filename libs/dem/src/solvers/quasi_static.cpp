@@ -9,6 +9,7 @@
 
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/log.hpp"
+#include "sfrc/dem/bonds/beam.hpp"
 #include "sfrc/dem/bonds/interface_links.hpp"
 #include "sfrc/dem/model/state.hpp"
 #include "sfrc/io/h5.hpp"
@@ -133,6 +134,10 @@ QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const Quas
     const auto& c = boundary_.constraints[k];
     if (c.dof < 3) applied_[k] = model_.particles.x[3 * c.particle + c.dof] - c.base;
   }
+  // The beams' geometric stiffness in the Newton matrices, where the linear system solves with
+  // their assembled elements (with the volumetric term it runs CG on the bonds' product).
+  for (const auto& set : model_.bonds)
+    if (auto* beams = dynamic_cast<BeamBonds*>(set.get()); beams && !beams->has_strain_averaging()) beams_.push_back(beams);
   if (s.control == QuasiStaticSettings::Control::displacement && s.damage != QuasiStaticSettings::Damage::newton)
     for (const auto& set : model_.bonds)
       if (auto* l = dynamic_cast<InterfaceLinks*>(set.get())) {
@@ -285,7 +290,9 @@ void QuasiStaticSolver::balance(double t, const std::vector<double>& prescribed,
     }
     // Solve K du = r with the prescribed increments (first iteration only).
     if (!system || refactor) {
+      for (auto* beams : beams_) beams->set_geometric_stiffness(true);
       system = std::make_unique<LinearSystem>(model_, boundary_, linear_);
+      for (auto* beams : beams_) beams->set_geometric_stiffness(false);
       if (lever_) lever_h_ = system->solve(zero, lever_g_);
     }
     refactor = false;

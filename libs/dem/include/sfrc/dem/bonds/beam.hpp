@@ -159,6 +159,15 @@ class BeamBonds final : public BondSet {
   void load(const io::Group& g) override;
   std::size_t bytes() const override;
 
+  // Newton matrices (quasi-static displacement control): for_each_element adds to each beam the
+  // geometric stiffness of its axial force N = kn (L - L0) turning with the chord,
+  // (N / L) (I - n n^T) on the relative translation, which slender beams (small r_mu: lateral
+  // stiffness 12 E I / L^3 small against E A / L) need for Newton to converge in bending;
+  // compression is floored at -6 E I / L^3 (half the lateral stiffness) to keep the matrix positive.
+  // The stiffness product and the forces never see it (so the solver uses it only where it
+  // solves with the assembled elements: not with the volumetric term).
+  void set_geometric_stiffness(bool on) { geometric_ = on; }
+
   // Per-bond access (tests, outputs).
   const BeamStiffness& stiffness(std::size_t b) const { return k_[b]; }
   double rest_length(std::size_t b) const { return L0_[b]; }
@@ -200,6 +209,7 @@ class BeamBonds final : public BondSet {
   mutable std::vector<double> bond_strain_;     // [m][width] scratch: c_b eps_b (and c_b d eps_b)
   mutable std::vector<double> mean_strain_;     // [n][width] scratch: ebar_i (and d ebar_i)
   bool breakable_ = false;
+  bool geometric_ = false;
   std::size_t intact_ = 0;
   BondGather gather_;
   std::vector<double> contributions_;          // [m][kContributionStride], scratch of the force pass

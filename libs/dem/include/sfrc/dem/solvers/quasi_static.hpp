@@ -112,6 +112,7 @@ struct IncrementReport {
   int damage_events = 0, event_rounds = 0;        // advance_to(): links damaged as events, re-balances
 };
 
+class BeamBonds;
 class InterfaceLinks;
 class WoodburySystem;
 
@@ -201,6 +202,7 @@ class QuasiStaticSolver {
   LinearReport last_linear_;
   // Path following: the interface link sets, the prescribed increment and loads per unit lambda.
   std::vector<InterfaceLinks*> links_;
+  std::vector<BeamBonds*> beams_;             // their geometric stiffness enters advance_to's Newton matrices
   std::vector<InterfaceLinks*> held_links_;  // damage: events or staggered, the link sets it holds
   double released_ = 0;  // elastic energy the damage events released beyond the links' dissipation, J
   std::vector<double> pattern_, unit_loads_;
