@@ -359,13 +359,8 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
   // work of the supports); the point loads' and the lever's work along their points' motion is
   // counted.
   const std::vector<double> none(delta.size(), 0.0);
-  auto dissipated = [&] {  // committed, and what this increment's trial damage dissipates
-    double d = model_.dissipated();
-    for (const auto* links : held_links_) d += links->trial_dissipation();
-    return d;
-  };
   for (;;) {
-    const double energy_before = bond_energy_.total() + dissipated();
+    const double energy_before = bond_energy_.total() + model_.dissipated();  // held links have no trial dissipation
     std::size_t grown = 0;
     for (auto* links : held_links_) grown += links->advance_held_damage(model_.particles, settings_.damage_step);
     if (grown == 0) break;
@@ -382,7 +377,7 @@ IncrementReport QuasiStaticSolver::advance_to(double t) {
     for (std::size_t k = 0; k < boundary_.loads.size(); ++k) work += boundary_.loads[k].at(t) * moved[k];
     if (lever_) work += lever_force(lever_u) * (lever_->displacement(model_.particles.x, model_.particles.x0) - lever_before);
     external_ += work;
-    released_ += energy_before + work - (bond_energy_.total() + dissipated());
+    released_ += energy_before + work - (bond_energy_.total() + model_.dissipated());
   }
   model_.commit();
   t_ = t;
