@@ -145,13 +145,17 @@ TEST(Beam, GeometricStiffnessOfAStretchedSlenderBeamIsTheDerivativeOfItsForces) 
   const double fd = -(force_y(h) - force_y(-h)) / (2 * h);
   EXPECT_NEAR(lateral_column(true), fd, 3 * strain * fd);
   EXPECT_NEAR(lateral_column(false), fd - N / L, 3 * strain * fd);
-  // The forces and the stiffness product never see it.
-  beams->set_geometric_stiffness(true);
-  std::vector<double> u(6, 0.0), th(6, 0.0), f(6, 0.0), t(6, 0.0);
-  u[4] = 1.0;
-  beams->add_stiffness_product(m.particles, u.data(), th.data(), 1.0, f.data(), t.data());
+  // The stiffness product has it while it is on (the iterative solves' operator), and the
+  // forces never.
+  for (bool geometric : {true, false}) {
+    beams->set_geometric_stiffness(geometric);
+    std::vector<double> u(6, 0.0), th(6, 0.0), f(6, 0.0), t(6, 0.0);
+    u[4] = 1.0;
+    beams->add_stiffness_product(m.particles, u.data(), th.data(), 1.0, f.data(), t.data());
+    EXPECT_NEAR(-f[4], lateral_column(geometric), 1e-9 * lateral_column(geometric));
+    EXPECT_NEAR(force_y(0.0), 0.0, 1e-9 * N);  // stretched along its axis: no lateral force either way
+  }
   beams->set_geometric_stiffness(false);
-  EXPECT_NEAR(-f[4], lateral_column(false), 1e-9 * lateral_column(false));
 }
 
 TEST(Beam, ElementMatrixIsTheTextbookEulerBernoulliBeam) {

@@ -512,9 +512,29 @@ void BeamBonds::add_stiffness_product(const Particles& p, const double* u, const
   {
     if (a.volumetric) mean_strains(p, u, 2);
 #pragma omp for schedule(static)
-    for (std::size_t block = 0; block < blocks; ++block)
+    for (std::size_t block = 0; block < blocks; ++block) {
       product_kernel(a, block * kSumBlock, std::min(nb, (block + 1) * kSumBlock));
+      if (geometric_) add_geometric_product(p, u, scale, block * kSumBlock, std::min(nb, (block + 1) * kSumBlock));
+    }
     gather_.add(a.product, f, m);
+  }
+}
+
+double BeamBonds::geometric_stiffness(std::size_t b, double L) const {
+  const BeamStiffness& k = k_[b];
+  return std::fmax(k.kn * (L - L0_[b]) / L, -6.0 * k.kb / (L * L));  // N / L, floored; k.kb = E I / L
+}
+
+void BeamBonds::add_geometric_product(const Particles& p, const double* u, double scale, std::size_t begin,
+                                      std::size_t end) const {
+  for (std::size_t b = begin; b < end; ++b) {
+    if (!alive_[b]) continue;
+    const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
+    const V3 d = load3(&p.x[3 * j]) - load3(&p.x[3 * i]);
+    const double L = norm(d);
+    const V3 n = (1.0 / L) * d;
+    const V3 du = load3(&u[3 * j]) - load3(&u[3 * i]);
+    add3(&product_[kContributionStride * b], (-scale * geometric_stiffness(b, L)) * (du - dot(n, du) * n));
   }
 }
 
@@ -563,7 +583,7 @@ void BeamBonds::for_each_element(const Particles& p, const ElementSink& sink) co
       for (int row = 0; row < 12; ++row) k[12 * row + col] = -out[row];
     }
     if (geometric_) {
-      const double g = std::fmax(kb.kn * (L - L0_[b]) / L, -6.0 * kb.kb / (L * L));  // kb = E I / L
+      const double g = geometric_stiffness(b, L);
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) {
           const double kg = g * ((r == c ? 1.0 : 0.0) - (&n.x)[r] * (&n.x)[c]);

@@ -134,10 +134,14 @@ QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const Quas
     const auto& c = boundary_.constraints[k];
     if (c.dof < 3) applied_[k] = model_.particles.x[3 * c.particle + c.dof] - c.base;
   }
-  // The beams' geometric stiffness in the Newton matrices, where the linear system solves with
-  // their assembled elements (with the volumetric term it runs CG on the bonds' product).
+  // The beams' geometric stiffness in the Newton matrices of the direct solver. Not with an
+  // iterative one (nor with the volumetric term, whose solve is CG on the bonds' product): those
+  // check that the reactions of each solve balance, which a stressed structure's geometric
+  // stiffness (it resists a rigid rotation of its forces) does not give.
+  const bool direct = solves_directly(linear_, model_.size());
   for (const auto& set : model_.bonds)
-    if (auto* beams = dynamic_cast<BeamBonds*>(set.get()); beams && !beams->has_strain_averaging()) beams_.push_back(beams);
+    if (auto* beams = dynamic_cast<BeamBonds*>(set.get()); beams && direct && !beams->has_strain_averaging())
+      beams_.push_back(beams);
   if (s.control == QuasiStaticSettings::Control::displacement && s.damage != QuasiStaticSettings::Damage::newton)
     for (const auto& set : model_.bonds)
       if (auto* l = dynamic_cast<InterfaceLinks*>(set.get())) {
@@ -289,10 +293,18 @@ void QuasiStaticSolver::balance(double t, const std::vector<double>& prescribed,
                             "more iterations, smaller increments (quasi_static.increments) or a looser tolerance");
     }
     // Solve K du = r with the prescribed increments (first iteration only).
+    // The beams' geometric stiffness in the matrix and in the product of its solves.
+    struct GeometricScope {
+      const std::vector<BeamBonds*>& beams;
+      explicit GeometricScope(const std::vector<BeamBonds*>& b) : beams(b) {
+        for (auto* set : beams) set->set_geometric_stiffness(true);
+      }
+      ~GeometricScope() {
+        for (auto* set : beams) set->set_geometric_stiffness(false);
+      }
+    } geometric(beams_);
     if (!system || refactor) {
-      for (auto* beams : beams_) beams->set_geometric_stiffness(true);
       system = std::make_unique<LinearSystem>(model_, boundary_, linear_);
-      for (auto* beams : beams_) beams->set_geometric_stiffness(false);
       if (lever_) lever_h_ = system->solve(zero, lever_g_);
     }
     refactor = false;

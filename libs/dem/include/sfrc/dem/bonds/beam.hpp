@@ -159,13 +159,14 @@ class BeamBonds final : public BondSet {
   void load(const io::Group& g) override;
   std::size_t bytes() const override;
 
-  // Newton matrices (quasi-static displacement control): for_each_element adds to each beam the
-  // geometric stiffness of its axial force N = kn (L - L0) turning with the chord,
-  // (N / L) (I - n n^T) on the relative translation, which slender beams (small r_mu: lateral
-  // stiffness 12 E I / L^3 small against E A / L) need for Newton to converge in bending;
-  // compression is floored at -6 E I / L^3 (half the lateral stiffness) to keep the matrix positive.
-  // The stiffness product and the forces never see it (so the solver uses it only where it
-  // solves with the assembled elements: not with the volumetric term).
+  // Newton matrices (quasi-static displacement control): while on, the element matrices and the
+  // stiffness product add to each beam the geometric stiffness of its axial force
+  // N = kn (L - L0) turning with the chord, (N / L) (I - n n^T) on the relative translation,
+  // which slender beams (small r_mu: lateral stiffness 12 E I / L^3 small against E A / L) need
+  // for Newton to converge in bending; compression is floored at -6 E I / L^3 (half the lateral
+  // stiffness) to keep the matrix positive. The forces never see it. It resists a rigid rotation
+  // of the stressed beams (their forces turn), so the reactions of a solve with it balance only to
+  // first order.
   void set_geometric_stiffness(bool on) { geometric_ = on; }
 
   // Per-bond access (tests, outputs).
@@ -185,6 +186,8 @@ class BeamBonds final : public BondSet {
   template <bool Energy>
   void breakable_loop(const Particles& p, double* f, double* m, BondEnergy* energy);
   void add_block_energies(std::size_t blocks, BondEnergy* energy) const;
+  double geometric_stiffness(std::size_t b, double L) const;  // N / L at length L, floored
+  void add_geometric_product(const Particles& p, const double* u, double scale, std::size_t begin, std::size_t end) const;
   // The arrays of a pass; mean_width: the volumetric means per particle it needs (1: of the
   // configuration, 2: and of a field).
   BeamPass pass(const Particles& p, std::size_t mean_width = 1) const;
