@@ -161,6 +161,17 @@ std::string single_fibre_model() {
   return path;
 }
 
+// The single fibre's physics: PA6-like matrix and glass beams, links on the fibre's surface at
+// 10 MPa, as stiff as the beams they replace, with fracture energy G_c (J/m^2) in both modes.
+std::string single_fibre_physics(double G_c) {
+  return fmt::format(
+      "physics: [beams, interface_links]\n"
+      "matrix: {{E_mu: 10 GPa, r_mu: 0.3, density: 1140 kg/m^3}}\nfibre: {{E_mu: 250 GPa, r_mu: 0.3, density: 2540 kg/m^3}}\n"
+      "interface_links: {{surface: fibres, normal_strength: 10 MPa, shear_strength: 10 MPa, G_Ic: {0:g} J/m^2, "
+      "G_IIc: {0:g} J/m^2, area: beam, stiffness: beam}}\n",
+      G_c);
+}
+
 }  // namespace
 
 TEST(Bending, SingleFibreDebondsAlongItsInterfaceAndBalancesItsEnergy) {
@@ -170,11 +181,8 @@ TEST(Bending, SingleFibreDebondsAlongItsInterfaceAndBalancesItsEnergy) {
   const std::string out = temp_path("bending_single_fibre.h5");
   const std::string model = single_fibre_model();
   const Json j = run(
-      "scene: bending\nsolver: explicit\nphysics: [beams, interface_links]\n"
-      "matrix: {E_mu: 10 GPa, r_mu: 0.3, density: 1140 kg/m^3}\nfibre: {E_mu: 250 GPa, r_mu: 0.3, density: 2540 kg/m^3}\n"
-      "interface_links: {surface: fibres, normal_strength: 10 MPa, shear_strength: 10 MPa, G_Ic: 5 J/m^2, "
-      "G_IIc: 5 J/m^2, area: beam, stiffness: beam}\n"
-      "bending: {displacement: 0.3 mm}\nexplicit: {Ct: 0.9}\nloading: {periods: 2, damping_ratio: 1, profile: linear}\n"
+      "scene: bending\nsolver: explicit\n" + single_fibre_physics(G_c) +
+          "bending: {displacement: 0.3 mm}\nexplicit: {Ct: 0.9}\nloading: {periods: 2, damping_ratio: 1, profile: linear}\n"
       "output: {frames: 0, series: 100}\n",
       {model}, out);
   const pack::Model phases = pack::read_model(model);
@@ -203,11 +211,7 @@ TEST(Bending, LinearOnsetPredictsWhereTheQuasiStaticRunFirstDamagesALink) {
   // The intact elastic model's onset (a linear-static solve: the load factor at which the first
   // link reaches eq. 24) against the quasi-static path: no damage one increment before, some at it.
   const std::string model = single_fibre_model();
-  const std::string material =
-      "physics: [beams, interface_links]\n"
-      "matrix: {E_mu: 10 GPa, r_mu: 0.3, density: 1140 kg/m^3}\nfibre: {E_mu: 250 GPa, r_mu: 0.3, density: 2540 kg/m^3}\n"
-      "interface_links: {surface: fibres, normal_strength: 10 MPa, shear_strength: 10 MPa, G_Ic: 5 J/m^2, "
-      "G_IIc: 5 J/m^2, area: beam, stiffness: beam}\noutput: {frames: 0}\n";
+  const std::string material = single_fibre_physics(5) + "output: {frames: 0}\n";
   const Json linear = run("scene: bending\nsolver: linear-static\n" + material + "bending: {displacement: 0.3 mm}\n", {model},
                           temp_path("bending_onset_linear.h5"));
   const double onset = number(linear, "bending", "onset_deflection");
@@ -235,12 +239,9 @@ TEST(Bending, QuasiStaticRunGoesPastBrittleBreaksAndBalancesItsEnergy) {
   // damage in Newton and advances it between balances (quasi_static.damage: staggered), and goes
   // past the first breaks to 4.5 times the elastic onset; with the law's damage inside Newton
   // (damage: newton) it stops there.
+  const double G_c = 0.2;  // J/m^2
   const std::string model = single_fibre_model();
-  const std::string material =
-      "physics: [beams, interface_links]\n"
-      "matrix: {E_mu: 10 GPa, r_mu: 0.3, density: 1140 kg/m^3}\nfibre: {E_mu: 250 GPa, r_mu: 0.3, density: 2540 kg/m^3}\n"
-      "interface_links: {surface: fibres, normal_strength: 10 MPa, shear_strength: 10 MPa, G_Ic: 0.2 J/m^2, "
-      "G_IIc: 0.2 J/m^2, area: beam, stiffness: beam}\noutput: {frames: 0}\n";
+  const std::string material = single_fibre_physics(G_c) + "output: {frames: 0}\n";
   const Json linear = run("scene: bending\nsolver: linear-static\n" + material + "bending: {displacement: 0.3 mm}\n", {model},
                           temp_path("bending_events_linear.h5"));
   const double onset = number(linear, "bending", "onset_deflection");
@@ -268,7 +269,7 @@ TEST(Bending, QuasiStaticRunGoesPastBrittleBreaksAndBalancesItsEnergy) {
   // elastic energy plus both, to the trapezoid rule of the work over the increments.
   const io::File f = io::File::open_read(out);
   const std::vector<double> damped = f.group("series").read<double>("energy_damped");
-  EXPECT_GE(r.dissipated.back(), r.broken_area.back() * 0.2);
+  EXPECT_GE(r.dissipated.back(), r.broken_area.back() * G_c);
   EXPECT_GT(damped.back(), 0.0);
   for (std::size_t k = 1; k < damped.size(); ++k) EXPECT_GE(damped[k], damped[k - 1] - 1e-12 * r.work.back());
   EXPECT_LT(std::fabs(r.balance.back()), 1e-3 * r.work.back());

@@ -46,21 +46,19 @@ InterfaceLinks::Openings InterfaceLinks::openings(const Particles& p, std::size_
   Openings o;
   const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
   o.u = (load3(&p.x[3 * j]) - load3(&p.x[3 * i])) - (lever(p, i, d0) + lever(p, j, d0));
-  o.n = current_normal(p, b);
+  if (law_.normals_follow) {
+    o.turn = pair_rotation(p, i, j);
+    o.n = rotate(o.turn.mean, normal(b));
+  } else {
+    o.n = normal(b);
+  }
   o.un = dot(o.u, o.n);
   o.us = o.u - o.un * o.n;
   o.s = norm(o.us);
   return o;
 }
 
-namespace {
-// The pair's quaternions on one hemisphere (q and -q are the same rotation), so that their sum
-// is the mean rotation's direction.
-struct PairRotation {
-  Q4 qi, qj, mean;
-  double sum_norm;  // |qi + qj|
-};
-PairRotation pair_rotation(const Particles& p, std::uint32_t i, std::uint32_t j) {
+InterfaceLinks::PairRotation InterfaceLinks::pair_rotation(const Particles& p, std::uint32_t i, std::uint32_t j) {
   PairRotation r;
   r.qi = load4(&p.q[4 * i]);
   r.qj = load4(&p.q[4 * j]);
@@ -72,26 +70,27 @@ PairRotation pair_rotation(const Particles& p, std::uint32_t i, std::uint32_t j)
   r.mean = {inv * sum.w, inv * sum.x, inv * sum.y, inv * sum.z};
   return r;
 }
+
+namespace {
 // dE/dtheta of a particle with quaternion q for E depending on the normal n = Rm n0 alone:
 // (w c + v x c) / |qi + qj| with (w, v) = q qm^*, c = n x dE/dn.
-V3 normal_turn_gradient(Q4 q, const PairRotation& r, V3 c) {
-  const Q4 rel = q * conj(r.mean);
+V3 normal_turn_gradient(Q4 q, Q4 mean, double sum_norm, V3 c) {
+  const Q4 rel = q * conj(mean);
   const V3 v{rel.x, rel.y, rel.z};
-  return (1.0 / r.sum_norm) * (rel.w * c + cross(v, c));
+  return (1.0 / sum_norm) * (rel.w * c + cross(v, c));
 }
 }  // namespace
 
-V3 InterfaceLinks::current_normal(const Particles& p, std::size_t b) const {
-  if (!law_.normals_follow) return normal(b);
-  return rotate(pair_rotation(p, ij_[2 * b], ij_[2 * b + 1]).mean, normal(b));
+void InterfaceLinks::normal_turn_moments(const Openings& o, double fn, double ks, V3& mi, V3& mj) {
+  const PairRotation& r = o.turn;
+  const V3 c = (fn - ks * o.un) * cross(o.n, o.u);  // n x dE/dn, dE/dn = (fn - ks Un) u
+  mi = -normal_turn_gradient(r.qi, r.mean, r.sum_norm, c);
+  mj = -normal_turn_gradient(r.qj, r.mean, r.sum_norm, c);
 }
 
-void InterfaceLinks::normal_turn_moments(const Particles& p, std::size_t b, const Openings& o, double fn, double ks, V3& mi,
-                                         V3& mj) const {
-  const PairRotation r = pair_rotation(p, ij_[2 * b], ij_[2 * b + 1]);
-  const V3 c = (fn - ks * o.un) * cross(o.n, o.u);  // n x dE/dn, dE/dn = (fn - ks Un) u
-  mi = -normal_turn_gradient(r.qi, r, c);
-  mj = -normal_turn_gradient(r.qj, r, c);
+double InterfaceLinks::mode_ii_share(std::size_t b, const Openings& o) const {
+  const double unp = std::max(o.un, 0.0), mode_i = kn_[b] * unp * unp, mode_ii = ks_[b] * o.s * o.s;
+  return mode_i + mode_ii > 0 ? mode_ii / (mode_i + mode_ii) : 0.0;
 }
 
 double InterfaceLinks::effective_opening(const Particles& p, std::size_t b) const {
@@ -233,7 +232,7 @@ void InterfaceLinks::add_forces(const Particles& p, double* f, double* m, BondEn
         store3(out, fj);
         if (law_.normals_follow) {
           V3 mi, mj;
-          normal_turn_moments(p, b, o, fn, ks, mi, mj);
+          normal_turn_moments(o, fn, ks, mi, mj);
           const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
           store3(out + 3, mi - cross(lever(p, i, d0), fj));
           store3(out + 6, mj - cross(lever(p, j, d0), fj));
@@ -291,12 +290,13 @@ void InterfaceLinks::add_stiffness_product(const Particles& p, const double* u, 
         continue;
       }
       double kn = 0, ks = 0;
-      secant(b, openings(p, b).un, kn, ks);
+      const Openings o = openings(p, b);
+      secant(b, o.un, kn, ks);
       if (kn == 0 && ks == 0) continue;
       const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
       const V3 hi = lever(p, i, d0), hj = lever(p, j, d0);
       const V3 du = load3(&u[3 * j]) - load3(&u[3 * i]) + cross(hi, load3(&theta[3 * i])) + cross(hj, load3(&theta[3 * j]));
-      const V3 n = current_normal(p, b);
+      const V3 n = o.n;
       const double dn = dot(du, n);
       fj = (-scale) * ((kn * dn) * n + ks * (du - dn * n));
       store3(out, fj);
@@ -327,21 +327,20 @@ void InterfaceLinks::add_frequency_bounds(const Particles& p, double* lt, double
 
 bool InterfaceLinks::link_matrix(const Particles& p, std::size_t b, double* kl, V3& hi, V3& hj) const {
   double kn = 0, ks = 0;
-  secant(b, openings(p, b).un, kn, ks);
+  const Openings o = openings(p, b);
+  secant(b, o.un, kn, ks);
   kn = std::max(kn, floor_ * kn_[b]);
   ks = std::max(ks, floor_ * ks_[b]);
   const std::uint32_t i = ij_[2 * b], j = ij_[2 * b + 1];
   const V3 d0 = load3(&p.x0[3 * j]) - load3(&p.x0[3 * i]);
   hi = lever(p, i, d0);
   hj = lever(p, j, d0);
-  const V3 nb = current_normal(p, b);
-  const double n[3] = {nb.x, nb.y, nb.z};
+  const double n[3] = {o.n.x, o.n.y, o.n.z};
   for (int r = 0; r < 3; ++r)
     for (int q = 0; q < 3; ++q) kl[3 * r + q] = (kn - ks) * n[r] * n[q] + (r == q ? ks : 0.0);
   if (kn == 0 && ks == 0) return false;
   // The tangent: minus the damage growth term sym(K0 u (dD/du)^T).
   if (tangent_ && trial_[b] > damage_[b] && trial_[b] < 1.0) {
-    const Openings o = openings(p, b);
     const double ue = o.effective();
     const CohesiveOpenings c = cohesive_openings(link(b), o.un, o.s);
     if (ue > c.onset && c.failure > c.onset) {
@@ -396,9 +395,7 @@ void InterfaceLinks::commit(const Particles& p) {
   const std::size_t m = size();
   for (std::size_t b = 0; b < m; ++b) {
     if (trial_[b] > damage_[b] && damage_[b] == 0.0) {
-      const Openings o = openings(p, b);
-      const double unp = std::max(o.un, 0.0), mode_i = kn_[b] * unp * unp, mode_ii = ks_[b] * o.s * o.s;
-      onset_mode_ii_[b] = mode_i + mode_ii > 0 ? mode_ii / (mode_i + mode_ii) : 0.0;
+      onset_mode_ii_[b] = mode_ii_share(b, openings(p, b));
     }
     if (trial_[b] > damage_[b]) {
       dissipated_total_ += trial_dissipation_[b];
@@ -414,13 +411,10 @@ std::size_t InterfaceLinks::advance_held_damage(const Particles& p, double min_g
   for (std::size_t b = 0; b < size(); ++b) {
     if (damage_[b] >= 1.0) continue;
     const Openings o = openings(p, b);
-    const CohesiveParameters law = link(b);
-    const CohesiveResponse r = cohesive_update(law, o.un, o.s, damage_[b]);
-    if (!(r.damage - damage_[b] > min_growth) && !(r.damage >= 1.0 && r.damage > damage_[b])) continue;
-    if (damage_[b] == 0.0) {
-      const double unp = std::max(o.un, 0.0), mode_i = kn_[b] * unp * unp, mode_ii = ks_[b] * o.s * o.s;
-      onset_mode_ii_[b] = mode_ii / (mode_i + mode_ii);
-    }
+    const CohesiveResponse r = cohesive_update(link(b), o.un, o.s, damage_[b]);
+    const bool breaks = r.damage >= 1.0;
+    if (!breaks && !(r.damage - damage_[b] > min_growth)) continue;
+    if (damage_[b] == 0.0) onset_mode_ii_[b] = mode_ii_share(b, o);
     dissipated_total_ += r.dissipated;
     damage_[b] = trial_[b] = r.damage;
     trial_dissipation_[b] = 0;

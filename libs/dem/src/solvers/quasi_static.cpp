@@ -258,6 +258,17 @@ void QuasiStaticSolver::balance(double t, const std::vector<double>& prescribed,
   // increment diverges on slender bodies, where axial forces from the rotation are large).
   std::unique_ptr<LinearSystem> system;
   const std::vector<double> zero(prescribed.size(), 0.0);
+  // The beams' geometric stiffness in the matrix and in the product of its solves (the forces
+  // that the residual evaluates never see it).
+  struct GeometricScope {
+    const std::vector<BeamBonds*>& beams;
+    explicit GeometricScope(const std::vector<BeamBonds*>& b) : beams(b) {
+      for (auto* set : beams) set->set_geometric_stiffness(true);
+    }
+    ~GeometricScope() {
+      for (auto* set : beams) set->set_geometric_stiffness(false);
+    }
+  } geometric(beams_);
   // The out-of-balance force with the constraints' reactions taken out (rep's measures updated).
   auto evaluate = [&] {
     std::vector<double> loads = point_loads;
@@ -293,16 +304,6 @@ void QuasiStaticSolver::balance(double t, const std::vector<double>& prescribed,
                             "more iterations, smaller increments (quasi_static.increments) or a looser tolerance");
     }
     // Solve K du = r with the prescribed increments (first iteration only).
-    // The beams' geometric stiffness in the matrix and in the product of its solves.
-    struct GeometricScope {
-      const std::vector<BeamBonds*>& beams;
-      explicit GeometricScope(const std::vector<BeamBonds*>& b) : beams(b) {
-        for (auto* set : beams) set->set_geometric_stiffness(true);
-      }
-      ~GeometricScope() {
-        for (auto* set : beams) set->set_geometric_stiffness(false);
-      }
-    } geometric(beams_);
     if (!system || refactor) {
       system = std::make_unique<LinearSystem>(model_, boundary_, linear_);
       if (lever_) lever_h_ = system->solve(zero, lever_g_);

@@ -137,20 +137,26 @@ class InterfaceLinks final : public BondSet {
   bool link_matrix(const Particles& p, std::size_t b, double* k, V3& hi, V3& hj) const;
 
  private:
+  // The pair's quaternions on one hemisphere (q and -q are the same rotation), so that their sum
+  // is the direction of their mean rotation qm.
+  struct PairRotation {
+    Q4 qi, qj, mean;
+    double sum_norm = 1;  // |qi + qj|
+  };
+  static PairRotation pair_rotation(const Particles& p, std::uint32_t i, std::uint32_t j);
   struct Openings {
-    V3 n;           // the link's normal
+    V3 n;           // the link's normal: turned by turn.mean (normals: follow), or the reference one
     V3 u, us;       // relative displacement, its in-plane part
     double un, s;   // normal opening, |us|
+    PairRotation turn;  // normals: follow
     double effective() const { return std::hypot(std::max(un, 0.0), s); }  // Ue, eq. 21
   };
   Openings openings(const Particles& p, std::size_t b) const;
-  // The normal of link b in the current configuration: turned by the mean rotation qm of its
-  // particles (normals: follow), or the reference one.
-  V3 current_normal(const Particles& p, std::size_t b) const;
   // The moments of the turn of the normal, -dE/dtheta_i|n and -dE/dtheta_j|n (header), for the
-  // normal force fn and secant shear stiffness ks at openings o.
-  void normal_turn_moments(const Particles& p, std::size_t b, const Openings& o, double fn, double ks, V3& mi,
-                           V3& mj) const;
+  // normal force fn and secant shear stiffness ks at openings o (normals: follow).
+  static void normal_turn_moments(const Openings& o, double fn, double ks, V3& mi, V3& mj);
+  // The mode II share of the link's stored energy at openings o, K_s Us^2 / (K_n <Un>^2 + K_s Us^2).
+  double mode_ii_share(std::size_t b, const Openings& o) const;
   // Ri d0 / 2: the half link vector d0 turned with particle i.
   static V3 lever(const Particles& p, std::uint32_t i, V3 d0) { return 0.5 * rotate(load4(&p.q[4 * i]), d0); }
   CohesiveParameters link(std::size_t b) const;
