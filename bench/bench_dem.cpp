@@ -3,7 +3,7 @@
 //   bench_dem explicit [n ...]     ns per bond-step on 1 and 2 threads (random packings, z 8.2),
 //                                  with and without the volumetric term
 //   bench_dem explicit-dcb [n ...] the same on the DCB's beam, with and without its interface links
-//   bench_dem explicit-loop n s    the plain step alone for s seconds (for perf stat -p)
+//   bench_dem explicit-loop n s [beta]  the plain step (or with energies and damping beta) for s seconds (for perf)
 //   bench_dem volumetric-bound [n] smallest eigenvalue of the free stiffness against b of the
 //                                  volumetric term (dense, n particles: where positive definiteness ends)
 //   bench_dem linear [n ...]       linear-static tensile solve of a cube: AMG-CG (and CHOLMOD up to 30k)
@@ -151,14 +151,15 @@ void bench_explicit(const std::vector<std::size_t>& sizes, bool dcb) {
 
 // The plain step alone, for `seconds` after the set-up (which "stepping" on stderr marks): for a
 // profiler attached to the process then (perf stat -p).
-void bench_explicit_loop(std::size_t n, double seconds) {
+void bench_explicit_loop(std::size_t n, double seconds, double beta) {
   const double edge = 1e-3 * std::cbrt(static_cast<double>(n) / 1e5);
   const Specimen sp = specimen(n, {edge, edge, edge});
   BuildReport br;
   Model m = build_model(sp, {kLaw, kLaw, kLaw}, {1000, 1000}, {}, &br);
   ExplicitSettings s;
   s.mass_scaling = 0.05;
-  s.track_energy = false;
+  s.track_energy = beta > 0;
+  s.beta = beta;
   s.lanczos_iterations = 50;
   ExplicitSolver solver(m, tensile_boundary(m, 1e-4, 1e-6), s);
   solver.run(20);
@@ -392,7 +393,7 @@ int main(int argc, char** argv) {
                         argc, argv);
     bench_explicit(sizes, what == "explicit-dcb");
   } else if (what == "explicit-loop") {
-    bench_explicit_loop(sizes.empty() ? 100000 : sizes[0], argc > 3 ? std::atof(argv[3]) : 20.0);
+    bench_explicit_loop(sizes.empty() ? 100000 : sizes[0], argc > 3 ? std::atof(argv[3]) : 20.0, argc > 4 ? std::atof(argv[4]) : 0.0);
   } else if (what == "linear" || what == "cantilever") {
     if (sizes.empty()) sizes = {10000, 30000, 100000};
     bench::print_header(what == "linear" ? "sfrc-dem linear-static tensile solve of a cube"

@@ -116,6 +116,62 @@ TEST(Explicit, EnergyBalanceClosesWithBoundaryWorkAndDamping) {
   }
 }
 
+// explicit.hpp: with elastic bonds the damping force beta_K K v_{n+1/2} is taken as beta_K (f_{n+1}
+// - f_n) / dt. For a constant K the two are one force; the beams' co-rotation adds the geometric
+// stiffness, of the order of the strain (1e-3 here). A pulled block shaken by random velocities,
+// run both ways.
+TEST(Explicit, StiffnessDampingFromTheForceRateIsTheStiffnessProduct) {
+  double damped[2], external[2];
+  std::vector<double> x[2];
+  for (int way = 0; way < 2; ++way) {
+    Model m = lattice(3, 3, 6, kR, kLaw, 0.2, 3, true, 1000, 0.2);
+    random_velocities(m.particles, 0.3, 3e2, 7);
+    ExplicitSettings s;
+    s.beta = 4.0;
+    s.stiffness_damping = way == 0 ? StiffnessDamping::product : StiffnessDamping::automatic;
+    Boundary b = pull(m, 1e-3 * 10 * kR, 2e-5, 0.5 * kR);
+    ExplicitSolver solver(m, b, s);
+    EXPECT_EQ(solver.stability().force_rate_damping, way == 1);
+    solver.run(static_cast<std::uint64_t>(4e-5 / solver.dt()));
+    const Energies e = solver.energies();
+    EXPECT_LT(std::fabs(e.balance_error()), 2e-3 * e.external) << way;
+    damped[way] = e.damped;
+    external[way] = e.external;
+    x[way].resize(m.particles.x.size());
+    for (std::size_t k = 0; k < x[way].size(); ++k) x[way][k] = m.particles.x[k] - m.particles.x0[k];
+  }
+  ASSERT_GT(damped[0], 0.05 * external[0]) << "the damping must matter for the comparison to mean something";
+  EXPECT_NEAR(damped[1] / damped[0], 1.0, 1e-3);
+  EXPECT_NEAR(external[1] / external[0], 1.0, 1e-4);
+  double largest = 0, gap = 0;
+  for (std::size_t k = 0; k < x[0].size(); ++k) {
+    largest = std::max(largest, std::fabs(x[0][k]));
+    gap = std::max(gap, std::fabs(x[1][k] - x[0][k]));
+  }
+  EXPECT_LT(gap, 5e-4 * largest);
+}
+
+// The force rate of a law with damage, breaking or contact is not its stiffness product: asked
+// for, it is refused; by default the product is used.
+TEST(Explicit, ForceRateDampingIsRefusedWhereBondsCanBreak) {
+  BeamLaw breakable = kLaw;
+  breakable.strength = 1e9;
+  Model m = lattice(3, 3, 4, kR, breakable, 0.2, 3, true, 1000, 0.2);
+  ExplicitSettings s;
+  s.beta = 2.0;
+  s.stiffness_damping = StiffnessDamping::force_rate;
+  try {
+    ExplicitSolver solver(m, Boundary{}, s);
+    FAIL() << "took the force rate of breakable beams";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.context().field, "explicit.stiffness_damping");
+    EXPECT_EQ(e.context().value, "rate");
+  }
+  s.stiffness_damping = StiffnessDamping::automatic;
+  ExplicitSolver solver(m, Boundary{}, s);
+  EXPECT_FALSE(solver.stability().force_rate_damping);
+}
+
 TEST(Explicit, PointLoadWorkEntersTheBalance) {
   Model m = chain(8, kR, kLaw);
   Boundary b;

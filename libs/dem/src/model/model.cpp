@@ -20,6 +20,10 @@ void Model::forces_and_damping(double* f, double* m, BondEnergy* energy, const D
   for (auto& set : bonds) set->add_forces_and_damping(particles, f, m, energy, damping);
 }
 
+bool Model::elastic() const {
+  return std::all_of(bonds.begin(), bonds.end(), [](const auto& set) { return set->elastic(); });
+}
+
 void Model::stiffness_product(const double* u, const double* theta, double scale, double* f, double* m) const {
   for (const auto& set : bonds) set->add_stiffness_product(particles, u, theta, scale, f, m);
 }

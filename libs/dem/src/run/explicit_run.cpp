@@ -55,6 +55,9 @@ SolveResult run_explicit(RunContext& c) {
                "rad/s by {} Lanczos steps), {} steps over {:.4g} s",
                st.dt, st.dt_critical, es.Ct, es.beta > 1 ? fmt::format(" / beta {}", es.beta) : "", st.dt_limit,
                st.omega_max, st.lanczos_iterations, steps_total, total);
+  if (st.beta_K > 0)
+    spdlog::info("stiffness-proportional damping (eq. 10): beta_K = {:.4g} s, {}", st.beta_K,
+                 st.force_rate_damping ? "from the rate of the bond forces (elastic bonds)" : "by the stiffness product");
   if (st.scaled_particles)
     spdlog::info("selective mass scaling: {} particles ({:.1f} %) heavier, {:.3f} % mass added (explicit.mass_scaling {})",
                  st.scaled_particles, 100.0 * static_cast<double>(st.scaled_particles) / static_cast<double>(model.size()),
@@ -143,6 +146,7 @@ SolveResult run_explicit(RunContext& c) {
   report["omega_max"] = st.omega_max;
   report["omega_bound"] = st.omega_bound;
   report["beta_K"] = st.beta_K;
+  if (st.beta_K > 0) report["stiffness_damping"] = st.force_rate_damping ? "rate" : "product";
   report["xi_max"] = st.xi_max;
   report["added_mass"] = st.added_mass;
   report["mass_scaled_particles"] = static_cast<std::uint64_t>(st.scaled_particles);

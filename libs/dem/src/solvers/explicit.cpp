@@ -228,11 +228,19 @@ ExplicitSolver::ExplicitSolver(Model& model, Boundary boundary, const ExplicitSe
                     std::to_string(st.xi_max) + ")");
   }
   damping_ = s.alpha > 0 || st.beta_K > 0 || s.local_damping > 0;
+  if (st.beta_K > 0 && s.stiffness_damping == StiffnessDamping::force_rate && !model_.elastic())
+    throw Error(ErrorContext{"", sec + ".stiffness_damping", "rate", "auto or product with damage, breaking or contact"},
+                "the force rate is the stiffness product only for elastic bonds");
+  st.force_rate_damping = st.beta_K > 0 && s.stiffness_damping != StiffnessDamping::product && model_.elastic();
 
   f_.assign(3 * n, 0.0);
   m_.assign(3 * n, 0.0);
   fd_.assign(3 * n, 0.0);
   md_.assign(3 * n, 0.0);
+  if (st.force_rate_damping) {
+    f_previous_.assign(3 * n, 0.0);
+    m_previous_.assign(3 * n, 0.0);
+  }
   reaction_.assign(boundary_.constraints.size(), 0.0);
   compute_forces(true);
   if (damping_) damping_forces(p.v.data(), p.w.data(), t_);
@@ -267,6 +275,16 @@ void ExplicitSolver::mass_and_local_damping(const double* v, const double* w, do
 void ExplicitSolver::damping_forces(const double* v, const double* w, double t) {
   mass_and_local_damping(v, w, t);
   if (stability_.beta_K > 0) model_.stiffness_product(v, w, stability_.beta_K, fd_.data(), md_.data());
+}
+
+void ExplicitSolver::add_force_rate_damping() {
+  const std::size_t n3 = f_.size();
+  const double rate = stability_.beta_K / stability_.dt;
+#pragma omp parallel for schedule(static) if (n3 > 3 * kParallelParticles)
+  for (std::size_t k = 0; k < n3; ++k) {
+    fd_[k] += rate * (f_[k] - f_previous_[k]);
+    md_[k] += rate * (m_[k] - m_previous_[k]);
+  }
 }
 
 void ExplicitSolver::compute_forces(bool energy, const Damping* damping) {
@@ -402,7 +420,14 @@ void ExplicitSolver::step() {
   // Damping at the half-step velocity (lagged, Belytschko). Without local damping (which needs
   // the new forces first) the stiffness-proportional part comes out of the force pass.
   const double t_damping = t0 + 0.5 * dt;
-  if (stability_.beta_K > 0 && settings_.local_damping == 0) {
+  if (stability_.force_rate_damping) {
+    f_.swap(f_previous_);
+    m_.swap(m_previous_);
+    compute_forces(settings_.track_energy || check);
+    model_.commit();
+    mass_and_local_damping(v, w, t_damping);
+    add_force_rate_damping();
+  } else if (stability_.beta_K > 0 && settings_.local_damping == 0) {
     mass_and_local_damping(v, w, t_damping);
     const Damping damping{v, w, stability_.beta_K, fd_.data(), md_.data()};
     compute_forces(settings_.track_energy || check, &damping);
@@ -509,6 +534,10 @@ ExplicitSettings read_explicit_settings(const Config& scene) {
     e.Ct = x->number("Ct", 0.3, Range::open_closed(0.0, 2.0));
     e.time_step = x->quantity("time_step", "0 s", dim::time, Range::non_negative());
     e.beta = x->number("beta", 0.0, Range::closed(0.0, 1e6));
+    const std::string how = x->choice("stiffness_damping", "auto", {"auto", "rate", "product"});
+    e.stiffness_damping = how == "rate"      ? StiffnessDamping::force_rate
+                          : how == "product" ? StiffnessDamping::product
+                                             : StiffnessDamping::automatic;
     e.alpha = x->quantity("alpha", "0 1/s", Dimension{0, 0, -1}, Range::non_negative());
     e.local_damping = x->number("local_damping", 0.0, Range::closed_open(0.0, 1.0));
     e.check_interval = static_cast<int>(x->integer("check_interval", 100, Range::closed(1, 1e9)));

@@ -145,6 +145,7 @@ class BeamBonds final : public BondSet {
   std::size_t size() const override { return L0_.size(); }
   std::size_t intact() const override;
   const std::vector<std::uint32_t>& pairs() const override { return ij_; }
+  bool elastic() const override { return !breakable_; }
 
   void add_forces(const Particles& p, double* f, double* m, BondEnergy* energy) override;
   void add_forces_and_damping(const Particles& p, double* f, double* m, BondEnergy* energy,

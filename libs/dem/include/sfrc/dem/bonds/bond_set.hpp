@@ -96,6 +96,10 @@ class BondSet {
     add_forces(p, f, m, energy);
     add_stiffness_product(p, d.v, d.w, d.scale, d.f, d.m);
   }
+  // True when the forces are a fixed function of the configuration (no damage, breaking or
+  // contact): their rate along a motion is then -K v, and the explicit solver takes the
+  // stiffness-proportional damping from it instead of a product (explicit.hpp).
+  virtual bool elastic() const { return false; }
   // lt, lr ([n]) += the bonds' contribution to a bound on the squared angular frequencies of
   // the particle's translational and rotational rows: the block-Gershgorin sums of the
   // mass-scaled stiffness M^-1/2 K M^-1/2 (the time step of eq. 9 sums over all bonds of a

@@ -39,6 +39,8 @@ struct Model {
   // Per-particle critical time step from the summed stiffness of its bonds (eq. 9 of the paper,
   // in the block-Gershgorin form: 2 / sqrt(sum over the particle's bonds of the mass-scaled
   // stiffness)); infinite for a particle without bonds.
+  // Every bond set elastic (BondSet::elastic).
+  bool elastic() const;
   std::vector<double> critical_time_steps() const;
   // min over particles of critical_time_steps() (infinite without bonds).
   double critical_time_step() const;

@@ -10,6 +10,12 @@
 // and xi(2 / dt_crit) = beta / 2. With that reading eq. 10 is the large-beta limit of
 // Belytschko's bound dt <= (2 / omega_max)(sqrt(1 + xi^2) - xi) (docs/validation.md).
 //
+// With elastic bonds (Model::elastic) the stiffness-proportional force beta_K K v_{n+1/2} is
+// taken from the rate of the bond forces, beta_K (f(x_{n+1}) - f(x_n)) / dt: the drift makes
+// x_{n+1} - x_n = dt v_{n+1/2} exactly, so for a constant K both are the same force, and for the
+// co-rotational beams they differ by the geometric stiffness (of the order of the strain). It
+// costs a pass over the particles instead of a product over the bonds.
+//
 // A time step above the stability limit (omega_max by Lanczos iteration on M^-1/2 K M^-1/2,
 // damping included) is refused; a run whose energy grows past what the loads supplied is stopped
 // with a diagnosis (BlowUp), before anything is written.
@@ -28,11 +34,16 @@ class Group;
 
 namespace sfrc::dem {
 
+// How the stiffness-proportional damping force beta_K K v is computed: from the rate of the
+// bond forces where every bond set is elastic, else by the product (automatic), or always one way.
+enum class StiffnessDamping { automatic, force_rate, product };
+
 struct ExplicitSettings {
   double Ct = 0.3;          // safety factor of eq. 9 (the paper's DCB value)
   double time_step = 0;     // s; 0: Ct min dt_crit, then eq. 10
   double beta = 0;          // the paper's damping coefficient (eq. 10), dimensionless
   double alpha = 0;         // mass-proportional damping, 1/s
+  StiffnessDamping stiffness_damping = StiffnessDamping::automatic;
   // Local (non-viscous) damping, Cundall 1987: a force -lambda |f| sign(v) per component, which
   // opposes acceleration, not motion: it does not drag a body moved at a steady speed (mass-
   // proportional damping adds alpha M v to the reaction of a large-deflection test). 0 to 1.
@@ -64,6 +75,7 @@ struct Stability {
   int lanczos_iterations = 0;
   double beta_K = 0;        // stiffness-proportional damping coefficient, s
   double xi_max = 0;        // damping ratio at omega_max
+  bool force_rate_damping = false;  // beta_K K v from the rate of the bond forces
   double dt_limit = 0;      // Belytschko's bound at omega_max with xi_max, s
   double dt = 0;            // the time step used, s
   double added_mass = 0;    // selective mass scaling: added mass / total mass
@@ -130,6 +142,8 @@ class ExplicitSolver {
   // fd_, md_ = the damping forces and moments at velocities v, w (Rayleigh and local damping).
   void damping_forces(const double* v, const double* w, double t);
   void mass_and_local_damping(const double* v, const double* w, double t);  // damping_forces without K
+  // fd_, md_ += beta_K (f_ - f_previous_) / dt (the force rate: see the header comment).
+  void add_force_rate_damping();
   void prescribe(double t_from, double t_to, bool full_step);
   void check_growth();
 
@@ -140,6 +154,7 @@ class ExplicitSolver {
   std::vector<double> inv_m_, inv_i_;
   void kick(double t_force, bool damping_work);
   std::vector<double> f_, m_, fd_, md_;
+  std::vector<double> f_previous_, m_previous_;  // the bond forces of the step before (force-rate damping)
   std::vector<double> reaction_;
   std::vector<double> block_work_;  // per-block sums of the damping work (kick)
   double t_ = 0;
