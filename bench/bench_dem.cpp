@@ -85,7 +85,8 @@ StepTiming time_steps(Model& m, const ExplicitSettings& s, int steps) {
   return {(t1 - t0) / steps, (t3 - t2) / steps};
 }
 
-// The plain step, with the energies, with the paper's stiffness-proportional damping, on 1 and 2
+// The plain step, with the energies, with the paper's stiffness-proportional damping (from the
+// force rate, the default with these elastic beams, and by the stiffness product), on 1 and 2
 // threads (the bits do not depend on it), and for the DCB's specimen the same with the interface
 // links of the delamination scene on its mid-plane ("DCB mix"): ns per bond-step counts beams and
 // links alike.
@@ -97,18 +98,19 @@ void bench_explicit(const std::vector<std::size_t>& sizes, bool dcb) {
     // The DCB pipeline's 45 x 6 x 3 mm beam at compacity 0.59, or a cube.
     const Specimen sp = dcb ? specimen(n, {45e-3, 6e-3, 3e-3}, 0.59) : specimen(n, {edge, edge, edge});
     const int steps = n >= 300000 ? 100 : n >= 100000 ? 200 : 1000;
-    const char* names[6] = {"plain",
+    const char* names[7] = {"plain",
                             "energies tracked",
                             "energies + stiffness damping (beta 2)",
                             "DCB mix, energies tracked",
                             "volumetric term (b -0.4)",
-                            "volumetric term, energies + stiffness damping"};
+                            "volumetric term, energies + stiffness damping",
+                            "energies + stiffness damping by the product"};
     BeamLaw volumetric_law = kLaw;
     volumetric_law.volumetric = -0.4;
     for (int threads : {1, 2}) {
       omp_set_num_threads(threads);
       double plain = 0;
-      for (int variant = 0; variant < 6; ++variant) {
+      for (int variant = 0; variant < 7; ++variant) {
         if (dcb ? (variant != 0 && variant != 3) : variant == 3) continue;
         BuildReport br;
         BuildOptions o;
@@ -126,7 +128,7 @@ void bench_explicit(const std::vector<std::size_t>& sizes, bool dcb) {
           m = build_model(sp, {kLaw, kLaw, kLaw}, {1000, 1000}, o, &br);
           for (const auto& ph : physics.physics) ph->add_bonds(PhysicsBuild{sp, {kLaw, kLaw, kLaw}, br, "bench"}, m);
           links = m.bond_count() - m.beams()->size();
-        } else if (variant >= 4) {
+        } else if (variant == 4 || variant == 5) {
           m = build_model(sp, {volumetric_law, volumetric_law, volumetric_law}, {1000, 1000}, o, &br);
         } else {
           m = build_model(sp, {kLaw, kLaw, kLaw}, {1000, 1000}, o, &br);
@@ -134,7 +136,8 @@ void bench_explicit(const std::vector<std::size_t>& sizes, bool dcb) {
         ExplicitSettings s;
         s.mass_scaling = 0.05;
         s.track_energy = variant >= 1 && variant != 4;
-        s.beta = variant == 2 || variant == 5 ? 2.0 : 0.0;
+        s.beta = variant == 2 || variant == 5 || variant == 6 ? 2.0 : 0.0;
+        if (variant == 6) s.stiffness_damping = StiffnessDamping::product;
         s.lanczos_iterations = 50;
         const StepTiming t = time_steps(m, s, steps);
         const double bonds = static_cast<double>(m.bond_count());
