@@ -282,6 +282,39 @@ TEST(Bending, QuasiStaticRunGoesPastBrittleBreaksAndBalancesItsEnergy) {
                Error);
 }
 
+// The beams' geometric stiffness is in the Newton matrices of every linear solver: the multigrid-
+// preconditioned CG (whose solves then stop on their residual: the reactions of a stressed
+// structure's geometric stiffness do not balance) follows the direct solver's path past the first
+// brittle breaks, in as many Newton iterations.
+TEST(Bending, QuasiStaticMultigridRunFollowsTheDirectPath) {
+  const double G_c = 0.2;  // J/m^2: brittle in mode II (above)
+  const std::string model = single_fibre_model();
+  const std::string material = single_fibre_physics(G_c) + "output: {frames: 0}\n";
+  const Json linear = run("scene: bending\nsolver: linear-static\n" + material + "bending: {displacement: 0.3 mm}\n", {model},
+                          temp_path("bending_amg_linear.h5"));
+  const double onset = number(linear, "bending", "onset_deflection");
+  ASSERT_GT(onset, 0.0);
+  BendingRun runs[2];
+  double newton[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const std::string out = temp_path(k ? "bending_amg_quasi_static.h5" : "bending_direct_quasi_static.h5");
+    const Json j = run(fmt::format("scene: bending\nsolver: quasi-static\nlinear: {{solver: {}, tolerance: 1e-10}}\n"
+                                   "loading: {{profile: linear}}\nquasi_static: {{increments: 8, tolerance: 1e-6}}\n",
+                                   k ? "amg" : "direct") +
+                           material + fmt::format("bending: {{displacement: {:.17g} m}}\n", 2.0 * onset),
+                       {model}, out);
+    runs[k] = read_bending(out);
+    for (const Json& inc : j.find("solver_report")->find("increments")->items()) newton[k] += inc.find("iterations")->number();
+  }
+  ASSERT_EQ(runs[1].force.size(), runs[0].force.size());
+  EXPECT_GT(runs[0].broken.back(), 0.0);
+  for (std::size_t k = 0; k < runs[0].force.size(); ++k) {
+    EXPECT_NEAR(runs[1].force[k], runs[0].force[k], 1e-4 * runs[0].force.back()) << k;
+    EXPECT_EQ(runs[1].broken[k], runs[0].broken[k]) << k;
+  }
+  EXPECT_LE(newton[1], newton[0] + 2);
+}
+
 TEST(Bending, GroupsAreTheEdgeLinesAndTheSymmetryFaceTheyAreMeantToBe) {
   // On the half beam: the loading line is the upper edge at the symmetry face (x min, z max),
   // the support the lower edge at the far end (x max, z min), the symmetry group the particles

@@ -134,14 +134,14 @@ QuasiStaticSolver::QuasiStaticSolver(Model& model, Boundary boundary, const Quas
     const auto& c = boundary_.constraints[k];
     if (c.dof < 3) applied_[k] = model_.particles.x[3 * c.particle + c.dof] - c.base;
   }
-  // The beams' geometric stiffness in the Newton matrices of the direct solver. Not with an
-  // iterative one (nor with the volumetric term, whose solve is CG on the bonds' product): those
-  // check that the reactions of each solve balance, which a stressed structure's geometric
-  // stiffness (it resists a rigid rotation of its forces) does not give.
-  const bool direct = solves_directly(linear_, model_.size());
+  // The beams' geometric stiffness in advance_to's Newton matrices. A stressed structure's
+  // geometric stiffness resists a rigid rotation of its forces, so the reactions of a solve with
+  // it do not balance: its iterative solves stop on the residual alone (Newton's out-of-balance
+  // force, measured on the forces, is the check of the iterate).
   for (const auto& set : model_.bonds)
-    if (auto* beams = dynamic_cast<BeamBonds*>(set.get()); beams && direct && !beams->has_strain_averaging())
-      beams_.push_back(beams);
+    if (auto* beams = dynamic_cast<BeamBonds*>(set.get())) beams_.push_back(beams);
+  balance_linear_ = linear_;
+  if (!beams_.empty()) balance_linear_.balance_tolerance = std::numeric_limits<double>::infinity();
   if (s.control == QuasiStaticSettings::Control::displacement && s.damage != QuasiStaticSettings::Damage::newton)
     for (const auto& set : model_.bonds)
       if (auto* l = dynamic_cast<InterfaceLinks*>(set.get())) {
@@ -305,7 +305,7 @@ void QuasiStaticSolver::balance(double t, const std::vector<double>& prescribed,
     }
     // Solve K du = r with the prescribed increments (first iteration only).
     if (!system || refactor) {
-      system = std::make_unique<LinearSystem>(model_, boundary_, linear_);
+      system = std::make_unique<LinearSystem>(model_, boundary_, balance_linear_);
       if (lever_) lever_h_ = system->solve(zero, lever_g_);
     }
     refactor = false;

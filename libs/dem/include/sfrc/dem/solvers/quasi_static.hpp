@@ -195,6 +195,7 @@ class QuasiStaticSolver {
   Boundary boundary_;
   QuasiStaticSettings settings_;
   LinearSettings linear_;
+  LinearSettings balance_linear_;  // linear_ for advance_to's solves (with the geometric stiffness)
   std::vector<double> applied_;   // prescribed value reached per constraint
   std::vector<double> reaction_;  // per constraint
   double t_ = 0, external_ = 0;
