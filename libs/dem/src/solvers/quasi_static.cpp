@@ -33,6 +33,20 @@ constexpr int kGmresRestart = 40;
 // 17 (docs/validation.md).
 constexpr double kCrackStrength = 0.01;
 
+// The beams' geometric stiffness in the Newton matrices and in the products of their solves, for
+// the scope's life (the forces that the residual evaluates never see it).
+struct GeometricScope {
+  const std::vector<BeamBonds*>& beams;
+  explicit GeometricScope(const std::vector<BeamBonds*>& b) : beams(b) {
+    for (auto* set : beams) set->set_geometric_stiffness(true);
+  }
+  ~GeometricScope() {
+    for (auto* set : beams) set->set_geometric_stiffness(false);
+  }
+  GeometricScope(const GeometricScope&) = delete;
+  GeometricScope& operator=(const GeometricScope&) = delete;
+};
+
 // The convergence measures of an iterate: the out-of-balance force of the free DOFs (r, with
 // the prescribed rows zeroed) over the scale of the reactions and loads, and their balance.
 void measure(const std::vector<double>& r, const std::vector<double>& reactions, const std::vector<double>& loads,
@@ -258,17 +272,7 @@ void QuasiStaticSolver::balance(double t, const std::vector<double>& prescribed,
   // increment diverges on slender bodies, where axial forces from the rotation are large).
   std::unique_ptr<LinearSystem> system;
   const std::vector<double> zero(prescribed.size(), 0.0);
-  // The beams' geometric stiffness in the matrix and in the product of its solves (the forces
-  // that the residual evaluates never see it).
-  struct GeometricScope {
-    const std::vector<BeamBonds*>& beams;
-    explicit GeometricScope(const std::vector<BeamBonds*>& b) : beams(b) {
-      for (auto* set : beams) set->set_geometric_stiffness(true);
-    }
-    ~GeometricScope() {
-      for (auto* set : beams) set->set_geometric_stiffness(false);
-    }
-  } geometric(beams_);
+  const GeometricScope geometric(beams_);
   // The out-of-balance force with the constraints' reactions taken out (rep's measures updated).
   auto evaluate = [&] {
     std::vector<double> loads = point_loads;
