@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # sfrc-dem under mpiexec, end to end: a linear-static tensile test with PETSc on two processes
 # gives the moduli of one process with the factor; process 0 writes the output and the other's
-# replicated run leaves nothing behind; what is not distributed is refused on every process.
+# replicated run leaves nothing behind; a stopped quasi-static run resumes on two processes on the
+# path of one that was not stopped; what is not distributed is refused on every process.
 # Usage: mpi_cli.sh BIN_DIR MPIEXEC [MPIEXEC_FLAGS...]
 set -euo pipefail
 bin=$1
@@ -29,6 +30,47 @@ for k in ("E", "nu"):
     d = abs(a[k] - b[k]) / abs(a[k])
     print(f"{k}: one process {a[k]:.9g}, two {b[k]:.9g}, relative difference {d:.1e}")
     assert d < 1e-6, (k, d)
+PY
+
+# --resume on two processes: a quasi-static DCB stopped after 3 increments (as on Ctrl-C; a
+# checkpoint every 2) and resumed follows the path of the run that was not stopped. The processes
+# other than 0 resume from a copy of process 0's work folder. With `matrix: preconditioned` the
+# kept preconditioner is built again at the resumed state, so the path agrees to the solver's
+# tolerances, not to the bits (docs/user-guide.md).
+"$bin/sfrc-pack" -o dcb.h5 --set particles=600 --set compacity=0.55 --set 'box_size=[12 mm, 2 mm, 2 mm]' \
+  --set periodic=false --set seed=5 -q
+cat > dcb.yaml <<'YAML'
+scene: delamination
+solver: quasi-static
+physics: [beams, interface_links]
+material: {E_mu: 50 GPa, r_mu: 0.5, density: 1500 kg/m^3}
+interface_links: {normal_strength: 60 MPa, shear_strength: 60 MPa, G_Ic: 300 J/m^2, G_IIc: 300 J/m^2,
+                  precrack: {length: 4 mm}, contact: false}
+delamination: {test: DCB, displacement: 0.25 mm, E: 20 GPa}
+linear: {solver: petsc}
+quasi_static: {control: dissipation, increments: 10, max_iterations: 60, matrix: preconditioned}
+output: {frames: 2, series: 200, checkpoint_steps: 2}
+YAML
+"${mpiexec[@]}" -n 2 "$bin/sfrc-dem" dcb.yaml dcb.h5 -o whole.h5 -q
+set +e
+"${mpiexec[@]}" -n 2 -x SFRC_DEM_INTERRUPT_AFTER_STEPS=3 "$bin/sfrc-dem" dcb.yaml dcb.h5 -o resumed.h5 -q 2> stop.txt
+status=$?
+set -e
+[ "$status" -ne 0 ] || fail "the interrupted run did not stop"
+[ ! -e resumed.h5 ] || fail "the interrupted run wrote its output"
+[ -f .resumed.h5.work/checkpoint.h5 ] || fail "the interrupted run left no checkpoint: $(cat stop.txt)"
+"${mpiexec[@]}" -n 2 "$bin/sfrc-dem" dcb.yaml dcb.h5 -o resumed.h5 --resume 2> resume.txt
+grep -q "resumed from .* at increment [23]" resume.txt || fail "no resume: $(cat resume.txt)"
+[ ! -e .resumed.h5.work ] || fail "the resumed run left its work folder"
+/usr/bin/python3 - <<'PY' || fail "the resumed run and the uninterrupted one differ"
+import h5py, numpy as np
+a, b = h5py.File("whole.h5", "r")["series"], h5py.File("resumed.h5", "r")["series"]
+print(f"resume on two processes: {len(a['displacement'])} and {len(b['displacement'])} records")
+for name in ("displacement", "force", "opening", "crack_length", "energy_dissipated"):
+    x, y = a[name][()], b[name][()]
+    gap = abs(x[-1] - y[-1]) / max(np.max(np.abs(x)), 1e-300)
+    print(f"resume on two processes: final {name} within {gap:.1e} of the run that was not stopped")
+    assert gap < 1e-4, (name, gap)
 PY
 
 # The explicit solver is not distributed: refused by every process, nothing written.

@@ -4,7 +4,9 @@
 // the tensile scene with output.kind: effective, a file of kind `effective` (model "dem").
 // Under mpirun with several processes, every process runs the same model and only PETSc's
 // multigrid (linear.solver: petsc) is distributed; process 0 writes the output, the others
-// write theirs into a private temporary folder that is removed.
+// write theirs into a private temporary folder that is removed. --resume on several processes:
+// the others start from a copy of process 0's work folder (its checkpoint and snapshots; every
+// process holds the same state).
 #include <unistd.h>
 
 #include <cstdlib>
@@ -38,6 +40,12 @@ class PrivateOutput {
     fs::remove_all(folder_, ec);
   }
   const std::string& path() const { return path_; }
+  // Process 0's work folder (checkpoint, snapshots) copied into this one's, for --resume. Read
+  // before this process's first collective step, so process 0 cannot have changed it yet.
+  void take_work_folder_of(const std::string& output) const {
+    const fs::path from = dem::work_folder(output);
+    if (fs::exists(from)) fs::copy(from, dem::work_folder(path_), fs::copy_options::recursive);
+  }
 
  private:
   fs::path folder_;
@@ -70,13 +78,13 @@ int main(int argc, char** argv) {
                     "on " + std::to_string(mpi.size()) +
                         " processes sfrc-dem distributes only PETSc's solves (the explicit solver is shared-memory): "
                         "run one process, or set linear.solver: petsc");
-      if (inv.has_flag("resume"))
-        throw Error(ErrorContext{"(command line)", "--resume", "", "a run on one process"},
-                    "a run on several processes does not resume: run it again from the start");
     }
     inv.config_complete();
     std::unique_ptr<PrivateOutput> private_output;
-    if (mpi.rank() != 0) private_output = std::make_unique<PrivateOutput>(inv.output, mpi.rank());
+    if (mpi.rank() != 0) {
+      private_output = std::make_unique<PrivateOutput>(inv.output, mpi.rank());
+      if (inv.has_flag("resume")) private_output->take_work_folder_of(inv.output);
+    }
     dem::RunOptions o;
     o.inputs = inv.inputs;
     o.output = private_output ? private_output->path() : inv.output;
