@@ -172,6 +172,13 @@ std::string single_fibre_physics(double G_c) {
       G_c);
 }
 
+// The intact elastic model's linear-static run to 0.3 mm, written to temp_path(file): its report
+// has the onset, the deflection at which the first link reaches eq. 24.
+Json elastic_run(const std::string& model, const std::string& material, const std::string& file) {
+  return run("scene: bending\nsolver: linear-static\n" + material + "bending: {displacement: 0.3 mm}\n", {model},
+             temp_path(file));
+}
+
 }  // namespace
 
 TEST(Bending, SingleFibreDebondsAlongItsInterfaceAndBalancesItsEnergy) {
@@ -212,8 +219,7 @@ TEST(Bending, LinearOnsetPredictsWhereTheQuasiStaticRunFirstDamagesALink) {
   // link reaches eq. 24) against the quasi-static path: no damage one increment before, some at it.
   const std::string model = single_fibre_model();
   const std::string material = single_fibre_physics(5) + "output: {frames: 0}\n";
-  const Json linear = run("scene: bending\nsolver: linear-static\n" + material + "bending: {displacement: 0.3 mm}\n", {model},
-                          temp_path("bending_onset_linear.h5"));
+  const Json linear = elastic_run(model, material, "bending_onset_linear.h5");
   const double onset = number(linear, "bending", "onset_deflection");
   ASSERT_GT(onset, 0.0);
   ASSERT_LT(onset, 3e-4);
@@ -242,8 +248,7 @@ TEST(Bending, QuasiStaticRunGoesPastBrittleBreaksAndBalancesItsEnergy) {
   const double G_c = 0.2;  // J/m^2
   const std::string model = single_fibre_model();
   const std::string material = single_fibre_physics(G_c) + "output: {frames: 0}\n";
-  const Json linear = run("scene: bending\nsolver: linear-static\n" + material + "bending: {displacement: 0.3 mm}\n", {model},
-                          temp_path("bending_events_linear.h5"));
+  const Json linear = elastic_run(model, material, "bending_events_linear.h5");
   const double onset = number(linear, "bending", "onset_deflection");
   ASSERT_GT(onset, 0.0);
   const double links = number(linear, "interface_links", "links");
@@ -290,8 +295,7 @@ TEST(Bending, QuasiStaticMultigridRunFollowsTheDirectPath) {
   const double G_c = 0.2;  // J/m^2: brittle in mode II (above)
   const std::string model = single_fibre_model();
   const std::string material = single_fibre_physics(G_c) + "output: {frames: 0}\n";
-  const Json linear = run("scene: bending\nsolver: linear-static\n" + material + "bending: {displacement: 0.3 mm}\n", {model},
-                          temp_path("bending_amg_linear.h5"));
+  const Json linear = elastic_run(model, material, "bending_amg_linear.h5");
   const double onset = number(linear, "bending", "onset_deflection");
   ASSERT_GT(onset, 0.0);
   BendingRun runs[2];

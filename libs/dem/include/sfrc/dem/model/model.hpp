@@ -36,11 +36,11 @@ struct Model {
   // y = K x for interleaved vectors ([n][6]: displacements then rotations of each particle in,
   // forces then moments out), through split.
   void interleaved_stiffness_product(const double* x, double* y, SplitVectors& split) const;
+  // Every bond set elastic (BondSet::elastic).
+  bool elastic() const;
   // Per-particle critical time step from the summed stiffness of its bonds (eq. 9 of the paper,
   // in the block-Gershgorin form: 2 / sqrt(sum over the particle's bonds of the mass-scaled
   // stiffness)); infinite for a particle without bonds.
-  // Every bond set elastic (BondSet::elastic).
-  bool elastic() const;
   std::vector<double> critical_time_steps() const;
   // min over particles of critical_time_steps() (infinite without bonds).
   double critical_time_step() const;
