@@ -107,7 +107,7 @@ struct BeamPass {
   std::size_t mean_width = 1;
   const double *u = nullptr, *theta = nullptr;  // the field K is applied to
   double scale = 0;                             // the product is -scale K [u; theta]
-  double *force = nullptr, *product = nullptr, *energy = nullptr;
+  double *force = nullptr, *product = nullptr;
 };
 
 namespace {
@@ -154,9 +154,12 @@ struct BeamTile {
 }
 
 // With Volumetric, the axial force gains the volumetric term of the particles' mean strains
-// (beam.hpp) and e_axial its energy, c_b / 2 [(eps - ebar_i)^2 + (eps - ebar_j)^2].
-template <bool Forces, bool Product, bool Volumetric>
-[[gnu::always_inline]] inline void beam_tiles(const BeamPass& a, std::size_t begin, std::size_t end) {
+// (beam.hpp) and e_axial its energy, c_b / 2 [(eps - ebar_i)^2 + (eps - ebar_j)^2]. With Energy,
+// energy_sum[0..2] gains the axial, bending and torsion energies beam after beam in bond order
+// (the same bits as summing a per-beam array); without it no energy is evaluated.
+template <bool Forces, bool Product, bool Volumetric, bool Energy>
+[[gnu::always_inline]] inline void beam_tiles(const BeamPass& a, std::size_t begin, std::size_t end,
+                                              double* energy_sum) {
   BeamTile t;
   const double scale = a.scale;
   for (std::size_t first = begin; first < end; first += kTile) {
@@ -213,11 +216,13 @@ template <bool Forces, bool Product, bool Volumetric>
             {t.di[0][l], t.di[1][l], t.di[2][l]}, {t.dj[0][l], t.dj[1][l], t.dj[2][l]},
             {t.c[0][l], t.c[1][l], t.c[2][l], t.c[3][l]}, t.L0[l], k, t.kvl[l], 0.5 * t.kv[l] * (t.mean_i[l] + t.mean_j[l]));
         store_contribution(t.force, l, live, r.fj, r.mi, r.mj);
-        double e_axial = r.e_axial;
-        if constexpr (Volumetric) e_axial += volumetric_energy(r.length, t.L0[l], t.kv[l], t.mean_i[l], t.mean_j[l]);
-        t.energy[0][l] = live ? e_axial : 0.0;
-        t.energy[1][l] = live ? r.e_bending : 0.0;
-        t.energy[2][l] = live ? r.e_torsion : 0.0;
+        if constexpr (Energy) {
+          double e_axial = r.e_axial;
+          if constexpr (Volumetric) e_axial += volumetric_energy(r.length, t.L0[l], t.kv[l], t.mean_i[l], t.mean_j[l]);
+          t.energy[0][l] = live ? e_axial : 0.0;
+          t.energy[1][l] = live ? r.e_bending : 0.0;
+          t.energy[2][l] = live ? r.e_torsion : 0.0;
+        }
       }
       if constexpr (Product) {
         const V3 d = xj - xi;
@@ -231,10 +236,10 @@ template <bool Forces, bool Product, bool Volumetric>
     }
     for (std::size_t l = 0; l < count; ++l) {
       const std::size_t b = first + l;
-      if constexpr (Forces) {
+      if constexpr (Forces)
         for (std::size_t d = 0; d < kContributionStride; ++d) a.force[kContributionStride * b + d] = t.force[d][l];
-        for (int d = 0; d < 3; ++d) a.energy[3 * b + d] = t.energy[d][l];
-      }
+      if constexpr (Energy)
+        for (int d = 0; d < 3; ++d) energy_sum[d] += t.energy[d][l];
       if constexpr (Product)
         for (std::size_t d = 0; d < kContributionStride; ++d) a.product[kContributionStride * b + d] = t.product[d][l];
     }
@@ -245,24 +250,22 @@ template <bool Forces, bool Product, bool Volumetric>
 // -ffp-contract=off, so each lane does the scalar operations in the scalar order: every clone
 // gives the bits of the scalar loop.
 #define SFRC_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-SFRC_VECTOR_CLONES void beam_forces(const BeamPass& a, std::size_t begin, std::size_t end) {
-  beam_tiles<true, false, false>(a, begin, end);
-}
-SFRC_VECTOR_CLONES void beam_forces_and_product(const BeamPass& a, std::size_t begin, std::size_t end) {
-  beam_tiles<true, true, false>(a, begin, end);
-}
-SFRC_VECTOR_CLONES void beam_product(const BeamPass& a, std::size_t begin, std::size_t end) {
-  beam_tiles<false, true, false>(a, begin, end);
-}
-SFRC_VECTOR_CLONES void volumetric_beam_forces(const BeamPass& a, std::size_t begin, std::size_t end) {
-  beam_tiles<true, false, true>(a, begin, end);
-}
-SFRC_VECTOR_CLONES void volumetric_beam_forces_and_product(const BeamPass& a, std::size_t begin, std::size_t end) {
-  beam_tiles<true, true, true>(a, begin, end);
-}
-SFRC_VECTOR_CLONES void volumetric_beam_product(const BeamPass& a, std::size_t begin, std::size_t end) {
-  beam_tiles<false, true, true>(a, begin, end);
-}
+// One kernel per (pass, volumetric term, energies) of beam_tiles.
+#define SFRC_BEAM_KERNEL(name, forces, product, volumetric, energy)                                   \
+  SFRC_VECTOR_CLONES void name(const BeamPass& a, std::size_t begin, std::size_t end, double* energy_sum) { \
+    beam_tiles<forces, product, volumetric, energy>(a, begin, end, energy_sum);                        \
+  }
+SFRC_BEAM_KERNEL(beam_forces, true, false, false, false)
+SFRC_BEAM_KERNEL(beam_forces_energy, true, false, false, true)
+SFRC_BEAM_KERNEL(beam_forces_and_product, true, true, false, false)
+SFRC_BEAM_KERNEL(beam_forces_energy_and_product, true, true, false, true)
+SFRC_BEAM_KERNEL(beam_product, false, true, false, false)
+SFRC_BEAM_KERNEL(volumetric_beam_forces, true, false, true, false)
+SFRC_BEAM_KERNEL(volumetric_beam_forces_energy, true, false, true, true)
+SFRC_BEAM_KERNEL(volumetric_beam_forces_and_product, true, true, true, false)
+SFRC_BEAM_KERNEL(volumetric_beam_forces_energy_and_product, true, true, true, true)
+SFRC_BEAM_KERNEL(volumetric_beam_product, false, true, true, false)
+#undef SFRC_BEAM_KERNEL
 #undef SFRC_VECTOR_CLONES
 
 // The volumetric term's first pass over beams [begin, end): c_b eps_b and, with Width 2, c_b d eps_b
@@ -294,17 +297,19 @@ SFRC_VECTOR_CLONES void configuration_and_field_strains(const std::uint32_t* ij,
 }
 #undef SFRC_VECTOR_CLONES
 
-void forces_kernel(const BeamPass& a, std::size_t begin, std::size_t end) {
-  if (a.volumetric) volumetric_beam_forces(a, begin, end);
-  else beam_forces(a, begin, end);
+// energy_sum: null for no energies, else the three sums of the beams [begin, end) are added to it.
+void forces_kernel(const BeamPass& a, std::size_t begin, std::size_t end, double* energy_sum) {
+  if (a.volumetric) (energy_sum ? volumetric_beam_forces_energy : volumetric_beam_forces)(a, begin, end, energy_sum);
+  else (energy_sum ? beam_forces_energy : beam_forces)(a, begin, end, energy_sum);
 }
-void forces_and_product_kernel(const BeamPass& a, std::size_t begin, std::size_t end) {
-  if (a.volumetric) volumetric_beam_forces_and_product(a, begin, end);
-  else beam_forces_and_product(a, begin, end);
+void forces_and_product_kernel(const BeamPass& a, std::size_t begin, std::size_t end, double* energy_sum) {
+  if (a.volumetric)
+    (energy_sum ? volumetric_beam_forces_energy_and_product : volumetric_beam_forces_and_product)(a, begin, end, energy_sum);
+  else (energy_sum ? beam_forces_energy_and_product : beam_forces_and_product)(a, begin, end, energy_sum);
 }
 void product_kernel(const BeamPass& a, std::size_t begin, std::size_t end) {
-  if (a.volumetric) volumetric_beam_product(a, begin, end);
-  else beam_product(a, begin, end);
+  if (a.volumetric) volumetric_beam_product(a, begin, end, nullptr);
+  else beam_product(a, begin, end, nullptr);
 }
 
 }  // namespace
@@ -356,11 +361,9 @@ void BeamBonds::forces_loop(const Particles& p, double* f, double* m, BondEnergy
   const std::size_t blocks = (nb + kSumBlock - 1) / kSumBlock;
   contributions_.resize(kContributionStride * nb);
   if (damping) product_.resize(kContributionStride * nb);
-  bond_energy_.resize(3 * nb);
   if constexpr (Energy) block_energy_.assign(3 * blocks, 0.0);
   BeamPass a = pass(p, damping ? 2 : 1);
   a.force = contributions_.data();
-  a.energy = bond_energy_.data();
   if (damping) {
     a.u = damping->v;
     a.theta = damping->w;
@@ -373,19 +376,9 @@ void BeamBonds::forces_loop(const Particles& p, double* f, double* m, BondEnergy
 #pragma omp for schedule(static)
     for (std::size_t block = 0; block < blocks; ++block) {
       const std::size_t begin = block * kSumBlock, end = std::min(nb, (block + 1) * kSumBlock);
-      if (damping) forces_and_product_kernel(a, begin, end);
-      else forces_kernel(a, begin, end);
-      if constexpr (Energy) {
-        double ea = 0, eb = 0, et = 0;
-        for (std::size_t b = begin; b < end; ++b) {
-          ea += bond_energy_[3 * b];
-          eb += bond_energy_[3 * b + 1];
-          et += bond_energy_[3 * b + 2];
-        }
-        block_energy_[3 * block] = ea;
-        block_energy_[3 * block + 1] = eb;
-        block_energy_[3 * block + 2] = et;
-      }
+      double* energy_sum = Energy ? &block_energy_[3 * block] : nullptr;
+      if (damping) forces_and_product_kernel(a, begin, end, energy_sum);
+      else forces_kernel(a, begin, end, energy_sum);
     }
     if (damping) gather_.add(a.force, f, m, a.product, damping->f, damping->m);
     else gather_.add(a.force, f, m);
@@ -691,7 +684,7 @@ StrainAveraging BeamBonds::strain_averaging(const Particles& p) const {
 }
 
 void BeamBonds::release_scratch() {
-  for (std::vector<double>* v : {&contributions_, &product_, &bond_energy_, &block_energy_, &bond_strain_, &mean_strain_})
+  for (std::vector<double>* v : {&contributions_, &product_, &block_energy_, &bond_strain_, &mean_strain_})
     std::vector<double>().swap(*v);
 }
 
@@ -699,7 +692,7 @@ std::size_t BeamBonds::bytes() const {
   return ij_.size() * 4 + (L0_.size() + dir_.size() + c_.size() + stress_scale_.size() + strength_.size()) * 8 +
          k_.size() * sizeof(BeamStiffness) + kind_.size() + alive_.size() + gather_.bytes() +
          (volumetric_.size() + inverse_weight_.size() + bond_strain_.size() + mean_strain_.size()) * 8 +
-         (kContributionStride + 3) * L0_.size() * sizeof(double);  // force and energy scratch
+         kContributionStride * L0_.size() * sizeof(double);  // force scratch
 }
 
 }  // namespace sfrc::dem

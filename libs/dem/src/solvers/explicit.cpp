@@ -277,13 +277,16 @@ void ExplicitSolver::damping_forces(const double* v, const double* w, double t) 
   if (stability_.beta_K > 0) model_.stiffness_product(v, w, stability_.beta_K, fd_.data(), md_.data());
 }
 
-void ExplicitSolver::add_force_rate_damping() {
+void ExplicitSolver::force_rate_damping(const double* v, const double* w, double t) {
   const std::size_t n3 = f_.size();
   const double rate = stability_.beta_K / stability_.dt;
+  const bool alone = settings_.alpha == 0 && settings_.local_damping == 0;  // one pass: no other damping to add to
+  if (!alone) mass_and_local_damping(v, w, t);
 #pragma omp parallel for schedule(static) if (n3 > 3 * kParallelParticles)
   for (std::size_t k = 0; k < n3; ++k) {
-    fd_[k] += rate * (f_[k] - f_previous_[k]);
-    md_[k] += rate * (m_[k] - m_previous_[k]);
+    const double fk = rate * (f_[k] - f_previous_[k]), mk = rate * (m_[k] - m_previous_[k]);
+    fd_[k] = alone ? fk : fd_[k] + fk;
+    md_[k] = alone ? mk : md_[k] + mk;
   }
 }
 
@@ -425,8 +428,7 @@ void ExplicitSolver::step() {
     m_.swap(m_previous_);
     compute_forces(settings_.track_energy || check);
     model_.commit();
-    mass_and_local_damping(v, w, t_damping);
-    add_force_rate_damping();
+    force_rate_damping(v, w, t_damping);
   } else if (stability_.beta_K > 0 && settings_.local_damping == 0) {
     mass_and_local_damping(v, w, t_damping);
     const Damping damping{v, w, stability_.beta_K, fd_.data(), md_.data()};

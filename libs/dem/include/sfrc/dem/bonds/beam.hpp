@@ -218,7 +218,6 @@ class BeamBonds final : public BondSet {
   BondGather gather_;
   std::vector<double> contributions_;          // [m][kContributionStride], scratch of the force pass
   mutable std::vector<double> product_;        // [m][kContributionStride], scratch of the stiffness product
-  std::vector<double> bond_energy_;            // [m][3], scratch of the energy sums
   std::vector<double> block_energy_;           // [blocks][3]
 };
 

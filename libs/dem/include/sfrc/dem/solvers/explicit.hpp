@@ -142,8 +142,9 @@ class ExplicitSolver {
   // fd_, md_ = the damping forces and moments at velocities v, w (Rayleigh and local damping).
   void damping_forces(const double* v, const double* w, double t);
   void mass_and_local_damping(const double* v, const double* w, double t);  // damping_forces without K
-  // fd_, md_ += beta_K (f_ - f_previous_) / dt (the force rate: see the header comment).
-  void add_force_rate_damping();
+  // damping_forces with K v taken from the force rate: fd_, md_ = mass and local damping at v, w
+  // + beta_K (f_ - f_previous_) / dt (see the header comment).
+  void force_rate_damping(const double* v, const double* w, double t);
   void prescribe(double t_from, double t_to, bool full_step);
   void check_growth();
 
