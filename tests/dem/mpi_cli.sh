@@ -33,10 +33,9 @@ for k in ("E", "nu"):
 PY
 
 # --resume on two processes: a quasi-static DCB stopped after 3 increments (as on Ctrl-C; a
-# checkpoint every 2) and resumed follows the path of the run that was not stopped. The processes
-# other than 0 resume from a copy of process 0's work folder. With `matrix: preconditioned` the
-# kept preconditioner is built again at the resumed state, so the path agrees to the solver's
-# tolerances, not to the bits (docs/user-guide.md).
+# checkpoint every 2) and resumed gives the bits of the run that was not stopped. The processes
+# other than 0 resume from a copy of process 0's work folder; the kept preconditioner (`matrix:
+# preconditioned`) is built again from the model state the checkpoint holds for it.
 "$bin/sfrc-pack" -o dcb.h5 --set particles=600 --set compacity=0.55 --set 'box_size=[12 mm, 2 mm, 2 mm]' \
   --set periodic=false --set seed=5 -q
 cat > dcb.yaml <<'YAML'
@@ -68,9 +67,9 @@ a, b = h5py.File("whole.h5", "r")["series"], h5py.File("resumed.h5", "r")["serie
 print(f"resume on two processes: {len(a['displacement'])} and {len(b['displacement'])} records")
 for name in ("displacement", "force", "opening", "crack_length", "energy_dissipated"):
     x, y = a[name][()], b[name][()]
-    gap = abs(x[-1] - y[-1]) / max(np.max(np.abs(x)), 1e-300)
-    print(f"resume on two processes: final {name} within {gap:.1e} of the run that was not stopped")
-    assert gap < 1e-4, (name, gap)
+    gap = np.max(np.abs(x - y)) / max(np.max(np.abs(x)), 1e-300) if len(x) == len(y) else float("inf")
+    print(f"resume on two processes: {name} differs by {gap:.1e} of its largest value")
+    assert np.array_equal(x, y), (name, gap)
 PY
 
 # The explicit solver is not distributed: refused by every process, nothing written.

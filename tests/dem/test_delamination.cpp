@@ -137,12 +137,11 @@ TEST(Delamination, CrackTipControlAndStaggeredDamageFollowPropagationWhereNewton
 }
 
 // A quasi-static run interrupted between increments (twice) and resumed gives the same bits as
-// the uninterrupted run: the series, the links' damage and the final state (the path following
-// starts every increment from a fresh Newton matrix, so the checkpoint holds all it needs).
+// the uninterrupted run: the series, the links' damage, the final state and the counters.
 namespace {
 
-void expect_resume_gives_the_same_bits(const std::string& settings, const std::string& name) {
-  const std::string yaml = dcb_scene("4 mm", "0.25 mm", quasi_static(settings));
+void expect_resume_gives_the_same_bits(const std::string& solver, const std::string& name) {
+  const std::string yaml = dcb_scene("4 mm", "0.25 mm", solver);
   const std::string full = temp_path(name + "_full.h5"), part = temp_path(name + "_part.h5");
   const Json jf = run(yaml, {qs_specimen()}, full);
   std::filesystem::remove(part);
@@ -175,31 +174,23 @@ void expect_resume_gives_the_same_bits(const std::string& settings, const std::s
 }  // namespace
 
 TEST(Delamination, QuasiStaticResumeGivesTheSameBitsAsAnUninterruptedRun) {
-  expect_resume_gives_the_same_bits("{control: dissipation, increments: 10, max_iterations: 60}", "dcb_qs_resume");
+  expect_resume_gives_the_same_bits(quasi_static("{control: dissipation, increments: 10, max_iterations: 60}"),
+                                    "dcb_qs_resume");
 }
 
-// The preconditioned Newton matrix keeps K0 across increments, and a resumed run starts from a
-// fresh one: it follows the uninterrupted run's path to the solver's tolerance (the same
-// increments and crack; displacements and forces to 1e-5, the path constraint being met to 1e-4
-// of its step), not bit for bit.
-TEST(Delamination, PreconditionedQuasiStaticResumeFollowsTheUninterruptedPathToTheTolerance) {
-  const std::string yaml = dcb_scene(
-      "4 mm", "0.25 mm", quasi_static("{control: dissipation, increments: 10, max_iterations: 60, matrix: preconditioned}"));
-  const std::string full = temp_path("dcb_qs_pre_resume_full.h5"), part = temp_path("dcb_qs_pre_resume_part.h5");
-  const Json jf = run(yaml, {qs_specimen()}, full);
-  std::filesystem::remove(part);
-  EXPECT_THROW(run(yaml, {qs_specimen()}, part, false, 4), Error);
-  const Json jp = run(yaml, {qs_specimen()}, part, true);
-  EXPECT_EQ(number(jp, "solver_report", "resumed_after_increment"), 4.0);
-  const DcbRun a = read_dcb(full), b = read_dcb(part);
-  ASSERT_EQ(a.F.size(), b.F.size());
-  double peak = 0;
-  for (double f : a.F) peak = std::max(peak, std::fabs(f));
-  for (std::size_t k = 0; k < a.F.size(); ++k) {
-    EXPECT_NEAR(b.d[k], a.d[k], 1e-5 * a.d.back()) << k;
-    EXPECT_NEAR(b.F[k], a.F[k], 1e-5 * peak) << k;
-    EXPECT_EQ(b.a[k], a.a[k]) << k;
-  }
+// matrix: preconditioned keeps K0 across increments (and checkpoints): the resumed run builds it
+// again from the model state it was built at, with the updated factor's changed links in the
+// batches they joined in (direct), or the multigrid hierarchy (amg).
+TEST(Delamination, PreconditionedQuasiStaticResumeGivesTheSameBitsWithTheFactor) {
+  expect_resume_gives_the_same_bits(
+      quasi_static("{control: dissipation, increments: 10, max_iterations: 60, matrix: preconditioned}"),
+      "dcb_qs_pre_resume");
+}
+
+TEST(Delamination, PreconditionedQuasiStaticResumeGivesTheSameBitsWithMultigrid) {
+  expect_resume_gives_the_same_bits("solver: quasi-static\nlinear: {solver: amg}\nquasi_static: {control: dissipation, "
+                                    "increments: 10, max_iterations: 60, matrix: preconditioned}",
+                                    "dcb_qs_pre_resume_amg");
 }
 
 // dissipation_area sizes the dissipation step as G_c times a crack area: with the area of four

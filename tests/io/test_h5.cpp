@@ -93,6 +93,33 @@ TEST(H5, LargeDatasetsAreChunkedAndCompressed) {
   EXPECT_EQ(f.read<std::uint8_t>("grid"), grid);
 }
 
+// A snapshot held in memory (nothing on disk) copies into a file on disk with its datasets,
+// units and attributes; a copy onto an existing name is refused and leaves it as it was.
+TEST(H5, InMemoryGroupCopiesIntoAFileAndNeverOverwrites) {
+  const std::string path = temp_path("copy_target.h5");
+  const std::vector<double> big(300000, 0.25), small{1.0, -2.0, 3.5};
+  {
+    File memory = File::in_memory("snapshot");
+    Group g = memory.create_group("state");
+    g.write("big", big, {100000, 3}, "m");
+    g.create_group("inner").write("small", small, {3}, "N");
+    g.set_attribute("count", std::int64_t{7});
+    EXPECT_FALSE(fs::exists("snapshot"));
+    File f = File::create(path);
+    f.create_group("old").write("small", small, {3}, "N");
+    f.create_group("target").copy_group(g, "state");
+    const std::string message = message_of([&] { f.copy_group(g, "old"); });
+    EXPECT_NE(message.find("already exists"), std::string::npos) << message;
+    EXPECT_NE(message.find("old"), std::string::npos) << message;
+  }
+  const File f = File::open_read(path);
+  EXPECT_EQ(f.read<double>("target/state/big", {100000, 3}, "m"), big);
+  EXPECT_EQ(f.read<double>("target/state/inner/small", {3}, "N"), small);
+  EXPECT_EQ(f.group("target/state").attribute_number("count"), 7.0);
+  EXPECT_EQ(f.read<double>("old/small", {3}, "N"), small);
+  EXPECT_FALSE(f.exists("old/big"));
+}
+
 TEST(H5, NotAnHdf5File) {
   const std::string path = temp_path("not.h5");
   std::ofstream(path) << "plain text";

@@ -164,6 +164,15 @@ Group Group::group(const std::string& name) const {
   return Group(std::move(g), file_, full(name));
 }
 
+void Group::copy_group(const Group& source, const std::string& name) {
+  silence();
+  if (path_exists(id(), name)) fail(name, "already exists: not overwritten by a copy");
+  Handle lcpl(H5Pcreate(H5P_LINK_CREATE), close_plist);
+  H5Pset_create_intermediate_group(lcpl.get(), 1);
+  if (H5Ocopy(source.id(), ".", id(), name.c_str(), H5P_DEFAULT, lcpl.get()) < 0)
+    fail(name, "cannot copy the group " + source.path() + " of " + source.file_name() + " here");
+}
+
 bool Group::exists(const std::string& name) const {
   silence();
   return path_exists(id(), name);
@@ -419,6 +428,22 @@ File File::create(const std::string& path) {
   File out;
   out.handle_ = std::move(f);
   out.file_ = path;
+  out.path_ = "/";
+  return out;
+}
+
+File File::in_memory(const std::string& name) {
+  silence();
+  constexpr std::size_t kGrowBy = 1 << 20;  // bytes the core driver adds at a time
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), close_plist);
+  H5Pset_fapl_core(fapl.get(), kGrowBy, 0);  // no backing store
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE), close_plist);
+  H5Pset_obj_track_times(fcpl.get(), 0);
+  Handle f(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), close_file);
+  if (!f.valid()) throw Error(ErrorContext{name, "", "", ""}, "cannot create the in-memory HDF5 file");
+  File out;
+  out.handle_ = std::move(f);
+  out.file_ = name;
   out.path_ = "/";
   return out;
 }

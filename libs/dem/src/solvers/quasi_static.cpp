@@ -211,6 +211,17 @@ void QuasiStaticSolver::save(io::Group& g) const {
   s.set_attribute("column_solves", static_cast<std::int64_t>(column_solves()));
   s.write("applied", applied_, {applied_.size()}, "m or rad");
   s.write("reaction", reaction_, {reaction_.size()}, "N or N m");
+  if (preconditioner_state_) {
+    io::Group k = s.create_group("preconditioner");
+    k.copy_group(preconditioner_state_->group("state"), "state");
+    k.set_attribute("refresh_due", static_cast<std::int64_t>(refresh_due_));
+    k.set_attribute("newton_tangent", static_cast<std::int64_t>(newton_tangent_));
+    k.set_attribute("first_krylov_iterations", static_cast<std::int64_t>(first_krylov_iterations_));
+    if (updated_) {
+      io::Group changed = k.create_group("changed_links");
+      updated_->save(changed);
+    }
+  }
 }
 
 void QuasiStaticSolver::load(const io::Group& g) {
@@ -224,6 +235,7 @@ void QuasiStaticSolver::load(const io::Group& g) {
   column_solves_before_ = static_cast<int>(s.attribute_integer("column_solves", 0, std::numeric_limits<int>::max()));
   applied_ = s.read<double>("applied", {applied_.size()});
   reaction_ = s.read<double>("reaction", {reaction_.size()});
+  if (!krylov_scale_.empty() && s.exists("preconditioner")) restore_preconditioner(g, s.group("preconditioner"));
   residual({}, &bond_energy_);  // the elastic energy (and the links' trial state) of the loaded state
 }
 
@@ -552,11 +564,11 @@ void QuasiStaticSolver::prepare_newton_matrix(IncrementReport& rep, bool with_ta
     ++(with_tangent ? rep.tangent_matrices : rep.secant_matrices);
     return;
   }
-  if (fresh || !updated_->ready()) updated_->refactor(model_, kMatrixFloor);
+  if (fresh || !updated_->ready()) refactor_updated();
   auto update = [&](bool t) {
     auto status = updated_->update(model_, t, kMatrixFloor, settings_.max_updated_links);
     if (status == WoodburySystem::Status::full) {
-      updated_->refactor(model_, kMatrixFloor);
+      refactor_updated();
       status = updated_->update(model_, t, kMatrixFloor, settings_.max_updated_links);
     }
     return status == WoodburySystem::Status::ok;
@@ -660,18 +672,61 @@ LinearSolution QuasiStaticSolver::krylov_solve(const std::vector<double>& prescr
 void QuasiStaticSolver::rebuild_preconditioner() {
   first_krylov_iterations_ = -1;
   if (!updated_) {
-    LinearSettings settings = linear_;
-    settings.amg.strength = std::max(settings.amg.strength, kCrackStrength);
-    const LinkMatrixScope scope(links_, false, kMatrixFloor);
-    preconditioner_ = std::make_unique<LinearSystem>(model_, boundary_, settings);
+    preconditioner_ = iterative_k0();
     ++factorisations_;
+    remember_preconditioner_state();
     return;
   }
-  updated_->refactor(model_, kMatrixFloor);
+  refactor_updated();
   const auto ok = WoodburySystem::Status::ok;
   if (updated_->update(model_, newton_tangent_, kMatrixFloor, settings_.max_updated_links) != ok &&
       updated_->update(model_, false, kMatrixFloor, settings_.max_updated_links) != ok)
     throw Error("the refactorised Newton matrix takes no update of its links");
+}
+
+std::unique_ptr<LinearSystem> QuasiStaticSolver::iterative_k0() {
+  LinearSettings settings = linear_;
+  settings.amg.strength = std::max(settings.amg.strength, kCrackStrength);
+  const LinkMatrixScope scope(links_, false, kMatrixFloor);
+  return std::make_unique<LinearSystem>(model_, boundary_, settings);
+}
+
+void QuasiStaticSolver::refactor_updated() {
+  updated_->refactor(model_, kMatrixFloor);
+  remember_preconditioner_state();
+}
+
+void QuasiStaticSolver::remember_preconditioner_state() {
+  if (krylov_scale_.empty()) return;  // K0 lives within an increment: nothing to checkpoint
+  preconditioner_state_.reset();     // one in-memory file of this name at a time
+  preconditioner_state_ = std::make_unique<io::File>(io::File::in_memory("preconditioner state"));
+  io::Group g = preconditioner_state_->create_group("state");
+  save_model_state(g, model_);
+}
+
+// K0 as the interrupted run had it: built at its saved model state (the links' trial state
+// evaluated there, as when it was built), the changed links' columns solved again in their
+// batches; then the checkpoint's own state back. The counters stay those of the interrupted run.
+void QuasiStaticSolver::restore_preconditioner(const io::Group& checkpoint, const io::Group& saved) {
+  const int factorisations_then = factorisations(), column_solves_then = column_solves();
+  refresh_due_ = saved.attribute_integer("refresh_due", 0, 1) != 0;
+  newton_tangent_ = saved.attribute_integer("newton_tangent", 0, 1) != 0;
+  first_krylov_iterations_ =
+      static_cast<int>(saved.attribute_integer("first_krylov_iterations", -1, std::numeric_limits<int>::max()));
+  const io::Group state = saved.group("state");
+  load_model_state(state, model_);
+  residual({}, nullptr);
+  if (updated_) {
+    updated_->refactor(model_, kMatrixFloor);
+    updated_->restore(saved.group("changed_links"));
+  } else {
+    preconditioner_ = iterative_k0();
+  }
+  preconditioner_state_ = std::make_unique<io::File>(io::File::in_memory("preconditioner state"));
+  preconditioner_state_->copy_group(state, "state");
+  load_model_state(checkpoint, model_);
+  factorisations_before_ += factorisations_then - factorisations();
+  column_solves_before_ += column_solves_then - column_solves();
 }
 
 void QuasiStaticSolver::add_external_work(const std::vector<double>& previous_reaction, const std::vector<double>& moved,

@@ -5,6 +5,7 @@
 
 #include "sfrc/core/error.hpp"
 #include "sfrc/dem/bonds/interface_links.hpp"
+#include "sfrc/io/h5.hpp"
 
 namespace sfrc::dem {
 
@@ -54,6 +55,7 @@ WoodburySystem::WoodburySystem(const Boundary& boundary, const LinearSettings& s
 void WoodburySystem::refactor(const Model& model, double floor) {
   k0_.reset();
   members_.clear();
+  batch_ends_.clear();
   z_.clear();
   w_.clear();
   c_.clear();
@@ -70,6 +72,43 @@ void WoodburySystem::refactor(const Model& model, double floor) {
     V3 hi, hj;
     for (std::size_t b = 0; b < set.size(); ++b) set.link_matrix(model.particles, b, &k0_links_[s][9 * b], hi, hj);
   }
+}
+
+// New columns of Z = K0^-1 U (three solves per new link, one multi-column solve), then W = U^T Z
+// grown to 3m x 3m.
+void WoodburySystem::solve_new_columns(std::size_t before) {
+  const std::size_t m = members_.size(), r = 3 * m, n6 = 6 * n_;
+  const std::size_t fresh = 3 * (m - before);
+  std::vector<double> columns(fresh * n6, 0.0);
+  for (std::size_t a = before; a < m; ++a) {
+    const Member& mb = members_[a];
+    for (int row = 0; row < 3; ++row) {
+      double* column = &columns[(3 * (a - before) + row) * n6];
+      for (int d = 0; d < 6; ++d) {
+        column[6 * mb.i + d] = mb.B[row][d];
+        column[6 * mb.j + d] = mb.B[row][6 + d];
+      }
+    }
+  }
+  const std::vector<double> z = k0_->solve_held(columns, fresh);
+  column_solves_ += static_cast<int>(fresh);
+  z_.insert(z_.end(), z.begin(), z.end());
+  std::vector<double> w(r * r, 0.0);
+  const std::size_t r0 = 3 * before;
+  for (std::size_t x = 0; x < r0; ++x)
+    for (std::size_t y = 0; y < r0; ++y) w[x * r + y] = w_[x * r0 + y];
+  for (std::size_t x = 0; x < r; ++x) {
+    const Member& mx = members_[x / 3];
+    const double* bx = mx.B[x % 3];
+    for (std::size_t y = (x < r0 ? r0 : 0); y < r; ++y) {
+      const double* z = &z_[y * n6];
+      double v = 0;
+      for (int d = 0; d < 6; ++d) v += bx[d] * z[6 * mx.i + d] + bx[6 + d] * z[6 * mx.j + d];
+      w[x * r + y] = v;
+    }
+  }
+  w_ = std::move(w);
+  batch_ends_.push_back(m);
 }
 
 WoodburySystem::Status WoodburySystem::update(const Model& model, bool tangent, double floor, std::size_t max_changed) {
@@ -113,41 +152,8 @@ WoodburySystem::Status WoodburySystem::update(const Model& model, bool tangent, 
       k_now.insert(k_now.end(), k, k + 9);
     }
   }
-  const std::size_t m = members_.size(), r = 3 * m, n6 = 6 * n_;
-  // New columns of Z = K0^-1 U (three solves per new link), then W = U^T Z grown to 3m x 3m.
-  if (m > before) {
-    // One multi-column solve for the new links' columns.
-    const std::size_t fresh = 3 * (m - before);
-    std::vector<double> columns(fresh * n6, 0.0);
-    for (std::size_t a = before; a < m; ++a) {
-      const Member& mb = members_[a];
-      for (int row = 0; row < 3; ++row) {
-        double* column = &columns[(3 * (a - before) + row) * n6];
-        for (int d = 0; d < 6; ++d) {
-          column[6 * mb.i + d] = mb.B[row][d];
-          column[6 * mb.j + d] = mb.B[row][6 + d];
-        }
-      }
-    }
-    const std::vector<double> z = k0_->solve_held(columns, fresh);
-    column_solves_ += static_cast<int>(fresh);
-    z_.insert(z_.end(), z.begin(), z.end());
-    std::vector<double> w(r * r, 0.0);
-    const std::size_t r0 = 3 * before;
-    for (std::size_t x = 0; x < r0; ++x)
-      for (std::size_t y = 0; y < r0; ++y) w[x * r + y] = w_[x * r0 + y];
-    for (std::size_t x = 0; x < r; ++x) {
-      const Member& mx = members_[x / 3];
-      const double* bx = mx.B[x % 3];
-      for (std::size_t y = (x < r0 ? r0 : 0); y < r; ++y) {
-        const double* z = &z_[y * n6];
-        double v = 0;
-        for (int d = 0; d < 6; ++d) v += bx[d] * z[6 * mx.i + d] + bx[6 + d] * z[6 * mx.j + d];
-        w[x * r + y] = v;
-      }
-    }
-    w_ = std::move(w);
-  }
+  if (members_.size() > before) solve_new_columns(before);
+  const std::size_t m = members_.size(), r = 3 * m;
   // C = diag(k - k0) and M = I + C W.
   c_.assign(9 * m, 0.0);
   for (std::size_t a = 0; a < m; ++a)
@@ -165,6 +171,58 @@ WoodburySystem::Status WoodburySystem::update(const Model& model, bool tangent, 
       out[3 * a + row] += 1.0;
     }
   return lu_factorise(lu_, piv_, r) ? Status::ok : Status::singular;
+}
+
+void WoodburySystem::save(io::Group& g) const {
+  const std::size_t m = members_.size();
+  std::vector<std::uint64_t> set(m), link(m), ends(batch_ends_.begin(), batch_ends_.end());
+  std::vector<std::uint32_t> pair(2 * m);
+  std::vector<double> lever(36 * m), k0(9 * m);
+  for (std::size_t a = 0; a < m; ++a) {
+    const Member& mb = members_[a];
+    set[a] = mb.set;
+    link[a] = mb.link;
+    pair[2 * a] = mb.i;
+    pair[2 * a + 1] = mb.j;
+    std::copy(&mb.B[0][0], &mb.B[0][0] + 36, &lever[36 * a]);
+    std::copy(mb.k0, mb.k0 + 9, &k0[9 * a]);
+  }
+  g.write("set", set, {m}, "1");
+  g.write("link", link, {m}, "1");
+  g.write("pair", pair, {m, 2}, "1");
+  g.write("lever", lever, {m, 3, 12}, "1 or m");
+  g.write("k0", k0, {m, 9}, "N/m");
+  g.write("batch_end", ends, {ends.size()}, "1");
+}
+
+void WoodburySystem::restore(const io::Group& g) {
+  if (!k0_ || !members_.empty()) throw Error("WoodburySystem::restore without a fresh refactor");
+  const auto set = g.read<std::uint64_t>("set", {0}, "1");
+  const std::size_t m = set.size();
+  const auto link = g.read<std::uint64_t>("link", {m}, "1");
+  const auto pair = g.read<std::uint32_t>("pair", {m, 2}, "1");
+  const auto lever = g.read<double>("lever", {m, 3, 12}, "1 or m");
+  const auto k0 = g.read<double>("k0", {m, 9}, "N/m");
+  const auto ends = g.read<std::uint64_t>("batch_end", {0}, "1");
+  std::size_t start = 0;
+  for (const std::uint64_t end : ends) {
+    if (end <= start || end > m)
+      throw Error(ErrorContext{g.file_name(), g.path() + "/batch_end", std::to_string(end),
+                               "increasing, up to " + std::to_string(m)},
+                  "the changed links' batches are not in order");
+    for (std::size_t a = start; a < end; ++a) {
+      if (set[a] >= links_.size() || link[a] >= links_[set[a]]->size())
+        throw Error(ErrorContext{g.file_name(), g.path() + "/link", std::to_string(link[a]), "a link of the model"},
+                    "the checkpoint's changed link is not in this model");
+      Member mb{set[a], link[a], pair[2 * a], pair[2 * a + 1], {}, {}};
+      std::copy(&lever[36 * a], &lever[36 * a] + 36, &mb.B[0][0]);
+      std::copy(&k0[9 * a], &k0[9 * a] + 9, mb.k0);
+      joined_[mb.set][mb.link] = 1;
+      members_.push_back(mb);
+    }
+    solve_new_columns(start);
+    start = end;
+  }
 }
 
 LinearSolution WoodburySystem::solve(const std::vector<double>& prescribed, const std::vector<double>& loads) const {

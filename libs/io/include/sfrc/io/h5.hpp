@@ -51,6 +51,8 @@ class Group {
   Group group(const std::string& name) const;   // opens; an error names the missing group
   bool exists(const std::string& name) const;    // a group or dataset at this relative path
   std::vector<std::string> children() const;
+  // Copies the group `source` (another file's, or this one's) with everything below it to `name`.
+  void copy_group(const Group& source, const std::string& name);
 
   // Writes an n-d array in C order (last index fastest). Large arrays are chunked (<= 1 MiB)
   // and gzip-compressed.
@@ -112,6 +114,9 @@ class File : public Group {
  public:
   static File create(const std::string& path);     // truncates
   static File open_read(const std::string& path);  // an error names the file if it is not HDF5
+  // A file held in memory only (nothing on disk; gone at close): a snapshot a program keeps for
+  // later copies into its files. `name` is what errors call it.
+  static File in_memory(const std::string& name);
   void close();
 };
 

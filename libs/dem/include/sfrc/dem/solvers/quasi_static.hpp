@@ -19,6 +19,10 @@
 #include "sfrc/dem/model/model.hpp"
 #include "sfrc/core/config.hpp"
 
+namespace sfrc::io {
+class File;
+}
+
 namespace sfrc::dem {
 
 struct QuasiStaticSettings {
@@ -143,9 +147,10 @@ class QuasiStaticSolver {
   int factorisations() const;
   int column_solves() const;
   // Checkpoints between increments: the model state and the solver's (load factor, prescribed
-  // values reached, reactions, external work, counters); load() continues to the same bits
-  // (every increment starts from a fresh Newton matrix), except under matrix: preconditioned,
-  // whose K0 a resumed run builds afresh: the same path to the solver's tolerance.
+  // values reached, reactions, external work, counters); load() continues to the same bits.
+  // Under matrix: preconditioned K0 outlives increments: the checkpoint also holds the model
+  // state K0 was built at (and the changed set of the updated factor), from which load() builds
+  // the same K0.
   void save(io::Group& g) const;
   void load(const io::Group& g);
 
@@ -217,6 +222,12 @@ class QuasiStaticSolver {
   void newton_product(const double* x, double* y);  // y = K x, [n][6] both
   void precondition(const double* r, double* z);    // z ~= K^-1 r by K0, [n][6] both
   void rebuild_preconditioner();                    // K0 at the current iterate
+  void refactor_updated();                          // updated_'s K0 at the current iterate
+  std::unique_ptr<LinearSystem> iterative_k0();     // K0 for preconditioner_, at the current iterate
+  // matrix: preconditioned: the model state each K0 is built at, kept (in memory) for checkpoints.
+  void remember_preconditioner_state();
+  void restore_preconditioner(const io::Group& checkpoint, const io::Group& saved);
+  std::unique_ptr<io::File> preconditioner_state_;
   std::unique_ptr<LinearSystem> preconditioner_;    // K0 when the solver is not direct (multigrid)
   int first_krylov_iterations_ = -1;                // of the first solve with the current K0
   std::vector<double> krylov_scale_;

@@ -18,6 +18,10 @@
 
 #include "sfrc/dem/solvers/linear_static.hpp"
 
+namespace sfrc::io {
+class Group;
+}
+
 namespace sfrc::dem {
 
 class InterfaceLinks;
@@ -38,6 +42,12 @@ class WoodburySystem {
   // residual).
   LinearSolution solve(const std::vector<double>& prescribed, const std::vector<double>& loads) const;
   std::size_t changed() const { return members_.size(); }
+  // Checkpoints of the changed set: its links, their levers and K0 stiffness when they joined,
+  // and the batches their columns were solved in. restore(), right after refactor() at the
+  // configuration K0 was built at, solves the same columns in the same batches: the same Z and
+  // W to the bits (update() then gives C and M at the configuration of the day).
+  void save(io::Group& g) const;
+  void restore(const io::Group& g);
   int factorisations() const { return factorisations_; }
   int column_solves() const { return column_solves_; }
 
@@ -55,12 +65,14 @@ class WoodburySystem {
   std::vector<std::vector<double>> k0_links_;  // per set: [links][9] the stiffness in K0
   std::vector<std::vector<std::uint8_t>> joined_;
   std::vector<Member> members_;
+  std::vector<std::size_t> batch_ends_;  // members_ [end of the previous, end) had their columns solved together
   std::vector<double> z_;      // [3 members][6 n] columns of Z (scaled back to u, theta per particle)
   std::vector<double> w_;      // [3m][3m] W = U^T Z
   std::vector<double> c_;      // [m][9] C blocks
   std::vector<double> lu_;     // LU of M = I + C W, row pivots in piv_
   std::vector<int> piv_;
   std::size_t n_ = 0;
+  void solve_new_columns(std::size_t before);  // Z and W for members_ [before, end)
   int factorisations_ = 0, column_solves_ = 0;
 };
 
