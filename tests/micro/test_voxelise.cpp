@@ -154,6 +154,32 @@ TEST(Voxelise, NonPeriodicSubVolume) {
   EXPECT_NEAR(g.fraction_mean(), sub.volume_fraction(), 1e-6);
 }
 
+// A process's slab with its halo planes: planes z_first, z_first + 1, ... wrapped modulo nz,
+// each the whole grid's plane; a count beyond the grid's planes is refused.
+TEST(GridFile, PlanesWrapAroundTheGridAsTheWholeReadHasThem) {
+  const FibreSet f = rev();
+  const Grid g = vox(f, 13, true);
+  const std::string path = temp_path("grid_planes.h5");
+  write_grid(path, g, {"test", "", "", f.volume_fraction()});
+  const std::size_t nz = g.cells[2], plane = g.cells[0] * g.cells[1];
+  ASSERT_EQ(grid_cells(path), g.cells);
+  for (const auto& [first, count] : std::vector<std::pair<long, std::size_t>>{{-1, 5}, {6, 8}, {0, nz}, {12, 1}}) {
+    const Grid s = read_grid_planes(path, first, count);
+    const std::size_t z0 = static_cast<std::size_t>((first + long(nz)) % long(nz));
+    EXPECT_EQ(s.z_first, z0);
+    ASSERT_EQ(s.phase.size(), count * plane);
+    ASSERT_EQ(s.fibre_fraction.size(), count * plane);
+    for (std::size_t p = 0; p < count; ++p) {
+      const std::size_t z = (z0 + p) % nz;
+      for (std::size_t v = 0; v < plane; ++v) {
+        ASSERT_EQ(s.phase[p * plane + v], g.phase[z * plane + v]) << first << " " << p;
+        ASSERT_EQ(s.fibre_fraction[p * plane + v], g.fibre_fraction[z * plane + v]) << first << " " << p;
+      }
+    }
+  }
+  EXPECT_THROW(read_grid_planes(path, 0, nz + 1), Error);
+}
+
 TEST(GridFile, RoundTripAndValidation) {
   const FibreSet f = rev();
   const Grid g = vox(f, 24, true);

@@ -1,7 +1,8 @@
 // sfrc-fft: effective stiffness of a voxel grid by FFT homogenisation (Eyre-Milton by default;
 // paper sec. 3.4, Table 2). Writes a file of kind `effective` (model name "fft").
 // Under mpirun with several processes, the grid is distributed in FFTW-MPI z slabs; every
-// process reads the grid file, process 0 writes the output once every collective step is done.
+// process reads its slab of the grid file (and a halo plane on each side), process 0 writes the
+// output once every collective step is done.
 #include <sys/resource.h>
 
 #include "sfrc/app/tool.hpp"
@@ -34,9 +35,10 @@ int main(int argc, char** argv) {
     fft::FftSettings s = fft::read_fft_settings(inv.config);
     inv.config_complete();
     s.solver.processes = &mpi.processes();
-    micro::Grid grid = micro::read_grid(inv.inputs[0]);
+    const auto [first_plane, planes] = fft::planes_to_read(micro::grid_cells(inv.inputs[0]), mpi.processes());
+    micro::Grid grid = micro::read_grid_planes(inv.inputs[0], first_plane, planes);
     const fft::MaterialGrid mg = fft::material_grid(grid.cells, grid.spacing, std::move(grid.phase),
-                                                    std::move(grid.fibre_fraction), s);
+                                                    std::move(grid.fibre_fraction), s, grid.z_first);
     const double per_voxel = fft::bytes_per_voxel(s.solver, !mg.fibre_fraction.empty());
     spdlog::info("{} x {} x {} voxels, {} scheme, {} operator: about {:.0f} MiB ({:.0f} bytes per voxel){}",
                  mg.shape.n[0], mg.shape.n[1], mg.shape.n[2], fft::kSchemeNames.name(s.solver.scheme),

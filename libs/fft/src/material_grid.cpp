@@ -99,17 +99,18 @@ Mat6 laminate_stiffness(const Isotropic& a, const Isotropic& b, double phi, cons
   return C;
 }
 
-std::array<double, 2> stiffness_eigenvalue_range(const MaterialGrid& g) {
-  std::vector<bool> present(g.phases.size(), false);
+std::array<double, 2> stiffness_eigenvalue_range(const MaterialGrid& g, const parallel::Processes& processes) {
+  std::vector<double> present(g.phases.size(), 0.0);  // summed over the processes
   for (auto p : g.phase) {
     if (p >= g.phases.size()) throw Error("material grid: phase index without a material");
-    present[p] = true;
+    present[p] = 1.0;
   }
   if (!g.fibre_fraction.empty())
-    for (std::size_t i = 0; i < g.phases.size() && i < 2; ++i) present[i] = true;
+    for (std::size_t i = 0; i < g.phases.size() && i < 2; ++i) present[i] = 1.0;
+  processes.sum(present.data(), present.size());
   double lo = std::numeric_limits<double>::infinity(), hi = 0;
   for (std::size_t p = 0; p < g.phases.size(); ++p) {
-    if (!present[p]) continue;
+    if (present[p] == 0.0) continue;
     for (double e : {3 * g.phases[p].bulk(), 2 * g.phases[p].mu()}) {
       if (e > 0) lo = std::min(lo, e);  // pores (zero stiffness) do not set the scale
       hi = std::max(hi, e);
@@ -124,6 +125,14 @@ PointwiseMap::PointwiseMap(const MaterialGrid& g, const std::function<double(dou
 PointwiseMap::PointwiseMap(const MaterialGrid& g, const std::function<double(double)>& f, const GridShape& slab,
                            const parallel::Processes& processes)
     : shape_(slab), processes_(&processes), phase_(g.phase.data()), full_(g.rule == CompositeRule::laminate) {
+  if (slab.local_nz() > 0 && g.stored_plane(slab.z_begin) + slab.local_nz() > g.planes())
+    throw Error("material grid: the slab's planes from " + std::to_string(slab.z_begin) + " are not all held (" +
+                std::to_string(g.planes()) + " planes from " + std::to_string(g.z_first) + ")");
+  const std::size_t plane_voxels = g.shape.n[0] * g.shape.n[1];
+  if (slab.local_nz() > 0) {
+    phase_ += g.stored_plane(slab.z_begin) * plane_voxels;
+    phase_offset_ = slab.z_begin * plane_voxels;
+  }
   for (const auto& m : g.phases) phase_map_.push_back({f(3 * m.bulk()), f(2 * m.mu())});
   if (g.fibre_fraction.empty()) return;
   if (g.phases.size() < 2) throw Error("composite voxels need two phases (matrix and fibre)");
@@ -132,13 +141,15 @@ PointwiseMap::PointwiseMap(const MaterialGrid& g, const std::function<double(dou
   const std::size_t nx = g.shape.n[0], ny = g.shape.n[1], nz = g.shape.n[2];
   auto at = [&](long i, long j, long k) {
     auto wrap = [](long v, std::size_t n) { return static_cast<std::size_t>(((v % long(n)) + long(n)) % long(n)); };
-    return g.fibre_fraction[(wrap(k, nz) * ny + wrap(j, ny)) * nx + wrap(i, nx)];
+    const std::size_t plane = g.stored_plane(wrap(k, nz));
+    if (plane >= g.planes()) throw Error("material grid: a composite voxel's neighbour plane is not held");
+    return g.fibre_fraction[(plane * ny + wrap(j, ny)) * nx + wrap(i, nx)];
   };
   for (std::size_t k = slab.z_begin; k < slab.z_begin + slab.local_nz(); ++k)  // this slab's composite voxels
     for (std::size_t j = 0; j < ny; ++j)
       for (std::size_t i = 0; i < nx; ++i) {
         const std::size_t v = (k * ny + j) * nx + i;
-        const double phi = g.fibre_fraction[v];
+        const double phi = at(long(i), long(j), long(k));
         if (!(phi > 1e-6 && phi < 1 - 1e-6)) continue;
         composite_index_.push_back(v);
         const double Kv = (1 - phi) * ma.bulk() + phi * fb.bulk(), Gv = (1 - phi) * ma.mu() + phi * fb.mu();
@@ -209,7 +220,7 @@ void PointwiseMap::plane(std::size_t k, const double* const x_plane[6], double* 
   auto next = std::lower_bound(composite_index_.begin(), composite_index_.end(), k * ny * nx);
   for (std::size_t j = 0; j < ny; ++j) {
     const std::size_t row = (k * ny + j) * nx, prow = j * px;
-    const std::uint8_t* ph = phase_ + row;
+    const std::uint8_t* ph = phase_ + (row - phase_offset_);
     const double* x[6];
     for (int c = 0; c < 6; ++c) x[c] = x_plane[c] + prow;
     for (std::size_t i = 0; i < nx; ++i) {

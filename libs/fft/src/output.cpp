@@ -15,7 +15,6 @@
 namespace sfrc::fft {
 namespace {
 
-constexpr double kPhaseBytesPerVoxel = 1.0;  // the phase array every process holds whole
 // Speed-up over the processes of a distributed run, per process (docs/benchmarks.md, "FFT on
 // several processes").
 constexpr double kDistributedEfficiency = 0.75;
@@ -162,11 +161,11 @@ CostEstimate homogenisation_cost(const Config& c, const InputSizes& inputs) {
   CostEstimate e;
   e.seconds = cases * (load == "uniaxial" ? 90 : 65) * per_iteration;
   e.bytes = voxels * (c.has("memory") && c.string("memory") == "one-field" ? 50.0 : 100.0);
-  // Distributed: each process holds its slab of the fields and the whole phase array; the
+  // Distributed: each process holds its slab of the fields and of the phase array; the
   // transforms' all-to-all exchanges make the time fall slower than 1/P (docs/benchmarks.md).
   const double processes = std::max(1.0, inputs.processes);
   if (processes > 1) {
-    e.bytes = e.bytes / processes + voxels * kPhaseBytesPerVoxel;
+    e.bytes = e.bytes / processes;
     e.seconds = e.seconds / (processes * kDistributedEfficiency);
   }
   return e;

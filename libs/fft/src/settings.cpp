@@ -1,7 +1,10 @@
 #include "sfrc/fft/settings.hpp"
 
+#include <algorithm>
+
 #include "sfrc/core/error.hpp"
 #include "sfrc/core/materials.hpp"
+#include "sfrc/fft/engine.hpp"
 
 namespace sfrc::fft {
 
@@ -39,11 +42,13 @@ FftSettings read_fft_settings(const Config& c) {
 }
 
 MaterialGrid material_grid(const std::array<std::size_t, 3>& cells, const std::array<double, 3>& spacing,
-                           std::vector<std::uint8_t> phase, std::vector<float> fraction, const FftSettings& s) {
+                           std::vector<std::uint8_t> phase, std::vector<float> fraction, const FftSettings& s,
+                           std::size_t z_first) {
   MaterialGrid g;
   g.shape.n = cells;
   g.spacing = spacing;
   g.phase = std::move(phase);
+  g.z_first = z_first;
   g.phases = s.phases;
   const std::string rule = s.composite == "auto" ? (fraction.empty() ? "none" : "laminate") : s.composite;
   if (rule != "none") {
@@ -54,6 +59,16 @@ MaterialGrid material_grid(const std::array<std::size_t, 3>& cells, const std::a
     g.rule = rule == "laminate" ? CompositeRule::laminate : rule == "voigt" ? CompositeRule::voigt : CompositeRule::reuss;
   }
   return g;
+}
+
+std::pair<long, std::size_t> planes_to_read(const std::array<std::size_t, 3>& cells, const parallel::Processes& processes) {
+  if (processes.count() <= 1) return {0, cells[2]};
+  GridShape shape;
+  shape.n = cells;
+  const GridShape slab = mpi_slab(shape);
+  const std::size_t halo = std::min<std::size_t>(1, cells[2] - slab.local_nz());  // none when the slab is the grid
+  const std::size_t count = std::min(cells[2], slab.local_nz() + 2 * halo);
+  return {static_cast<long>(slab.z_begin) - static_cast<long>(halo), count};
 }
 
 }  // namespace sfrc::fft

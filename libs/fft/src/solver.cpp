@@ -76,12 +76,13 @@ void check_finite(double r, const std::string& what) {
 
 Homogeniser::Homogeniser(const MaterialGrid& grid, const SolverSettings& s)
     : grid_(grid), settings_(s), processes_(&processes_of(s)),
-      slab_(processes_->count() > 1 ? mpi_slab(grid.shape) : grid.shape), range_(stiffness_eigenvalue_range(grid)),
+      slab_(processes_->count() > 1 ? mpi_slab(grid.shape) : grid.shape), range_(stiffness_eigenvalue_range(grid, *processes_)),
       projector_(slab_, grid.spacing, s.green, *processes_) {
   // The pointwise and Fourier passes use as many OpenMP threads as FFTW (docs/benchmarks.md:
   // two threads give 1.8x on a quiet 2-core machine, nothing when a core is taken).
   omp_set_num_threads(std::max(1, s.threads));
-  if (grid.phase.size() != grid.shape.voxels())
+  if (grid.phase.size() % (grid.shape.n[0] * grid.shape.n[1]) != 0 || grid.planes() > grid.shape.n[2] ||
+      (!grid.fibre_fraction.empty() && grid.fibre_fraction.size() != grid.phase.size()))
     throw Error("material grid: the phase array does not match the grid size");
   const double lo = range_[0], hi = range_[1];
   if (!(hi > 0)) throw Error(ErrorContext{"", "materials", "", "at least one phase with stiffness"}, "every phase has zero stiffness");

@@ -309,6 +309,33 @@ void Group::read_into(const std::string& name, T* out, std::size_t count) const 
     fail(name, "cannot read the dataset (corrupt file?)");
 }
 
+template <class T>
+std::vector<T> Group::read_rows(const std::string& name, std::size_t first, std::size_t rows) const {
+  const Info inf = info(name);
+  const ElementType want = element_type<T>();
+  if ((is_float(want) && !is_float(inf.type)) || (is_integer(want) && !is_integer(inf.type)))
+    fail(name, "wrong type " + type_name(inf.type), std::string(is_float(want) ? "a floating-point" : "an integer") +
+                                                        " dataset");
+  if (inf.shape.empty() || first + rows > inf.shape[0])
+    fail(name, "rows [" + std::to_string(first) + ", " + std::to_string(first + rows) + ") outside " + shape_text(inf.shape),
+         "rows within the first dimension");
+  std::vector<hsize_t> start(inf.shape.size(), 0), count(inf.shape.begin(), inf.shape.end());
+  start[0] = first;
+  count[0] = rows;
+  std::size_t values = 1;
+  for (auto c : count) values *= static_cast<std::size_t>(c);
+  std::vector<T> out(values);
+  if (values == 0) return out;
+  silence();
+  Handle ds(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), close_dataset);
+  Handle file_space(H5Dget_space(ds.get()), close_space);
+  Handle memory_space(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), close_space);
+  if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) < 0 ||
+      H5Dread(ds.get(), native_type<T>(), memory_space.get(), file_space.get(), H5P_DEFAULT, out.data()) < 0)
+    fail(name, "cannot read the rows (corrupt file?)");
+  return out;
+}
+
 std::string Group::read_string(const std::string& name) const {
   const Info inf = info(name);
   if (inf.type != ElementType::string) fail(name, "wrong type " + type_name(inf.type), "a string");
@@ -530,7 +557,8 @@ void write_text_atomic(const std::string& path, const std::string& text) {
   template void Group::write<T>(const std::string&, const T*, const Shape&, const std::string&);      \
   template std::vector<T> Group::read<T>(const std::string&, const std::vector<std::size_t>&,         \
                                          const std::string&, Shape*) const;                          \
-  template void Group::read_into<T>(const std::string&, T*, std::size_t) const;
+  template void Group::read_into<T>(const std::string&, T*, std::size_t) const;                      \
+  template std::vector<T> Group::read_rows<T>(const std::string&, std::size_t, std::size_t) const;
 SFRC_H5_INSTANTIATE(double)
 SFRC_H5_INSTANTIATE(float)
 SFRC_H5_INSTANTIATE(std::uint8_t)

@@ -156,19 +156,58 @@ void write_grid(const std::string& path, const Grid& g, const GridFileInfo& info
   io::write_xdmf(io::xdmf_companion(path), path, x);
 }
 
-Grid read_grid(const std::string& path) {
-  io::File file = io::open_kind(path, "grid");
-  io::Group grid = file.group("grid");
-  Grid g;
+namespace {
+io::Shape phase_shape(const io::Group& grid, const std::string& path) {
   const auto info = grid.info("phase");
   if (info.shape.size() != 3)
     throw Error(ErrorContext{path, "/grid/phase", io::shape_text(info.shape), "[nz, ny, nx]"}, "not a 3-d grid");
-  g.cells = {info.shape[2], info.shape[1], info.shape[0]};
-  g.phase = grid.read<std::uint8_t>("phase", {info.shape[0], info.shape[1], info.shape[2]}, "1");
+  return info.shape;
+}
+}  // namespace
+
+std::array<std::size_t, 3> grid_cells(const std::string& path) {
+  io::File file = io::open_kind(path, "grid");
+  const io::Shape shape = phase_shape(file.group("grid"), path);
+  return {shape[2], shape[1], shape[0]};
+}
+
+Grid read_grid(const std::string& path) { return read_grid_planes(path, 0, grid_cells(path)[2]); }
+
+Grid read_grid_planes(const std::string& path, long z_first, std::size_t planes) {
+  io::File file = io::open_kind(path, "grid");
+  io::Group grid = file.group("grid");
+  const io::Shape shape = phase_shape(grid, path);
+  Grid g;
+  g.cells = {shape[2], shape[1], shape[0]};
+  if (planes > shape[0])
+    throw Error(ErrorContext{path, "/grid/phase", std::to_string(planes) + " planes", "at most nz = " + std::to_string(shape[0])},
+                "more planes asked for than the grid has");
+  const long nz = static_cast<long>(shape[0]);
+  g.z_first = static_cast<std::size_t>(((z_first % nz) + nz) % nz);
+  // The planes as runs of consecutive ones (a halo wraps around the ends).
+  auto read_planes = [&](const std::string& name, auto element) {
+    using T = decltype(element);
+    const std::string units = grid.units(name);
+    if (units != "1") throw Error(ErrorContext{path, "/grid/" + name, units, "'1'"}, "wrong units");
+    if (grid.info(name).shape != shape)
+      throw Error(ErrorContext{path, "/grid/" + name, io::shape_text(grid.info(name).shape), io::shape_text(shape)},
+                  "not the shape of /grid/phase");
+    std::vector<T> out;
+    out.reserve(planes * shape[1] * shape[2]);
+    for (std::size_t done = 0; done < planes;) {
+      const std::size_t z = (g.z_first + done) % shape[0];
+      const std::size_t run = std::min(planes - done, shape[0] - z);
+      const std::vector<T> part = grid.read_rows<T>(name, z, run);
+      out.insert(out.end(), part.begin(), part.end());
+      done += run;
+    }
+    return out;
+  };
+  g.phase = read_planes("phase", std::uint8_t{});
   for (auto p : g.phase)
     if (p > 1) throw Error(ErrorContext{path, "/grid/phase", std::to_string(p), "0 (matrix) or 1 (fibre)"}, "unknown phase");
   if (grid.exists("fibre_fraction")) {
-    g.fibre_fraction = grid.read<float>("fibre_fraction", {info.shape[0], info.shape[1], info.shape[2]}, "1");
+    g.fibre_fraction = read_planes("fibre_fraction", float{});
     for (float x : g.fibre_fraction)
       if (!(x >= 0.0f && x <= 1.0f))
         throw Error(ErrorContext{path, "/grid/fibre_fraction", std::to_string(x), "[0, 1]"}, "not a volume fraction");

@@ -59,9 +59,9 @@
 
 - name: fft_estimate_per_process
   # A distributed run's memory per process (fft::homogenisation_cost): 100 bytes per voxel of
-  # fields over the 4 processes, plus the 1-byte phase array each holds whole; 100^3 voxels:
-  # 1e6 x (100 / 4 + 1) = 26 MB. Its time: one process's (3 cases x 65 iterations x 2.2e-9 s x
+  # fields and phases over the 4 processes (each holds its slab); 100^3 voxels:
+  # 1e6 x 100 / 4 = 25 MB. Its time: one process's (3 cases x 65 iterations x 2.2e-9 s x
   # V log2 V = 8.551 s) over 4 x 0.75 = 2.850 s.
   run: >-
     sfrc-fft --check --estimate --input-voxels 100 --set matrix=pa6 --set fibre=e-glass --set load=normal --processes 4
-  values: {bytes: [26000000, 1e-3], seconds: [2.85023, 1e-3]}
+  values: {bytes: [25000000, 1e-3], seconds: [2.85023, 1e-3]}

@@ -22,10 +22,17 @@ enum class CompositeRule { laminate, voigt, reuss };
 struct MaterialGrid {
   GridShape shape;
   std::array<double, 3> spacing{1, 1, 1};
-  std::vector<std::uint8_t> phase;       // [nz][ny][nx] (unpadded), index into `phases`
+  std::vector<std::uint8_t> phase;       // [planes][ny][nx] (unpadded), index into `phases`
   std::vector<float> fibre_fraction;     // optional: phase-1 fraction per voxel
   std::vector<Isotropic> phases;         // 0 matrix, 1 fibre, ...
   CompositeRule rule = CompositeRule::laminate;
+  // The z planes held: stored plane p is the grid's plane (z_first + p) mod nz. All of them, or
+  // on several processes a process's slab with a halo plane on each side (the composite
+  // voxels' normals read their neighbours).
+  std::size_t z_first = 0;
+  std::size_t planes() const { return phase.size() / (shape.n[0] * shape.n[1]); }
+  // Where grid plane k is held (planes() or more: not held).
+  std::size_t stored_plane(std::size_t k) const { return (k + shape.n[2] - z_first) % shape.n[2]; }
 };
 
 // Effective stiffness (Mandel) of a rank-1 laminate of two isotropic phases with normal n
@@ -34,8 +41,10 @@ struct MaterialGrid {
 Mat6 laminate_stiffness(const Isotropic& a, const Isotropic& b, double phi, const std::array<double, 3>& n);
 
 // Extreme eigenvalues (Mandel) over all voxels' stiffnesses: 3K and 2 mu of the phases; the
-// smallest positive one when a phase has zero stiffness (pores).
-std::array<double, 2> stiffness_eigenvalue_range(const MaterialGrid& grid);
+// smallest positive one when a phase has zero stiffness (pores). The phases present are those
+// of every process's planes.
+std::array<double, 2> stiffness_eigenvalue_range(const MaterialGrid& grid,
+                                                 const parallel::Processes& processes = parallel::one_process());
 
 class PointwiseMap {
  public:
@@ -78,6 +87,7 @@ class PointwiseMap {
   GridShape shape_;  // this process's slab
   const parallel::Processes* processes_;
   const std::uint8_t* phase_;
+  std::size_t phase_offset_ = 0;  // the global voxel index of phase_[0]
   std::vector<std::array<double, 2>> phase_map_;   // (f(3K), f(2 mu)) per phase
   std::vector<std::uint64_t> composite_index_;     // sorted voxel indices (unpadded)
   std::vector<std::array<double, 2>> composite_iso_;   // Voigt / Reuss

@@ -1,6 +1,7 @@
 #pragma once
 // sfrc-fft's configuration: materials per phase, scheme, operator, tolerance, load set.
 #include <string>
+#include <utility>
 
 #include "sfrc/core/config.hpp"
 #include "sfrc/core/names.hpp"
@@ -32,8 +33,13 @@ inline constexpr NameTable kLoadSetNames{Named<LoadSet>{LoadSet::all, "all"}, Na
 // (estimate, measure), reference_stiffness, fields (write local fields of the first load case).
 FftSettings read_fft_settings(const Config& config);
 
-// Builds the material grid from a grid file's phase (and fibre fraction) arrays.
+// Builds the material grid from a grid file's phase (and fibre fraction) arrays: all its planes,
+// or those from plane z_first (MaterialGrid::z_first).
 MaterialGrid material_grid(const std::array<std::size_t, 3>& cells, const std::array<double, 3>& spacing,
-                           std::vector<std::uint8_t> phase, std::vector<float> fraction, const FftSettings& s);
+                           std::vector<std::uint8_t> phase, std::vector<float> fraction, const FftSettings& s,
+                           std::size_t z_first = 0);
+// The planes a process reads: its slab of the FFTW-MPI decomposition (mpi_slab) with a halo
+// plane on each side, or all of them on one process. {first plane (may be -1: wrapped), count}.
+std::pair<long, std::size_t> planes_to_read(const std::array<std::size_t, 3>& cells, const parallel::Processes& processes);
 
 }  // namespace sfrc::fft

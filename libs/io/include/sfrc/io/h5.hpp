@@ -76,6 +76,10 @@ class Group {
   template <class T>
   std::vector<T> read(const std::string& name, const std::vector<std::size_t>& expected = {},
                       const std::string& units = "", Shape* shape = nullptr) const;
+  // Rows [first, first + rows) along the first (slowest) dimension of a dataset: a process's
+  // slab of a grid. An error names the dataset when they are not within it.
+  template <class T>
+  std::vector<T> read_rows(const std::string& name, std::size_t first, std::size_t rows) const;
   // Reads into caller-provided memory of exactly `count` elements (no copy of large grids).
   template <class T>
   void read_into(const std::string& name, T* out, std::size_t count) const;

@@ -18,8 +18,11 @@ struct Grid {
   std::array<double, 3> spacing{0, 0, 0};     // m
   std::array<double, 3> origin{0, 0, 0};      // m
   std::array<bool, 3> periodic{true, true, true};
-  std::vector<std::uint8_t> phase;            // [nz][ny][nx], 0 matrix, 1 fibre
+  std::vector<std::uint8_t> phase;            // [planes][ny][nx], 0 matrix, 1 fibre
   std::vector<float> fibre_fraction;          // same layout; empty unless requested
+  // The z planes held: all of them, or a process's slab (read_grid_planes): stored plane p is
+  // the grid's plane (z_first + p) mod nz.
+  std::size_t z_first = 0;
   std::size_t size() const { return cells[0] * cells[1] * cells[2]; }
   std::size_t index(std::size_t i, std::size_t j, std::size_t k) const { return (k * cells[1] + j) * cells[0] + i; }
   double phase_fraction() const;     // share of fibre voxels
@@ -43,6 +46,11 @@ struct GridFileInfo {
 };
 void write_grid(const std::string& path, const Grid& grid, const GridFileInfo& info);
 Grid read_grid(const std::string& path);
+// The planes z_first, z_first + 1, ... (planes of them, wrapped modulo nz: a slab with halo
+// planes) of a grid file; cells, spacing and the rest as read_grid.
+Grid read_grid_planes(const std::string& path, long z_first, std::size_t planes);
+// The grid's cells (nx, ny, nz) from its file, nothing else read.
+std::array<std::size_t, 3> grid_cells(const std::string& path);
 
 // sfrc-voxelise's cost: centre sampling and, with composite voxels, the fraction per voxel.
 CostEstimate voxelise_cost(const Config& config, const InputSizes& inputs);
