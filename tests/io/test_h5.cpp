@@ -99,7 +99,8 @@ TEST(H5, InMemoryGroupCopiesIntoAFileAndNeverOverwrites) {
   const std::string path = temp_path("copy_target.h5");
   const std::vector<double> big(300000, 0.25), small{1.0, -2.0, 3.5};
   {
-    File memory = File::in_memory("snapshot");
+    File memory = File::in_memory("snapshot"), other = File::in_memory("snapshot");  // two of one name
+    other.create_group("state").write("small", big, {100000, 3}, "m");
     Group g = memory.create_group("state");
     g.write("big", big, {100000, 3}, "m");
     g.create_group("inner").write("small", small, {3}, "N");

@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
@@ -466,7 +467,10 @@ File File::in_memory(const std::string& name) {
   H5Pset_fapl_core(fapl.get(), kGrowBy, 0);  // no backing store
   Handle fcpl(H5Pcreate(H5P_FILE_CREATE), close_plist);
   H5Pset_obj_track_times(fcpl.get(), 0);
-  Handle f(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), close_file);
+  // HDF5 knows an in-memory file by its name: each gets its own, so that several can be open.
+  static std::atomic<unsigned long> created{0};
+  const std::string unique = name + " #" + std::to_string(++created);
+  Handle f(H5Fcreate(unique.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), close_file);
   if (!f.valid()) throw Error(ErrorContext{name, "", "", ""}, "cannot create the in-memory HDF5 file");
   File out;
   out.handle_ = std::move(f);

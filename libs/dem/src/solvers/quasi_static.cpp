@@ -698,7 +698,6 @@ void QuasiStaticSolver::refactor_updated() {
 
 void QuasiStaticSolver::remember_preconditioner_state() {
   if (krylov_scale_.empty()) return;  // K0 lives within an increment: nothing to checkpoint
-  preconditioner_state_.reset();     // one in-memory file of this name at a time
   preconditioner_state_ = std::make_unique<io::File>(io::File::in_memory("preconditioner state"));
   io::Group g = preconditioner_state_->create_group("state");
   save_model_state(g, model_);
