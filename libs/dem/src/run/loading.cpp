@@ -22,6 +22,11 @@ double lever_compliance(const Lever& l, const Model& model, const LinearSolution
 
 }  // namespace
 
+// Inverse iteration for the fundamental period: its Rayleigh quotient to 2e-3 (the period to
+// 1e-3), at most this many solves.
+constexpr int kPeriodIterations = 40;
+constexpr double kPeriodTolerance = 2e-3;
+
 // Static solvers use a pseudo-time of 1; the explicit one the scene's loading time, the time its
 // kind imposes (a tensile velocity), or a number of fundamental periods.
 Loading find_loading(const Scene& scene, const Model& model) {
@@ -40,7 +45,7 @@ Loading find_loading(const Scene& scene, const Model& model) {
     }
     // The fundamental period: in closed form when the scene kind knows it from a static solve
     // (tensile: the bar's first longitudinal mode), otherwise the lowest mode excited by the
-    // loading (two inverse iterations from the static response).
+    // loading (inverse iteration from the static response, to a period within ~1e-3).
     Boundary b = probe.boundary;
     std::vector<double> prescribed = b.displacements(1.0);  // velocities: the scene's stand-in (SceneSetup)
     for (std::size_t k = 0; k < prescribed.size(); ++k) {
@@ -67,7 +72,11 @@ Loading find_loading(const Scene& scene, const Model& model) {
       static_shape = interleave_dofs(st.u, st.theta, shape_scale);
       T1 = probe.setup->fundamental_period(model, probe, st.reactions);
       if (!(T1 > 0)) {
-        T1 = 2 * std::numbers::pi / fundamental_frequency(model, b, scene.linear, interleave_dofs(st.u, st.theta), 2);
+        const FrequencyEstimate f = fundamental_frequency(model, b, scene.linear, interleave_dofs(st.u, st.theta),
+                                                          kPeriodIterations, kPeriodTolerance);
+        T1 = 2 * std::numbers::pi / f.omega;
+        spdlog::info("fundamental period by inverse iteration: {} steps{}", f.iterations,
+                     f.converged ? "" : fmt::format(" (not converged to {:g}: the period is a lower bound)", kPeriodTolerance));
       }
     } catch (const Error& e) {
       if (scene.loading.duration <= 0 && !(probe.setup->loading_time() > 0)) throw;

@@ -587,8 +587,8 @@ double reaction_balance(const Particles& p, const Boundary& b, const std::vector
   return std::max(norm(F) / force_scale, norm(M) / (force_scale * size));
 }
 
-double fundamental_frequency(const Model& model, const Boundary& boundary, const LinearSettings& settings,
-                             std::vector<double> x, int iterations) {
+FrequencyEstimate fundamental_frequency(const Model& model, const Boundary& boundary, const LinearSettings& settings,
+                                        std::vector<double> x, int max_iterations, double tolerance) {
   const Particles& p = model.particles;
   const std::size_t n = p.size();
   const LinearSystem system(model, boundary, settings);
@@ -606,7 +606,8 @@ double fundamental_frequency(const Model& model, const Boundary& boundary, const
   };
   for (const auto& c : b.constraints) x[6 * c.particle + c.dof] = 0.0;
   double omega2 = 0;
-  for (int it = 0; it < iterations; ++it) {
+  FrequencyEstimate estimate;
+  for (int it = 0; it < max_iterations; ++it) {
     const std::vector<double> mx = mass_times(x);
     const LinearSolution s = system.solve(held, mx);
     const std::vector<double> y = interleave_dofs(s.u, s.theta);
@@ -617,11 +618,18 @@ double fundamental_frequency(const Model& model, const Boundary& boundary, const
       den += y[k] * my[k];
     }
     if (!(den > 0)) break;
+    const double previous = omega2;
     omega2 = num / den;
+    estimate.iterations = it + 1;
     nrm = std::sqrt(den);
     for (std::size_t k = 0; k < 6 * n; ++k) x[k] = y[k] / nrm;
+    if (it > 0 && std::fabs(previous - omega2) <= tolerance * omega2) {
+      estimate.converged = true;
+      break;
+    }
   }
-  return std::sqrt(omega2);
+  estimate.omega = std::sqrt(omega2);
+  return estimate;
 }
 
 void apply_increment(Model& model, const std::vector<double>& u, const std::vector<double>& theta) {

@@ -103,9 +103,16 @@ double reaction_balance(const Particles& p, const Boundary& b, const std::vector
 
 // The lowest angular frequency excited from `start` ([n][6]: a displacement field, e.g. the
 // static response to the loading) by inverse iteration K x_k+1 = M x_k with the boundary's
-// prescribed DOFs held (Rayleigh quotient after `iterations` steps), rad/s.
-double fundamental_frequency(const Model& model, const Boundary& boundary, const LinearSettings& settings,
-                             std::vector<double> start, int iterations = 12);
+// prescribed DOFs held, rad/s: the Rayleigh quotient once it changes by less than `tolerance`
+// (relative) from one step to the next, or after `max_iterations` steps. It approaches omega_1^2
+// from above: a step too few gives too short a period.
+struct FrequencyEstimate {
+  double omega = 0;    // rad/s
+  int iterations = 0;
+  bool converged = false;
+};
+FrequencyEstimate fundamental_frequency(const Model& model, const Boundary& boundary, const LinearSettings& settings,
+                                        std::vector<double> start, int max_iterations, double tolerance);
 
 // x += u, q = exp(theta) q (exact rotation), for every particle.
 void apply_increment(Model& model, const std::vector<double>& u, const std::vector<double>& theta);
