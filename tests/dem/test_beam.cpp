@@ -347,6 +347,35 @@ INSTANTIATE_TEST_SUITE_P(Solvers, BeamChain,
                                                    LinearSettings::Operator::matrix_free}),
                          [](const testing::TestParamInfo<ChainCase>& i) { return std::string(i.param.name); });
 
+// The fundamental frequency by inverse iteration (the explicit loading's period) from a poor
+// start, one particle pushed aside: converged, it is the clamped chain's first bending mode,
+// omega_1 = 1.8751^2 sqrt(E I / (mu L^4)), mu the mass per length (40 lumped masses: within 3 %);
+// any fewer steps approach it from above (the Rayleigh quotient bounds omega_1^2).
+TEST(BeamChain, FundamentalFrequencyByInverseIterationConvergesToTheCantileverMode) {
+  const std::size_t n = 41;
+  const Model m = chain(n, kR, kLaw);
+  Boundary bc;
+  const auto fixed = bc.add_motion({});
+  for (int d = 0; d < 6; ++d) bc.constrain(0, d, fixed, 0.0);
+  bc.finalise();
+  LinearSettings s;
+  s.method = LinearSettings::Method::direct;
+  std::vector<double> start(6 * n, 0.0);
+  start[6 * (n / 4) + 1] = 1.0;
+  const FrequencyEstimate converged = fundamental_frequency(m, bc, s, start, 200, 1e-10);
+  ASSERT_TRUE(converged.converged);
+  const double a = kLaw.r * kR, I = std::numbers::pi * a * a * a * a / 4, L = 2 * kR * static_cast<double>(n - 1);
+  const double mu = m.particles.mass[1] / (2 * kR);
+  const double beam_theory = 1.8751 * 1.8751 * std::sqrt(kLaw.E * I / (mu * L * L * L * L));
+  EXPECT_NEAR(converged.omega, beam_theory, 0.03 * beam_theory);
+  for (int steps : {1, 2, 4}) {
+    const FrequencyEstimate early = fundamental_frequency(m, bc, s, start, steps, 0.0);
+    EXPECT_EQ(early.iterations, steps);
+    EXPECT_FALSE(early.converged);
+    EXPECT_GE(early.omega, converged.omega * (1 - 1e-12)) << steps;
+  }
+}
+
 TEST(BeamChain, LinearSolutionIsInEquilibriumInTheNonlinearModel) {
   // Small loads: the co-rotational forces at the linear solution balance the load to O(strain).
   const std::size_t n = 11;
