@@ -11,14 +11,14 @@
 # on ours the first link of the elastic solution reaches its onset at 2.9 mm (16 N), beyond the
 # run. The defaults scale both by 0.069 so that this onset falls at the paper's 0.2 mm; the
 # paper's values are one --set away (docs/validation.md, "Bending").
-#   sfrc-run pipelines/bending-single.yaml                        (reduced: 10,000 particles, about 1.7 min)
+#   sfrc-run pipelines/bending-single.yaml                        (reduced: 10,000 particles, about 2.3 min)
 #   sfrc-run pipelines/bending-single.yaml --set sigma_max="6.24e3 MPa" --set tau_max="2.496e4 MPa"
 #   sfrc-run pipelines/bending-single.yaml --set particles=200000 --dry-run     (paper)
 # Particles across the fibre diameter: about 0.45 mm / (2 r) = 5.5 at 10,000, 15 at 200,000;
 # across the beam's thickness 12 and 33.
 name: bending-single
 description: Three-point bending of a single-fibre PA6/GF30 beam with fibre/matrix debonding (DEM, paper sec. 5.1)
-cost: "reduced default (10,000 particles, explicit over 3 periods from a smooth start, 67,000 steps): 1.7 min on 2 cores; paper size (200,000 particles): about 20^(4/3) = 54x the particle-steps, about 1 h here"
+cost: "reduced default (10,000 particles, explicit over 3 periods from a smooth start, 89,000 steps): about 2.3 min on 2 cores (1.7 min measured at 67,000 steps); paper size (200,000 particles, 234,000 steps): about 4 h here"
 parameters:
   particles: 10000
   seed: 1
