@@ -162,6 +162,7 @@ template <bool Forces, bool Product, bool Volumetric, bool Energy>
                                               double* energy_sum) {
   BeamTile t;
   const double scale = a.scale;
+  double sums[3] = {0, 0, 0};  // in registers: energy_sum may alias the outputs
   for (std::size_t first = begin; first < end; first += kTile) {
     const std::size_t count = std::min(kTile, end - first);
     for (std::size_t l = 0; l < count; ++l) {
@@ -239,11 +240,13 @@ template <bool Forces, bool Product, bool Volumetric, bool Energy>
       if constexpr (Forces)
         for (std::size_t d = 0; d < kContributionStride; ++d) a.force[kContributionStride * b + d] = t.force[d][l];
       if constexpr (Energy)
-        for (int d = 0; d < 3; ++d) energy_sum[d] += t.energy[d][l];
+        for (int d = 0; d < 3; ++d) sums[d] += t.energy[d][l];
       if constexpr (Product)
         for (std::size_t d = 0; d < kContributionStride; ++d) a.product[kContributionStride * b + d] = t.product[d][l];
     }
   }
+  if constexpr (Energy)
+    for (int d = 0; d < 3; ++d) energy_sum[d] += sums[d];
 }
 
 // One clone per vector width, picked by the CPU at start-up. The library is built with
