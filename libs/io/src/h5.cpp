@@ -268,14 +268,18 @@ Group::Info Group::info(const std::string& name) const {
   return {classify(type.get()), Shape(dims.begin(), dims.end())};
 }
 
-template <class T>
-std::vector<T> Group::read(const std::string& name, const std::vector<std::size_t>& expected,
-                           const std::string& units, Shape* shape_out) const {
+Group::Info Group::info_of_kind(const std::string& name, ElementType want) const {
   const Info inf = info(name);
-  const ElementType want = element_type<T>();
   if ((is_float(want) && !is_float(inf.type)) || (is_integer(want) && !is_integer(inf.type)))
     fail(name, "wrong type " + type_name(inf.type), std::string(is_float(want) ? "a floating-point" : "an integer") +
                                                         " dataset");
+  return inf;
+}
+
+template <class T>
+std::vector<T> Group::read(const std::string& name, const std::vector<std::size_t>& expected,
+                           const std::string& units, Shape* shape_out) const {
+  const Info inf = info_of_kind(name, element_type<T>());
   if (!expected.empty()) {
     bool ok = expected.size() == inf.shape.size();
     for (std::size_t i = 0; ok && i < expected.size(); ++i) ok = expected[i] == 0 || expected[i] == inf.shape[i];
@@ -312,11 +316,7 @@ void Group::read_into(const std::string& name, T* out, std::size_t count) const 
 
 template <class T>
 std::vector<T> Group::read_rows(const std::string& name, std::size_t first, std::size_t rows) const {
-  const Info inf = info(name);
-  const ElementType want = element_type<T>();
-  if ((is_float(want) && !is_float(inf.type)) || (is_integer(want) && !is_integer(inf.type)))
-    fail(name, "wrong type " + type_name(inf.type), std::string(is_float(want) ? "a floating-point" : "an integer") +
-                                                        " dataset");
+  const Info inf = info_of_kind(name, element_type<T>());
   if (inf.shape.empty() || first + rows > inf.shape[0])
     fail(name, "rows [" + std::to_string(first) + ", " + std::to_string(first + rows) + ") outside " + shape_text(inf.shape),
          "rows within the first dimension");
@@ -453,11 +453,7 @@ File File::create(const std::string& path) {
   H5Pset_obj_track_times(fcpl.get(), 0);
   Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT), close_file);
   if (!f.valid()) throw Error(ErrorContext{path, "", "", ""}, "cannot create the file (directory missing or not writable?)");
-  File out;
-  out.handle_ = std::move(f);
-  out.file_ = path;
-  out.path_ = "/";
-  return out;
+  return of(std::move(f), path);
 }
 
 File File::in_memory(const std::string& name) {
@@ -472,11 +468,7 @@ File File::in_memory(const std::string& name) {
   const std::string unique = name + " #" + std::to_string(++created);
   Handle f(H5Fcreate(unique.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), close_file);
   if (!f.valid()) throw Error(ErrorContext{name, "", "", ""}, "cannot create the in-memory HDF5 file");
-  File out;
-  out.handle_ = std::move(f);
-  out.file_ = name;
-  out.path_ = "/";
-  return out;
+  return of(std::move(f), name);
 }
 
 File File::open_read(const std::string& path) {
@@ -488,9 +480,13 @@ File File::open_read(const std::string& path) {
   if (H5Fis_hdf5(path.c_str()) <= 0) throw Error(ErrorContext{path, "", "", "an HDF5 file written by sfrc"}, "not an HDF5 file");
   Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), close_file);
   if (!f.valid()) throw Error(ErrorContext{path, "", "", ""}, "cannot open the HDF5 file (corrupt or truncated?)");
+  return of(std::move(f), path);
+}
+
+File File::of(Handle file, const std::string& name) {
   File out;
-  out.handle_ = std::move(f);
-  out.file_ = path;
+  out.handle_ = std::move(file);
+  out.file_ = name;
   out.path_ = "/";
   return out;
 }

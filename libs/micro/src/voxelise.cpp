@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "sfrc/core/error.hpp"
 #include "sfrc/io/schema.hpp"
@@ -171,12 +172,13 @@ std::array<std::size_t, 3> grid_cells(const std::string& path) {
   return {shape[2], shape[1], shape[0]};
 }
 
-Grid read_grid(const std::string& path) { return read_grid_planes(path, 0, grid_cells(path)[2]); }
-
-Grid read_grid_planes(const std::string& path, long z_first, std::size_t planes) {
+namespace {
+// The planes from z_first (all of them without `wanted`) of the grid file `path`.
+Grid read_grid_from(const std::string& path, long z_first, std::optional<std::size_t> wanted) {
   io::File file = io::open_kind(path, "grid");
   io::Group grid = file.group("grid");
   const io::Shape shape = phase_shape(grid, path);
+  const std::size_t planes = wanted.value_or(shape[0]);
   Grid g;
   g.cells = {shape[2], shape[1], shape[0]};
   if (planes > shape[0])
@@ -227,6 +229,13 @@ Grid read_grid_planes(const std::string& path, long z_first, std::size_t planes)
     for (int k = 0; k < 3 && k < static_cast<int>(per.size()); ++k) g.periodic[k] = per[k] != 0;
   }
   return g;
+}
+}  // namespace
+
+Grid read_grid(const std::string& path) { return read_grid_from(path, 0, std::nullopt); }
+
+Grid read_grid_planes(const std::string& path, long z_first, std::size_t planes) {
+  return read_grid_from(path, z_first, planes);
 }
 
 CostEstimate voxelise_cost(const Config& config, const InputSizes&) {

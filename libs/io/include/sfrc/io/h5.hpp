@@ -106,6 +106,8 @@ class Group {
   Group() = default;
   [[noreturn]] void fail(const std::string& field, const std::string& problem,
                          const std::string& allowed = "") const;
+  // info(name), failing unless its elements convert to `want` (integer to integer, float to float).
+  Info info_of_kind(const std::string& name, ElementType want) const;
   std::string full(const std::string& name) const;
   Handle handle_;
   std::string file_;
@@ -122,6 +124,9 @@ class File : public Group {
   // later copies into its files. `name` is what errors call it.
   static File in_memory(const std::string& name);
   void close();
+
+ private:
+  static File of(Handle file, const std::string& name);  // the root group of an open file
 };
 
 // Writes to "<dir>/.<name>.tmp.<pid>" and renames onto the final path at commit(): a crash or
