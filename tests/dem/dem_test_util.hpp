@@ -29,6 +29,15 @@ inline Model chain(std::size_t n, double R, const BeamLaw& law, double rho = 100
   return m;
 }
 
+// The chain's first particle clamped: its six DOFs held at zero (finalised).
+inline Boundary clamped_first_particle() {
+  Boundary b;
+  const auto fixed = b.add_motion({});
+  for (int d = 0; d < 6; ++d) b.constrain(0, d, fixed, 0.0);
+  b.finalise();
+  return b;
+}
+
 // nx x ny x nz particles on a cubic lattice of spacing 2R (positions jittered by `jitter` R,
 // radii by `radius_jitter`), beams to the 6 face neighbours and, with `diagonals`, to the 12
 // edge neighbours within 1.5 spacings.

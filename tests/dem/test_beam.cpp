@@ -282,10 +282,7 @@ struct ChainCase {
 
 LinearSolution clamped_chain(const Model& m, int dof, double value, LinearSettings::Method method,
                              LinearSettings::Operator stiffness = LinearSettings::Operator::automatic) {
-  Boundary bc;
-  const auto fixed = bc.add_motion({});
-  for (int d = 0; d < 6; ++d) bc.constrain(0, d, fixed, 0.0);
-  bc.finalise();
+  const Boundary bc = clamped_first_particle();
   std::vector<double> loads(6 * m.size(), 0.0);
   loads[6 * (m.size() - 1) + dof] = value;
   LinearSettings s;
@@ -354,10 +351,7 @@ INSTANTIATE_TEST_SUITE_P(Solvers, BeamChain,
 TEST(BeamChain, FundamentalFrequencyByInverseIterationConvergesToTheCantileverMode) {
   const std::size_t n = 41;
   const Model m = chain(n, kR, kLaw);
-  Boundary bc;
-  const auto fixed = bc.add_motion({});
-  for (int d = 0; d < 6; ++d) bc.constrain(0, d, fixed, 0.0);
-  bc.finalise();
+  const Boundary bc = clamped_first_particle();
   LinearSettings s;
   s.method = LinearSettings::Method::direct;
   std::vector<double> start(6 * n, 0.0);

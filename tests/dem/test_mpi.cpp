@@ -53,10 +53,7 @@ TEST(DemMpi, DistributedGamgSolvesThePulledBlockAsTheFactor) {
 TEST(DemMpi, DistributedGamgGivesTheCantileverOfBeamTheory) {
   const std::size_t n = 21;
   const Model m = chain(n, kR, kLaw);
-  Boundary b;
-  const auto fixed = b.add_motion({});
-  for (int d = 0; d < 6; ++d) b.constrain(0, d, fixed, 0.0);
-  b.finalise();
+  const Boundary b = clamped_first_particle();
   const double P = 1e-3, L = 2 * kR * static_cast<double>(n - 1), a = kLaw.r * kR;
   const double I = M_PI * a * a * a * a / 4;
   std::vector<double> loads(6 * n, 0.0);
